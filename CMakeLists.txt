@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.20)
+project(fleetplay VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(FLEETPLAY_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FLEETPLAY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Threads REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+list(APPEND CMAKE_PREFIX_PATH /usr/share/sumo)
+find_package(SUMO CONFIG REQUIRED)
+find_package(Torch REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# The planning core: graph, demand, model, policies, runners, config. No SUMO, no torch.
+add_library(fleetplay_core STATIC
+  src/graph/sumo_net.cc
+  src/graph/strongly_connected.cc
+  src/graph/street_graph.cc
+  src/demand/categorical.cc
+  src/demand/demand_model.cc
+  src/model/planning_model.cc
+  src/policy/greedy.cc
+  src/policy/registry.cc
+  src/run/scenario.cc
+  src/run/episode.cc
+  src/run/evaluation.cc
+  src/run/results_writer.cc
+  src/config/scenario_config.cc
+  src/util/progress.cc
+)
+target_include_directories(fleetplay_core PUBLIC src)
+target_compile_definitions(fleetplay_core PRIVATE FLEETPLAY_DATA_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlplusplus Threads::Threads)
+
+# The only code that includes SUMO headers.
+add_library(fleetplay_sumo STATIC src/sumo/sumo_version.cc)
+target_include_directories(fleetplay_sumo PUBLIC src)
+target_link_libraries(fleetplay_sumo PUBLIC SUMO::libsumocpp)
+
+# The only code that includes libtorch headers.
+add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc)
+target_include_directories(fleetplay_learn PUBLIC src)
+target_link_libraries(fleetplay_learn PUBLIC torch)
+
+add_executable(fleetplay
+  src/app/main.cc
+  src/app/scenario_options.cc
+  src/app/cmd_run.cc
+  src/app/cmd_eval.cc
+  src/app/cmd_graph.cc
+)
+target_link_libraries(fleetplay PRIVATE fleetplay_core fleetplay_sumo fleetplay_learn CLI11::CLI11)
+
+if(FLEETPLAY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FLEETPLAY_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,30 @@
+#pragma once
+// The `fleetplay` subcommands. Each registers its options on a CLI11 app and returns the
+// function that runs it (exit code).
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+#include "config/scenario_config.h"
+
+namespace fleetplay {
+
+using Command = std::function<int()>;
+
+Command add_run_command(CLI::App& app);
+Command add_eval_command(CLI::App& app);
+Command add_graph_command(CLI::App& app);
+
+// Options shared by run and eval: --config, --seed, --taxis, --horizon, --param.
+struct ScenarioOptions {
+  std::string config;
+  long seed = -1;
+  int taxis = 0, horizon = 0;
+  std::vector<std::string> params;
+  void add_to(CLI::App& cmd);
+  // Loads the config (the embedded default when none is given) and applies overrides.
+  ScenarioConfig load() const;
+};
+
+}  // namespace fleetplay

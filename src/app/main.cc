@@ -1,0 +1,43 @@
+// fleetplay: taxi fleet dispatch by multiagent rollout on SUMO street maps.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.h"
+#include "learn/torch_runtime.h"
+#include "sumo/sumo_version.h"
+#include "util/input_error.h"
+
+int main(int argc, char** argv) {
+  using namespace fleetplay;
+  CLI::App app{"fleetplay — dispatch a fleet of autonomous taxis on a SUMO street map by multiagent rollout.\n"
+               "Without a subcommand, `fleetplay run` is run on the embedded default scenario."};
+  app.require_subcommand(0, 1);
+  bool version = false;
+  app.add_flag("--version", version, "print the versions of fleetplay, SUMO and libtorch");
+  const Command run = add_run_command(app);
+  const Command eval = add_eval_command(app);
+  const Command graph = add_graph_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (version) {
+      std::printf("fleetplay 0.1\n%s\n%s\n", linked_sumo_version().c_str(), init_torch_runtime(0).c_str());
+      return 0;
+    }
+    if (app.got_subcommand("eval")) return eval();
+    if (app.got_subcommand("graph")) return graph();
+    return run();
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "fleetplay: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fleetplay: error: %s\n", e.what());
+    return 1;
+  }
+}

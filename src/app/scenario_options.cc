@@ -1,0 +1,23 @@
+#include "app/commands.h"
+
+namespace fleetplay {
+
+void ScenarioOptions::add_to(CLI::App& cmd) {
+  cmd.add_option("--config", config, "scenario file (TOML); default: the embedded downtown grid");
+  cmd.add_option("--seed", seed, "base random seed (overrides scenario.seed)")->check(CLI::NonNegativeNumber);
+  cmd.add_option("--taxis", taxis, "fleet size (overrides scenario.taxis)")->check(CLI::Range(1, 1000));
+  cmd.add_option("--horizon", horizon, "decision epochs per episode (overrides scenario.horizon)")
+      ->check(CLI::Range(1, 100000));
+  cmd.add_option("--param", params, "policy parameter POLICY.KEY=VALUE, e.g. rollout.samples=500 (repeatable)");
+}
+
+ScenarioConfig ScenarioOptions::load() const {
+  ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config);
+  if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
+  if (taxis > 0) c.taxis = taxis;
+  if (horizon > 0) c.horizon = horizon;
+  for (const auto& p : params) apply_param_override(c, p);
+  return c;
+}
+
+}  // namespace fleetplay

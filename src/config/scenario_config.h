@@ -1,0 +1,49 @@
+#pragma once
+// The scenario file (TOML). Every key is validated; errors name the file, the line, the key
+// and what was expected. See configs/default.toml for the documented format.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graph/street_graph.h"
+#include "run/scenario.h"
+
+namespace fleetplay {
+
+struct ScenarioConfig {
+  std::string path;  // the file it came from ("" = built in)
+  std::string name = "scenario";
+  std::string net;   // absolute or relative to the config's folder, resolved on load
+  int taxis = 3;
+  int horizon = 60;
+  double epoch_s = 60;
+  EdgeTime edge_time = EdgeTime::kOneEpoch;
+  std::string vehicle_class = "taxi";
+  double min_kept_fraction = 0.5;
+  // Demand: a demand file, or synthetic levels (requests per hour) on the graph.
+  std::string demand_file;
+  std::vector<std::string> demand_levels;  // which models of the file; empty = all
+  std::map<std::string, double> synthetic_requests_per_hour;
+  std::vector<std::string> synthetic_order;
+  int max_per_epoch = 6;
+  // Defaults for `run` and `eval`.
+  std::string policy = "greedy";
+  std::vector<std::string> eval_policies = {"greedy"};
+  std::vector<std::string> eval_demands;  // empty = all levels
+  int eval_episodes = 50;
+  uint64_t seed = 1;
+  PolicyParams params;
+};
+
+// Parses and validates a scenario file; throws InputError.
+ScenarioConfig load_scenario_config(const std::string& path);
+// The embedded default scenario (configs/default.toml of the installed data folder).
+std::string default_config_path();
+// Builds graph, planning model and demand levels; throws InputError.
+Scenario build_scenario(const ScenarioConfig& config);
+// Applies "name.key=value" (e.g. "rollout.samples=200"); throws InputError.
+void apply_param_override(ScenarioConfig& config, const std::string& assignment);
+
+}  // namespace fleetplay

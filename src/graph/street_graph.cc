@@ -1,0 +1,269 @@
+#include "graph/street_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+
+#include "graph/strongly_connected.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace {
+
+int32_t edge_epochs(const GraphEdge& e, const GraphOptions& options) {
+  if (options.edge_time == EdgeTime::kOneEpoch) return 1;
+  const double seconds = e.length_m / e.speed_ms;
+  return std::max<int32_t>(1, static_cast<int32_t>(std::lround(seconds / options.epoch_s)));
+}
+
+}  // namespace
+
+StreetGraph::StreetGraph(const SumoNet& net, const GraphOptions& options) : options_(options) {
+  std::vector<GraphNode> nodes;
+  nodes.reserve(net.junctions.size());
+  for (const auto& j : net.junctions) nodes.push_back({j.id, j.x, j.y});
+  std::vector<GraphEdge> edges;
+  edges.reserve(net.edges.size());
+  for (const auto& e : net.edges) edges.push_back({e.id, e.from, e.to, e.length_m, e.speed_ms, 1});
+  location_ = net.location;
+  report_.skipped_internal_edges = net.skipped_internal_edges;
+  report_.skipped_forbidden_edges = net.skipped_forbidden_edges;
+  build(std::move(nodes), std::move(edges), net.path);
+}
+
+StreetGraph::StreetGraph(std::vector<GraphNode> nodes, std::vector<GraphEdge> edges,
+                         const GraphOptions& options, const std::string& name)
+    : options_(options) {
+  build(std::move(nodes), std::move(edges), name);
+}
+
+void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edges,
+                        const std::string& name) {
+  source_ = name;
+  if (!(options_.epoch_s > 0)) throw InputError(name, 0, "the epoch length must be positive");
+  report_.junctions_read = static_cast<int>(nodes.size());
+  report_.edges_read = static_cast<int>(edges.size());
+  const int n = static_cast<int>(nodes.size());
+
+  // Drop self-loops; of parallel edges keep the fastest (then the first read).
+  std::map<std::pair<int, int>, int> best;
+  std::vector<GraphEdge> unique;
+  for (auto& e : edges) {
+    if (e.from < 0 || e.to < 0 || e.from >= n || e.to >= n)
+      throw InputError(name, 0, "edge '" + e.id + "' refers to a node that does not exist");
+    if (e.from == e.to) {
+      ++report_.self_loops;
+      continue;
+    }
+    e.epochs = edge_epochs(e, options_);
+    const auto key = std::make_pair(e.from, e.to);
+    const auto it = best.find(key);
+    if (it == best.end()) {
+      best.emplace(key, static_cast<int>(unique.size()));
+      unique.push_back(std::move(e));
+    } else {
+      ++report_.parallel_edges;
+      GraphEdge& kept = unique[it->second];
+      if (e.length_m / e.speed_ms < kept.length_m / kept.speed_ms) kept = std::move(e);
+    }
+  }
+  if (unique.empty()) throw InputError(name, 0, "the network has no edge a taxi may drive on");
+
+  // Largest strongly connected component among junctions that touch an edge.
+  std::vector<std::pair<int, int>> arcs;
+  arcs.reserve(unique.size());
+  std::vector<char> touched(n, 0);
+  for (const auto& e : unique) {
+    arcs.emplace_back(e.from, e.to);
+    touched[e.from] = touched[e.to] = 1;
+  }
+  int count = 0;
+  const std::vector<int> component = strongly_connected_components(n, arcs, &count);
+  std::vector<int> size(count, 0);
+  int touched_total = 0;
+  for (int v = 0; v < n; ++v) {
+    if (!touched[v]) {
+      ++report_.isolated_junctions;
+      continue;
+    }
+    ++touched_total;
+    ++size[component[v]];
+  }
+  int largest = 0;
+  for (int c = 0; c < count; ++c)
+    if (size[c] > size[largest]) largest = c;
+  for (int c = 0; c < count; ++c)
+    if (size[c] > 0) report_.component_sizes.push_back(size[c]);
+  std::sort(report_.component_sizes.rbegin(), report_.component_sizes.rend());
+  report_.components = static_cast<int>(report_.component_sizes.size());
+  if (size[largest] < 2)
+    throw InputError(name, 0, "no two junctions of the network are connected in both directions");
+  if (size[largest] < options_.min_kept_fraction * touched_total)
+    throw InputError(name, 0,
+                     "the network is disconnected: its largest strongly connected component has " +
+                         std::to_string(size[largest]) + " of " + std::to_string(touched_total) +
+                         " junctions (at least " +
+                         std::to_string(static_cast<int>(options_.min_kept_fraction * 100)) +
+                         "% expected)");
+
+  std::vector<int> new_index(n, -1);
+  for (int v = 0; v < n; ++v) {
+    if (touched[v] && component[v] == largest) {
+      new_index[v] = static_cast<int>(nodes_.size());
+      nodes_.push_back(std::move(nodes[v]));
+    }
+  }
+  report_.dropped_nodes = touched_total - static_cast<int>(nodes_.size());
+  for (auto& e : unique) {
+    if (new_index[e.from] < 0 || new_index[e.to] < 0) {
+      ++report_.dropped_edges;
+      continue;
+    }
+    e.from = new_index[e.from];
+    e.to = new_index[e.to];
+    edges_.push_back(std::move(e));
+  }
+  // Edges sorted by (from, to): the adjacency lists become ascending and deterministic.
+  std::sort(edges_.begin(), edges_.end(), [](const GraphEdge& a, const GraphEdge& b) {
+    return a.from != b.from ? a.from < b.from : a.to < b.to;
+  });
+  const int m = num_nodes();
+  adj_offset_.assign(m + 1, 0);
+  for (const auto& e : edges_) ++adj_offset_[e.from + 1];
+  for (int v = 0; v < m; ++v) adj_offset_[v + 1] += adj_offset_[v];
+  adj_target_.resize(edges_.size());
+  adj_edge_.resize(edges_.size());
+  for (size_t k = 0; k < edges_.size(); ++k) {
+    adj_target_[k] = edges_[k].to;
+    adj_edge_[k] = static_cast<int32_t>(k);
+  }
+  compute_shortest_paths();
+  build_spatial_index();
+}
+
+// Dijkstra from every node on integer epochs; ties broken by fewer metres, then by the
+// lower node index, so next hops are deterministic.
+void StreetGraph::compute_shortest_paths() {
+  const int n = num_nodes();
+  dist_.assign(static_cast<size_t>(n) * n, kUnreachable);
+  next_.assign(static_cast<size_t>(n) * n, -1);
+  std::vector<double> metres(n);
+  std::vector<int32_t> first(n);
+  std::vector<char> done(n);
+  using Item = std::tuple<int32_t, double, int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (int s = 0; s < n; ++s) {
+    int32_t* dist = dist_.data() + static_cast<size_t>(s) * n;
+    int32_t* next = next_.data() + static_cast<size_t>(s) * n;
+    std::fill(metres.begin(), metres.end(), std::numeric_limits<double>::infinity());
+    std::fill(done.begin(), done.end(), 0);
+    dist[s] = 0;
+    metres[s] = 0;
+    first[s] = s;
+    queue.emplace(0, 0.0, s);
+    while (!queue.empty()) {
+      const auto [d, len, v] = queue.top();
+      queue.pop();
+      if (done[v]) continue;
+      done[v] = 1;
+      next[v] = first[v];
+      for (int k = adj_offset_[v]; k < adj_offset_[v + 1]; ++k) {
+        const GraphEdge& e = edges_[adj_edge_[k]];
+        const int w = e.to;
+        const int32_t nd = d + e.epochs;
+        const double nl = len + e.length_m;
+        if (done[w]) continue;
+        if (nd < dist[w] || (nd == dist[w] && nl < metres[w])) {
+          dist[w] = nd;
+          metres[w] = nl;
+          first[w] = (v == s) ? w : first[v];
+          queue.emplace(nd, nl, w);
+        }
+      }
+    }
+  }
+}
+
+int StreetGraph::edge_between(int i, int j) const {
+  const int32_t* b = neighbours_begin(i);
+  const int32_t* e = neighbours_end(i);
+  const int32_t* it = std::lower_bound(b, e, j);
+  return (it != e && *it == j) ? adj_edge_[adj_offset_[i] + (it - b)] : -1;
+}
+
+int StreetGraph::find_node(const std::string& id) const {
+  for (int i = 0; i < num_nodes(); ++i)
+    if (nodes_[i].id == id) return i;
+  return -1;
+}
+
+void StreetGraph::build_spatial_index() {
+  double x1 = -std::numeric_limits<double>::infinity(), y1 = x1;
+  grid_x0_ = grid_y0_ = std::numeric_limits<double>::infinity();
+  for (const auto& v : nodes_) {
+    grid_x0_ = std::min(grid_x0_, v.x);
+    grid_y0_ = std::min(grid_y0_, v.y);
+    x1 = std::max(x1, v.x);
+    y1 = std::max(y1, v.y);
+  }
+  const double area = std::max(1.0, (x1 - grid_x0_) * (y1 - grid_y0_));
+  grid_cell_ = std::max(1.0, std::sqrt(area / nodes_.size()));
+  grid_w_ = static_cast<int>((x1 - grid_x0_) / grid_cell_) + 1;
+  grid_h_ = static_cast<int>((y1 - grid_y0_) / grid_cell_) + 1;
+  std::vector<int32_t> cell(nodes_.size());
+  grid_offset_.assign(static_cast<size_t>(grid_w_) * grid_h_ + 1, 0);
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const int cx = static_cast<int>((nodes_[i].x - grid_x0_) / grid_cell_);
+    const int cy = static_cast<int>((nodes_[i].y - grid_y0_) / grid_cell_);
+    cell[i] = cy * grid_w_ + cx;
+    ++grid_offset_[cell[i] + 1];
+  }
+  for (size_t c = 1; c < grid_offset_.size(); ++c) grid_offset_[c] += grid_offset_[c - 1];
+  grid_nodes_.resize(nodes_.size());
+  std::vector<int32_t> fill(grid_offset_.begin(), grid_offset_.end() - 1);
+  for (size_t i = 0; i < nodes_.size(); ++i) grid_nodes_[fill[cell[i]]++] = static_cast<int32_t>(i);
+}
+
+int StreetGraph::nearest_node(double x, double y, double* distance_m) const {
+  const int cx = std::clamp(static_cast<int>(std::floor((x - grid_x0_) / grid_cell_)), 0, grid_w_ - 1);
+  const int cy = std::clamp(static_cast<int>(std::floor((y - grid_y0_) / grid_cell_)), 0, grid_h_ - 1);
+  // Distance from the query to the clamped cell: rings start there.
+  const double outside = std::max({0.0, grid_x0_ - x, x - (grid_x0_ + grid_w_ * grid_cell_),
+                                   grid_y0_ - y, y - (grid_y0_ + grid_h_ * grid_cell_)});
+  int best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (int ring = 0;; ++ring) {
+    for (int gy = cy - ring; gy <= cy + ring; ++gy) {
+      if (gy < 0 || gy >= grid_h_) continue;
+      const bool edge_row = (gy == cy - ring || gy == cy + ring);
+      for (int gx = cx - ring; gx <= cx + ring; gx += edge_row ? 1 : 2 * ring) {
+        if (gx >= 0 && gx < grid_w_) {
+          const int c = gy * grid_w_ + gx;
+          for (int k = grid_offset_[c]; k < grid_offset_[c + 1]; ++k) {
+            const GraphNode& v = nodes_[grid_nodes_[k]];
+            const double d2 = (v.x - x) * (v.x - x) + (v.y - y) * (v.y - y);
+            if (d2 < best_d2 || (d2 == best_d2 && grid_nodes_[k] < best)) {
+              best_d2 = d2;
+              best = grid_nodes_[k];
+            }
+          }
+        }
+        if (ring == 0) break;
+      }
+    }
+    // Every node not yet seen lies at least max(ring * cell, outside) away.
+    const double reach = std::max(ring * grid_cell_, outside);
+    if (best >= 0 && reach * reach >= best_d2) break;
+    if (ring > grid_w_ + grid_h_) break;
+  }
+  if (distance_m) *distance_m = std::sqrt(best_d2);
+  return best;
+}
+
+StreetGraph load_street_graph(const std::string& net_path, const GraphOptions& options) {
+  return StreetGraph(read_sumo_net(net_path, options.vehicle_class), options);
+}
+
+}  // namespace fleetplay

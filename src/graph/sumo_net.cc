@@ -1,0 +1,132 @@
+#include "graph/sumo_net.h"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace {
+
+long line_of_offset(const std::string& text, ptrdiff_t offset) {
+  if (offset < 0) return 0;
+  const auto end = text.begin() + std::min<ptrdiff_t>(offset, static_cast<ptrdiff_t>(text.size()));
+  return 1 + std::count(text.begin(), end, '\n');
+}
+
+bool has_token(const char* list, const std::string& token) {
+  std::istringstream in(list);
+  std::string word;
+  while (in >> word)
+    if (word == token) return true;
+  return false;
+}
+
+double attribute_number(const pugi::xml_node& node, const char* name, const std::string& file,
+                        const std::string& text) {
+  const pugi::xml_attribute attr = node.attribute(name);
+  const char* value = attr.value();
+  char* end = nullptr;
+  const double x = std::strtod(value, &end);
+  if (!attr || end == value || *end != '\0')
+    throw InputError(file, line_of_offset(text, node.offset_debug()),
+                     std::string("<") + node.name() + "> needs a numeric attribute '" + name +
+                         "', got '" + value + "'");
+  return x;
+}
+
+}  // namespace
+
+bool lane_permits(const char* allow, const char* disallow, const std::string& vehicle_class) {
+  if (allow && *allow) return has_token(allow, "all") || has_token(allow, vehicle_class);
+  if (disallow && *disallow)
+    return !(has_token(disallow, "all") || has_token(disallow, vehicle_class));
+  return true;
+}
+
+SumoNet read_sumo_net(const std::string& path, const std::string& vehicle_class) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open the SUMO network file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_sumo_net(text.str(), path, vehicle_class);
+}
+
+SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::string& vehicle_class) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size());
+  if (!parsed)
+    throw InputError(name, line_of_offset(xml, parsed.offset),
+                     std::string("not a well-formed XML file: ") + parsed.description());
+  const pugi::xml_node root = doc.child("net");
+  if (!root) throw InputError(name, 1, "expected a SUMO network with a <net> root element");
+
+  SumoNet net;
+  net.path = name;
+  if (const pugi::xml_node loc = root.child("location")) {
+    const std::string offset = loc.attribute("netOffset").value();
+    if (!offset.empty() &&
+        std::sscanf(offset.c_str(), "%lf,%lf", &net.location.offset_x, &net.location.offset_y) != 2)
+      throw InputError(name, line_of_offset(xml, loc.offset_debug()),
+                       "netOffset must be 'x,y', got '" + offset + "'");
+    net.location.proj = loc.attribute("projParameter").value();
+  }
+
+  std::unordered_map<std::string, int> junction_index;
+  for (const pugi::xml_node j : root.children("junction")) {
+    if (std::string(j.attribute("type").value()) == "internal") continue;
+    NetJunction junction;
+    junction.id = j.attribute("id").value();
+    if (junction.id.empty())
+      throw InputError(name, line_of_offset(xml, j.offset_debug()), "<junction> without an id");
+    junction.x = attribute_number(j, "x", name, xml);
+    junction.y = attribute_number(j, "y", name, xml);
+    junction_index.emplace(junction.id, static_cast<int>(net.junctions.size()));
+    net.junctions.push_back(std::move(junction));
+  }
+
+  for (const pugi::xml_node e : root.children("edge")) {
+    const std::string function = e.attribute("function").value();
+    if (!function.empty() && function != "normal") {
+      ++net.skipped_internal_edges;
+      continue;
+    }
+    const long line = line_of_offset(xml, e.offset_debug());
+    NetEdge edge;
+    edge.id = e.attribute("id").value();
+    const auto from = junction_index.find(e.attribute("from").value());
+    const auto to = junction_index.find(e.attribute("to").value());
+    if (from == junction_index.end() || to == junction_index.end())
+      throw InputError(name, line,
+                       "edge '" + edge.id + "' connects junctions that the network does not define ('" +
+                           e.attribute("from").value() + "' -> '" + e.attribute("to").value() + "')");
+    edge.from = from->second;
+    edge.to = to->second;
+    bool any_lane = false, permitted = false;
+    for (const pugi::xml_node lane : e.children("lane")) {
+      any_lane = true;
+      if (!lane_permits(lane.attribute("allow").as_string(nullptr),
+                        lane.attribute("disallow").as_string(nullptr), vehicle_class))
+        continue;
+      permitted = true;
+      edge.length_m = std::max(edge.length_m, attribute_number(lane, "length", name, xml));
+      edge.speed_ms = std::max(edge.speed_ms, attribute_number(lane, "speed", name, xml));
+    }
+    if (!any_lane) throw InputError(name, line, "edge '" + edge.id + "' has no <lane>");
+    if (!permitted) {
+      ++net.skipped_forbidden_edges;
+      continue;
+    }
+    if (edge.speed_ms <= 0)
+      throw InputError(name, line, "edge '" + edge.id + "' has a non-positive lane speed");
+    net.edges.push_back(std::move(edge));
+  }
+  return net;
+}
+
+}  // namespace fleetplay

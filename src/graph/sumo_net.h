@@ -1,0 +1,48 @@
+#pragma once
+// The part of a SUMO .net.xml that fleetplay uses, read with pugixml: junctions that are
+// not internal, and the normal edges a taxi may drive on.
+#include <string>
+#include <vector>
+
+namespace fleetplay {
+
+struct NetJunction {
+  std::string id;
+  double x = 0, y = 0;  // SUMO network coordinates (metres)
+};
+
+struct NetEdge {
+  std::string id;
+  int from = -1, to = -1;  // indices into SumoNet::junctions
+  double length_m = 0;     // lane length (the longest lane)
+  double speed_ms = 0;     // lane speed limit (the fastest lane)
+};
+
+// The net's <location>: how network x/y relate to the original (e.g. lon/lat) coordinates.
+struct NetLocation {
+  double offset_x = 0, offset_y = 0;  // netOffset: net = projected + offset
+  std::string proj;                    // projParameter ("!" = not georeferenced)
+};
+
+struct SumoNet {
+  std::string path;
+  NetLocation location;
+  std::vector<NetJunction> junctions;
+  std::vector<NetEdge> edges;
+  int skipped_internal_edges = 0;   // function="internal", "crossing", "walkingarea", ...
+  int skipped_forbidden_edges = 0;  // no lane allows the vehicle class
+};
+
+// Reads junctions and the edges usable by `vehicle_class` (SUMO's allow/disallow rules on
+// every lane). Throws InputError naming the file and line on unreadable or malformed input.
+SumoNet read_sumo_net(const std::string& path, const std::string& vehicle_class = "taxi");
+
+// Same, from XML text in memory; `name` is used in error messages.
+SumoNet parse_sumo_net(std::string xml, const std::string& name,
+                       const std::string& vehicle_class = "taxi");
+
+// SUMO's permission rule for one lane: allow (if given) lists the permitted classes,
+// otherwise disallow lists the forbidden ones; "all" stands for every class.
+bool lane_permits(const char* allow, const char* disallow, const std::string& vehicle_class);
+
+}  // namespace fleetplay

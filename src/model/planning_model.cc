@@ -1,0 +1,99 @@
+#include "model/planning_model.h"
+
+namespace fleetplay {
+
+int PlanningModel::pickup_index(const State& state, int node, int32_t request_id) {
+  const auto& r = state.outstanding;
+  for (size_t i = 0; i < r.size(); ++i)
+    if (r[i].pickup == node && (request_id < 0 || r[i].id == request_id)) return static_cast<int>(i);
+  return -1;
+}
+
+int PlanningModel::step(State& state, const Control* controls, const Request* arrivals,
+                        int num_arrivals, std::vector<PickupEvent>* pickups) const {
+  const StreetGraph& g = *graph_;
+  const int m = static_cast<int>(state.agents.size());
+  for (int l = 0; l < m; ++l) {
+    Agent& a = state.agents[l];
+    if (a.tau > 0) {  // carrying a passenger along the shortest path
+      if (a.transit > 0) {
+        --a.transit;
+      } else {
+        const int32_t h = g.next_hop(a.node, a.dropoff);
+        a.transit = g.distance(a.node, a.dropoff) - g.distance(h, a.dropoff) - 1;
+        a.node = h;
+      }
+      if (--a.tau == 0) a.dropoff = -1;
+      continue;
+    }
+    if (a.transit > 0) {  // empty, still on an edge
+      --a.transit;
+      continue;
+    }
+    const Control& c = controls[l];
+    if (c.type == ControlType::kMove) {
+      const int e = g.edge_between(a.node, c.target);
+      if (e >= 0) {
+        a.transit = g.edge(e).epochs - 1;
+        a.node = c.target;
+      }
+    } else if (c.type == ControlType::kPickup) {
+      const int i = pickup_index(state, a.node, c.target);
+      if (i >= 0) {
+        const Request r = state.outstanding[i];
+        state.outstanding.erase(state.outstanding.begin() + i);
+        a.tau = g.distance(a.node, r.dropoff);
+        a.dropoff = a.tau > 0 ? r.dropoff : -1;
+        if (pickups) pickups->push_back({l, r});
+      }
+    }
+  }
+  for (int i = 0; i < num_arrivals; ++i) {
+    Request r = arrivals[i];
+    r.id = state.next_request_id++;
+    r.arrival = state.time;
+    state.outstanding.push_back(r);
+  }
+  ++state.time;
+  return static_cast<int>(state.outstanding.size());
+}
+
+bool PlanningModel::is_legal(const State& state, int l, const Control& c) const {
+  const Agent& a = state.agents[l];
+  if (!a.available()) return c.type == ControlType::kStay;
+  switch (c.type) {
+    case ControlType::kStay:
+      return true;
+    case ControlType::kMove:
+      return graph_->edge_between(a.node, c.target) >= 0;
+    case ControlType::kPickup:
+      return pickup_index(state, a.node, c.target) >= 0;
+  }
+  return false;
+}
+
+void PlanningModel::legal_controls(const State& state, int l, bool pickup_allowed,
+                                   Controls& out) const {
+  out.clear();
+  const Agent& a = state.agents[l];
+  if (!a.available()) {
+    out.push_back(Control::stay());
+    return;
+  }
+  if (pickup_allowed && pickup_index(state, a.node, -1) >= 0) out.push_back(Control::pickup());
+  out.push_back(Control::stay());
+  for (const int32_t* n = graph_->neighbours_begin(a.node); n != graph_->neighbours_end(a.node); ++n)
+    out.push_back(Control::move(*n));
+}
+
+State initial_state(const std::vector<int32_t>& nodes) {
+  State s;
+  for (int32_t v : nodes) {
+    Agent a;
+    a.node = v;
+    s.agents.push_back(a);
+  }
+  return s;
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,61 @@
+#pragma once
+// The transition f_k and stage cost g_k of Sec. II-D, on a StreetGraph.
+//
+// One step from x_k under u_k with new requests r_k:
+//  1. every available agent applies its control: pickup (boards a request waiting at its
+//     node; the boarding takes this epoch, then tau = d(node, dropoff)), move to a
+//     neighbour (taking the edge's epochs), or stay; busy agents advance one epoch along
+//     the shortest path to their dropoff (tau counts down), agents on an edge advance;
+//  2. the epoch's new requests join the outstanding list;
+//  3. the stage cost is g_k = |r_k| after 1 and 2: a request counts in the epoch it
+//     arrives and in every later epoch until it is picked up, so sum_k g_k is the total
+//     wait in epochs.
+// The step allocates nothing once the state's vectors have grown to their working size:
+// it is the hot path of every Monte-Carlo lookahead.
+#include <cstdint>
+#include <vector>
+
+#include "graph/street_graph.h"
+#include "model/state.h"
+
+namespace fleetplay {
+
+// Requests picked up in one step (for metrics); filled only when asked for.
+struct PickupEvent {
+  int32_t agent;
+  Request request;
+};
+
+class PlanningModel {
+ public:
+  explicit PlanningModel(const StreetGraph& graph) : graph_(&graph) {}
+
+  const StreetGraph& graph() const { return *graph_; }
+
+  // Applies `controls` (one per agent) and the arrivals (their ids are assigned here from
+  // state.next_request_id), advances state.time, and returns the stage cost |r_k|.
+  int step(State& state, const Control* controls, const Request* arrivals, int num_arrivals,
+           std::vector<PickupEvent>* pickups = nullptr) const;
+  int step(State& state, const Controls& controls, const std::vector<Request>& arrivals,
+           std::vector<PickupEvent>* pickups = nullptr) const {
+    return step(state, controls.data(), arrivals.data(), static_cast<int>(arrivals.size()), pickups);
+  }
+
+  // Whether `c` is a legal control for agent `l` in `state` (Sec. II-C).
+  bool is_legal(const State& state, int l, const Control& c) const;
+  // U^l(x): stay, a move to each neighbour, and pickup (oldest request) when one waits at
+  // the agent's node and `pickup_allowed`. An unavailable agent gets {stay} (its forced
+  // move needs no decision).
+  void legal_controls(const State& state, int l, bool pickup_allowed, Controls& out) const;
+
+  // Index in state.outstanding of the request `c` would board for agent at `node`, or -1.
+  static int pickup_index(const State& state, int node, int32_t request_id);
+
+ private:
+  const StreetGraph* graph_;
+};
+
+// A fresh state at time 0 with agents at `nodes`, no requests.
+State initial_state(const std::vector<int32_t>& nodes);
+
+}  // namespace fleetplay

@@ -1,0 +1,90 @@
+#include "run/evaluation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <thread>
+
+#include "run/episode.h"
+#include "util/progress.h"
+#include "util/rng.h"
+
+namespace fleetplay {
+
+uint64_t episode_seed(uint64_t seed, int episode) {
+  return mix_seed(seed, static_cast<uint64_t>(episode) + 1) >> 1;  // fits a signed 64-bit too
+}
+
+void fill_wait_stats(const std::vector<int>& waits_epochs, double epoch_s, ResultRow& row) {
+  const double minutes = epoch_s / 60.0;
+  if (waits_epochs.empty()) {
+    row.mean_wait_min = row.p90_wait_min = 0;
+    return;
+  }
+  std::vector<int> w(waits_epochs);
+  std::sort(w.begin(), w.end());
+  double total = 0;
+  for (int x : w) total += x;
+  row.mean_wait_min = total / w.size() * minutes;
+  const size_t rank = static_cast<size_t>(std::ceil(0.9 * w.size()));  // nearest rank
+  row.p90_wait_min = w[std::max<size_t>(rank, 1) - 1] * minutes;
+}
+
+std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec) {
+  struct Task {
+    std::string demand, policy;
+    int episode;
+  };
+  std::vector<Task> tasks;
+  for (const auto& d : spec.demands)
+    for (const auto& p : spec.policies)
+      for (int e = 0; e < spec.episodes; ++e) tasks.push_back({d, p, e});
+  for (const auto& d : spec.demands) scenario.demand(d);  // unknown level: fail before work
+
+  std::vector<ResultRow> rows(tasks.size());
+  const int jobs = std::max(1, std::min<int>(spec.jobs, static_cast<int>(tasks.size())));
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  const int policy_threads = std::max(1, hw / jobs);
+  Progress progress("eval", static_cast<int>(tasks.size()), spec.progress);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    for (size_t i; !failed && (i = next.fetch_add(1)) < tasks.size();) {
+      try {
+        const Task& t = tasks[i];
+        const uint64_t seed = episode_seed(spec.seed, t.episode);
+        const EpisodeResult r = run_model_episode(scenario, scenario.demand(t.demand), t.policy, seed, policy_threads);
+        ResultRow& row = rows[i];
+        row.scenario = scenario.name;
+        row.world = "model";
+        row.demand = t.demand;
+        row.policy = t.policy;
+        row.episode = t.episode;
+        row.seed = seed;
+        row.requests = r.requests;
+        row.served = r.served;
+        row.total_wait_min = r.total_wait_epochs * scenario.epoch_s / 60.0;
+        fill_wait_stats(r.waits, scenario.epoch_s, row);
+        row.decision_ms_mean = r.decision_ms_mean;
+        row.decision_ms_max = r.decision_ms_max;
+        progress.tick();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+  if (error) std::rethrow_exception(error);
+  return rows;
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,40 @@
+#pragma once
+// Batch evaluation (the paper's tables): every (demand, policy, episode) in the model
+// world, spread over a pool of threads. Each task's randomness comes from its episode seed
+// alone and results are stored by task index, so the output is identical for any number
+// of jobs.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "run/scenario.h"
+
+namespace fleetplay {
+
+// One row of results.csv (DESIGN, Output files).
+struct ResultRow {
+  std::string scenario, world, demand, policy;
+  int episode = 0;
+  uint64_t seed = 0;
+  int requests = 0, served = 0;
+  double total_wait_min = 0, mean_wait_min = 0, p90_wait_min = 0;
+  double decision_ms_mean = 0, decision_ms_max = 0;
+};
+
+struct EvalSpec {
+  std::vector<std::string> policies, demands;
+  int episodes = 50;
+  int jobs = 1;
+  uint64_t seed = 1;
+  bool progress = false;
+};
+
+// The seed of episode e: the same for every policy and demand level.
+uint64_t episode_seed(uint64_t seed, int episode);
+
+std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec);
+
+// Per-request wait statistics into a row (minutes).
+void fill_wait_stats(const std::vector<int>& waits_epochs, double epoch_s, ResultRow& row);
+
+}  // namespace fleetplay

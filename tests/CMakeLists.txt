@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the tests find the repository, ../shared, the binary and a scratch folder
+# (environment variables of the same names override them).
+set(FLEETPLAY_TEST_DEFINITIONS
+  FLEETPLAY_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  FLEETPLAY_TEST_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+  FLEETPLAY_TEST_BIN="$<TARGET_FILE:fleetplay>"
+  FLEETPLAY_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test-tmp")
+set(FLEETPLAY_TEST_ENV "SUMO_HOME=/usr/share/sumo")
+
+# Planning-core tests: no SUMO, no torch, fast to start.
+add_executable(core_tests
+  test_support.cc
+  graph_test.cc
+  demand_test.cc
+  planning_model_test.cc
+  greedy_test.cc
+  evaluation_test.cc
+  config_test.cc
+)
+target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main)
+target_compile_definitions(core_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
+gtest_discover_tests(core_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# The command line as a user runs it: exit codes and messages on bad input.
+add_executable(cli_tests test_support.cc cli_test.cc)
+target_link_libraries(cli_tests PRIVATE fleetplay_core GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
+add_dependencies(cli_tests fleetplay)
+gtest_discover_tests(cli_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)

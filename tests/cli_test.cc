@@ -1,0 +1,120 @@
+// The command line as a user meets it: exit code 2 and a message naming the file (and the
+// line where there is one) on bad input; nothing crashes.
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace fleetplay {
+namespace {
+
+using testing::run_command;
+
+std::string bin() { return testing::fleetplay_bin(); }
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const std::string sub : {"", " run", " eval", " graph"}) {
+    const auto r = run_command(bin() + sub + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub << r.output;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;
+  }
+}
+
+TEST(Cli, RunWithoutArgumentsRunsTheDefault) {
+  const auto r = run_command(bin());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("downtown-grid"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("requests"), std::string::npos) << r.output;
+}
+
+TEST(Cli, GraphPrintsCounts) {
+  const auto r = run_command(bin() + " graph --net " + testing::source_dir() + "/nets/downtown.net.xml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("42 nodes, 125 directed edges (17 one-way)"), std::string::npos) << r.output;
+}
+
+TEST(Cli, EvalWritesResultsAndTable) {
+  const std::string dir = testing::temp_dir("cli_eval");
+  const auto r = run_command(bin() + " eval --policies greedy --demands low,high --episodes 3 --jobs 2 --out " + dir);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = testing::read_file(dir + "/results.csv");
+  EXPECT_EQ(csv.rfind("scenario,world,demand,policy,episode,seed,requests,served,total_wait_min,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  EXPECT_NE(testing::read_file(dir + "/table.md").find("Min/Max"), std::string::npos);
+}
+
+TEST(Cli, MissingNetFile) {
+  const auto r = run_command(bin() + " graph --net /nonexistent/city.net.xml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/city.net.xml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, TruncatedNet) {
+  const std::string dir = testing::temp_dir("cli_truncated");
+  std::string xml = testing::read_file(testing::source_dir() + "/nets/downtown.net.xml");
+  testing::write_file(dir + "/cut.net.xml", xml.substr(0, xml.size() / 3));
+  const auto r = run_command(bin() + " graph --net " + dir + "/cut.net.xml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("cut.net.xml:"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NetWithoutDrivableEdge) {
+  const std::string dir = testing::temp_dir("cli_walk");
+  testing::write_file(dir + "/walk.net.xml",
+                      "<net>\n<edge id=\"e\" from=\"a\" to=\"b\"><lane id=\"e_0\" speed=\"2\" length=\"10\" allow=\"pedestrian\"/></edge>\n"
+                      "<junction id=\"a\" x=\"0\" y=\"0\"/><junction id=\"b\" x=\"10\" y=\"0\"/>\n</net>\n");
+  const auto r = run_command(bin() + " graph --net " + dir + "/walk.net.xml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no edge a taxi may drive"), std::string::npos) << r.output;
+}
+
+TEST(Cli, DisconnectedNet) {
+  const std::string dir = testing::temp_dir("cli_islands");
+  // Three separate two-way segments: the largest keeps a third of the junctions.
+  std::string xml = "<net>\n";
+  for (int k = 0; k < 3; ++k) {
+    const std::string a = "a" + std::to_string(k), b = "b" + std::to_string(k);
+    xml += "<edge id=\"" + a + b + "\" from=\"" + a + "\" to=\"" + b + "\"><lane id=\"x" + a + "\" speed=\"10\" length=\"10\"/></edge>\n";
+    xml += "<edge id=\"" + b + a + "\" from=\"" + b + "\" to=\"" + a + "\"><lane id=\"y" + a + "\" speed=\"10\" length=\"10\"/></edge>\n";
+    xml += "<junction id=\"" + a + "\" x=\"" + std::to_string(1000 * k) + "\" y=\"0\"/><junction id=\"" + b + "\" x=\"" +
+           std::to_string(1000 * k + 10) + "\" y=\"0\"/>\n";
+  }
+  testing::write_file(dir + "/islands.net.xml", xml + "</net>\n");
+  const auto r = run_command(bin() + " graph --net " + dir + "/islands.net.xml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("islands.net.xml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("disconnected"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownPolicy) {
+  const std::string dir = testing::temp_dir("cli_unknown_policy");
+  auto r = run_command(bin() + " eval --policies greedy,clairvoyance --episodes 1 --out " + dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("clairvoyance"), std::string::npos) << r.output;
+  r = run_command(bin() + " run --policy clairvoyance");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+TEST(Cli, MalformedConfig) {
+  const std::string dir = testing::temp_dir("cli_config");
+  testing::write_file(dir + "/bad.toml", "[scenario]\nnet = \"x.net.xml\"\ntaxis = -4\n");
+  auto r = run_command(bin() + " run --config " + dir + "/bad.toml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.toml:3"), std::string::npos) << r.output;
+  testing::write_file(dir + "/broken.toml", "[scenario\n");
+  r = run_command(bin() + " run --config " + dir + "/broken.toml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("broken.toml:1"), std::string::npos) << r.output;
+  r = run_command(bin() + " run --config " + dir + "/absent.toml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("absent.toml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadOptionValues) {
+  EXPECT_EQ(run_command(bin() + " eval --jobs 0 --out /tmp/x").exit_code, 2);
+  EXPECT_EQ(run_command(bin() + " run --demand extreme").exit_code, 2);
+  EXPECT_EQ(run_command(bin() + " run --param greedy.speed=2").exit_code, 2);
+  EXPECT_EQ(run_command(bin() + " frobnicate").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace fleetplay

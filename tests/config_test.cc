@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include "config/scenario_config.h"
+#include "test_support.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace {
+
+std::string error_of(const std::string& toml) {
+  const std::string dir = testing::temp_dir("config_errors");
+  testing::write_file(dir + "/c.toml", toml);
+  try {
+    load_scenario_config(dir + "/c.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioConfig, DefaultScenarioLoads) {
+  const ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/default.toml");
+  EXPECT_EQ(c.taxis, 3);
+  EXPECT_EQ(c.horizon, 60);
+  EXPECT_EQ(c.synthetic_order, (std::vector<std::string>{"low", "medium", "high"}));
+  const Scenario s = build_scenario(c);
+  EXPECT_EQ(s.graph->num_nodes(), 42);
+  EXPECT_EQ(s.demands.size(), 3u);
+  EXPECT_NEAR(s.demand("high").requests_per_hour(), 25, 1e-9);
+  EXPECT_THROW(s.demand("extreme"), InputError);
+}
+
+TEST(ScenarioConfig, ErrorsNameFileLineKeyAndExpectation) {
+  const std::string net = "net = \"" + testing::source_dir() + "/nets/downtown.net.xml\"\n";
+  std::string e = error_of("[scenario]\n" + net + "taxis = \"three\"\n[demand.requests_per_hour]\nlow = 3\n");
+  EXPECT_NE(e.find("c.toml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("scenario.taxis"), std::string::npos) << e;
+  EXPECT_NE(e.find("integer"), std::string::npos) << e;
+
+  e = error_of("[scenario]\n" + net + "taxi = 3\n[demand.requests_per_hour]\nlow = 3\n");
+  EXPECT_NE(e.find("c.toml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'scenario.taxi'"), std::string::npos) << e;
+
+  e = error_of("[scenario]\n" + net + "horizon = 0\n[demand.requests_per_hour]\nlow = 3\n");
+  EXPECT_NE(e.find("[1, 100000]"), std::string::npos) << e;
+
+  e = error_of("[scenario\nnet = 1\n");
+  EXPECT_NE(e.find("c.toml:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("TOML"), std::string::npos) << e;
+
+  e = error_of("[scenario]\n" + net + "edge_time = \"warp\"\n[demand.requests_per_hour]\nlow = 3\n");
+  EXPECT_NE(e.find("one-epoch"), std::string::npos) << e;
+
+  e = error_of("[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n[eval]\npolicies = [\"greedy\", \"magic\"]\n");
+  EXPECT_NE(e.find("magic"), std::string::npos) << e;
+
+  e = error_of("[scenario]\n" + net);
+  EXPECT_NE(e.find("needs demand"), std::string::npos) << e;
+}
+
+TEST(ScenarioConfig, ParamOverridesAreChecked) {
+  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/default.toml");
+  EXPECT_THROW(apply_param_override(c, "greedy.speed=3"), InputError);
+  EXPECT_THROW(apply_param_override(c, "nonsense"), InputError);
+  EXPECT_THROW(apply_param_override(c, "nobody.x=1"), InputError);
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include "config/scenario_config.h"
+#include "run/episode.h"
+#include "run/evaluation.h"
+#include "run/results_writer.h"
+#include "test_support.h"
+
+namespace fleetplay {
+namespace {
+
+Scenario default_scenario() {
+  return build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+}
+
+TEST(Episode, WaitsAddUpToTheTotalCost) {
+  const Scenario s = default_scenario();
+  const EpisodeResult r = run_model_episode(s, s.demand("high"), "greedy", 123);
+  EXPECT_GT(r.requests, 0);
+  EXPECT_EQ(static_cast<int>(r.waits.size()), r.requests);
+  int64_t sum = 0;
+  for (int w : r.waits) sum += w;
+  EXPECT_EQ(sum, r.total_wait_epochs);
+  EXPECT_LE(r.served, r.requests);
+}
+
+TEST(Episode, SameSeedSameResultDifferentSeedDifferentDraw) {
+  const Scenario s = default_scenario();
+  const EpisodeResult a = run_model_episode(s, s.demand("high"), "greedy", 5);
+  const EpisodeResult b = run_model_episode(s, s.demand("high"), "greedy", 5);
+  EXPECT_EQ(a.total_wait_epochs, b.total_wait_epochs);
+  EXPECT_EQ(a.waits, b.waits);
+  const EpisodeDraw d5 = draw_episode(s, s.demand("high"), 5), d6 = draw_episode(s, s.demand("high"), 6);
+  bool same_arrivals = true;
+  for (int k = 0; k < s.horizon; ++k) same_arrivals = same_arrivals && d5.arrivals[k].size() == d6.arrivals[k].size();
+  EXPECT_FALSE(d5.taxi_nodes == d6.taxi_nodes && same_arrivals);
+  // The draw does not depend on the policy: it is made before any decision.
+  EXPECT_EQ(draw_episode(s, s.demand("high"), 5).taxi_nodes, d5.taxi_nodes);
+}
+
+TEST(Evaluation, IdenticalResultsForAnyNumberOfJobs) {
+  const Scenario s = default_scenario();
+  EvalSpec spec;
+  spec.policies = {"greedy"};
+  spec.demands = {"low", "high"};
+  spec.episodes = 12;
+  spec.seed = 9;
+  spec.jobs = 1;
+  const auto one = run_evaluation(s, spec);
+  spec.jobs = 3;
+  const auto three = run_evaluation(s, spec);
+  ASSERT_EQ(one.size(), 24u);
+  ASSERT_EQ(one.size(), three.size());
+  for (size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].demand, three[i].demand);
+    EXPECT_EQ(one[i].episode, three[i].episode);
+    EXPECT_EQ(one[i].seed, three[i].seed);
+    EXPECT_EQ(one[i].requests, three[i].requests);
+    EXPECT_EQ(one[i].served, three[i].served);
+    EXPECT_EQ(one[i].total_wait_min, three[i].total_wait_min);
+    EXPECT_EQ(one[i].p90_wait_min, three[i].p90_wait_min);
+  }
+}
+
+TEST(Evaluation, DemandLevelsHaveTheirRates) {
+  const Scenario s = default_scenario();
+  EvalSpec spec;
+  spec.policies = {"greedy"};
+  spec.demands = {"low", "medium", "high"};
+  spec.episodes = 200;
+  spec.jobs = 2;
+  const auto rows = run_evaluation(s, spec);
+  const auto sums = summarise(rows);
+  ASSERT_EQ(sums.size(), 3u);
+  EXPECT_NEAR(sums[0].mean_requests, 3, 0.6);
+  EXPECT_NEAR(sums[1].mean_requests, 9, 1.0);
+  EXPECT_NEAR(sums[2].mean_requests, 25, 1.5);
+}
+
+TEST(ResultsWriter, CsvRoundTripAndTableForm) {
+  std::vector<ResultRow> rows;
+  auto row = [&](const std::string& demand, const std::string& policy, double wait) {
+    ResultRow r;
+    r.scenario = "s", r.world = "model", r.demand = demand, r.policy = policy, r.total_wait_min = wait;
+    rows.push_back(r);
+  };
+  row("low", "a", 10), row("low", "a", 14), row("low", "b", 2), row("low", "c", 7);
+  const std::string dir = testing::temp_dir("results_writer");
+  write_results_csv(dir + "/results.csv", rows);
+  const auto back = read_results_csv(dir + "/results.csv");
+  ASSERT_EQ(back.size(), rows.size());
+  EXPECT_EQ(back[3].total_wait_min, 7);
+  const auto sums = summarise(rows);
+  // a: mean 12 (the max) -> 1, b: 2 (the min) -> 0, c: 7 -> 0.5.
+  EXPECT_DOUBLE_EQ(sums[0].normalised, 1.0);
+  EXPECT_DOUBLE_EQ(sums[1].normalised, 0.0);
+  EXPECT_DOUBLE_EQ(sums[2].normalised, 0.5);
+  const std::string md = format_table_md(rows, "t");
+  EXPECT_NE(md.find("| a | 1.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| c | 0.50 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("2.0 / 12.0"), std::string::npos) << md;
+}
+
+TEST(WaitStats, MeanAndNearestRankP90) {
+  ResultRow r;
+  fill_wait_stats({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 60, r);
+  EXPECT_DOUBLE_EQ(r.mean_wait_min, 5.5);
+  EXPECT_DOUBLE_EQ(r.p90_wait_min, 9);
+  fill_wait_stats({4}, 15, r);
+  EXPECT_DOUBLE_EQ(r.mean_wait_min, 1);
+}
+
+}  // namespace
+}  // namespace fleetplay

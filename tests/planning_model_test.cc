@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include "model/planning_model.h"
+#include "test_support.h"
+
+namespace fleetplay {
+namespace {
+
+// 3x3 grid, node r*3+c, one epoch per edge:
+//   6 7 8
+//   3 4 5
+//   0 1 2
+class ModelTest : public ::testing::Test {
+ protected:
+  StreetGraph g = testing::grid_graph(3, 3);
+  PlanningModel model{g};
+  static Request req(int pickup, int dropoff) {
+    Request r;
+    r.pickup = pickup;
+    r.dropoff = dropoff;
+    return r;
+  }
+};
+
+TEST_F(ModelTest, ArrivalCountsInTheStepItArrives) {
+  State s = initial_state({0});
+  EXPECT_EQ(model.step(s, {Control::stay()}, {req(8, 0)}), 1);
+  ASSERT_EQ(s.outstanding.size(), 1u);
+  EXPECT_EQ(s.outstanding[0].arrival, 0);
+  EXPECT_EQ(s.outstanding[0].id, 0);
+  EXPECT_EQ(s.time, 1);
+  EXPECT_EQ(model.step(s, {Control::stay()}, {}), 1);
+  EXPECT_EQ(model.step(s, {Control::stay()}, {req(1, 2), req(3, 4)}), 3);
+  EXPECT_EQ(s.outstanding[2].id, 2);
+  EXPECT_EQ(s.outstanding[2].arrival, 2);
+}
+
+TEST_F(ModelTest, PickupThenTauCountsDownToTheDropoff) {
+  State s = initial_state({4});
+  model.step(s, {Control::stay()}, {req(4, 8)});  // request appears at the taxi's node
+  std::vector<PickupEvent> events;
+  // Boarding takes this epoch; afterwards tau = d(4, 8) = 2.
+  EXPECT_EQ(model.step(s, {Control::pickup()}, {}, &events), 0);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].request.pickup, 4);
+  EXPECT_EQ(s.agents[0].node, 4);
+  EXPECT_EQ(s.agents[0].tau, 2);
+  EXPECT_FALSE(s.agents[0].available());
+  // A busy taxi ignores its control and follows the shortest path.
+  model.step(s, {Control::move(3)}, {});
+  EXPECT_EQ(s.agents[0].tau, 1);
+  EXPECT_EQ(s.agents[0].node, g.next_hop(4, 8));
+  model.step(s, {Control::stay()}, {});
+  EXPECT_EQ(s.agents[0].tau, 0);
+  EXPECT_EQ(s.agents[0].node, 8);
+  EXPECT_TRUE(s.agents[0].available());
+  EXPECT_EQ(s.agents[0].dropoff, -1);
+}
+
+TEST_F(ModelTest, PickupOnlyWhereTheRequestWaits) {
+  State s = initial_state({0});
+  model.step(s, {Control::stay()}, {req(4, 8)});
+  EXPECT_FALSE(model.is_legal(s, 0, Control::pickup()));
+  EXPECT_EQ(model.step(s, {Control::pickup()}, {}), 1);  // nothing to board: stays
+  EXPECT_EQ(s.agents[0].node, 0);
+  EXPECT_TRUE(model.is_legal(s, 0, Control::move(1)));
+  EXPECT_FALSE(model.is_legal(s, 0, Control::move(4)));  // not a neighbour
+  model.step(s, {Control::move(4)}, {});
+  EXPECT_EQ(s.agents[0].node, 0);
+  model.step(s, {Control::move(1)}, {});
+  EXPECT_EQ(s.agents[0].node, 1);
+}
+
+TEST_F(ModelTest, TwoTaxisBoardTwoRequestsOldestFirst) {
+  State s = initial_state({4, 4});
+  model.step(s, {Control::stay(), Control::stay()}, {req(4, 0), req(4, 8), req(4, 2)});
+  std::vector<PickupEvent> events;
+  EXPECT_EQ(model.step(s, {Control::pickup(), Control::pickup()}, {}, &events), 1);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].request.dropoff, 0);
+  EXPECT_EQ(events[1].request.dropoff, 8);
+  EXPECT_EQ(s.outstanding[0].dropoff, 2);
+  // A named request is boarded even when it is not the oldest.
+  State t = initial_state({4});
+  model.step(t, {Control::stay()}, {req(4, 0), req(4, 8)});
+  model.step(t, {Control::pickup(1)}, {}, &events);
+  EXPECT_EQ(t.outstanding[0].id, 0);
+  EXPECT_EQ(t.agents[0].tau, 2);
+}
+
+TEST_F(ModelTest, TripToTheSameNodeEndsAtOnce) {
+  State s = initial_state({4});
+  model.step(s, {Control::stay()}, {req(4, 4)});
+  model.step(s, {Control::pickup()}, {});
+  EXPECT_TRUE(s.agents[0].available());
+}
+
+TEST_F(ModelTest, LegalControls) {
+  State s = initial_state({4});
+  Controls u;
+  model.legal_controls(s, 0, true, u);
+  EXPECT_EQ(u.size(), 5u);  // stay + 4 neighbours
+  model.step(s, {Control::stay()}, {req(4, 8)});
+  model.legal_controls(s, 0, true, u);
+  EXPECT_EQ(u.size(), 6u);
+  EXPECT_EQ(u[0], Control::pickup());
+  model.legal_controls(s, 0, false, u);
+  EXPECT_EQ(u.size(), 5u);
+}
+
+TEST(ModelTransit, MultiEpochEdgesKeepTheTaxiInTransit) {
+  // Two nodes 300 m apart at 10 m/s, epochs of 10 s: the edge takes 3 epochs.
+  GraphOptions o;
+  o.edge_time = EdgeTime::kFreeFlow;
+  o.epoch_s = 10;
+  std::vector<GraphNode> nodes = {{"a", 0, 0}, {"b", 300, 0}};
+  std::vector<GraphEdge> edges = {{"ab", 0, 1, 300, 10, 1}, {"ba", 1, 0, 300, 10, 1}};
+  const StreetGraph g(nodes, edges, o);
+  ASSERT_EQ(g.distance(0, 1), 3);
+  const PlanningModel model(g);
+  State s = initial_state({0});
+  model.step(s, {Control::move(1)}, {});
+  EXPECT_EQ(s.agents[0].node, 1);
+  EXPECT_EQ(s.agents[0].transit, 2);
+  EXPECT_FALSE(s.agents[0].available());
+  model.step(s, {Control::move(0)}, {});  // ignored while on the edge
+  model.step(s, {Control::stay()}, {});
+  EXPECT_TRUE(s.agents[0].available());
+  // A passenger trip over the edge: tau = 3, the taxi reaches b when tau hits 0.
+  Request r;
+  r.pickup = 1;
+  r.dropoff = 0;
+  model.step(s, {Control::stay()}, {r});
+  model.step(s, {Control::pickup()}, {});
+  EXPECT_EQ(s.agents[0].tau, 3);
+  for (int i = 0; i < 2; ++i) model.step(s, {Control::stay()}, {});
+  EXPECT_FALSE(s.agents[0].available());
+  model.step(s, {Control::stay()}, {});
+  EXPECT_TRUE(s.agents[0].available());
+  EXPECT_EQ(s.agents[0].node, 0);
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -1,0 +1,74 @@
+#include "test_support.h"
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fleetplay::testing {
+namespace fs = std::filesystem;
+
+StreetGraph grid_graph(int rows, int cols, const GraphOptions& options) {
+  std::vector<GraphNode> nodes;
+  std::vector<GraphEdge> edges;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) nodes.push_back({std::to_string(r) + "_" + std::to_string(c), 100.0 * c, 100.0 * r});
+  auto add = [&](int a, int b) {
+    edges.push_back({nodes[a].id + ">" + nodes[b].id, a, b, 100.0, 10.0, 1});
+    edges.push_back({nodes[b].id + ">" + nodes[a].id, b, a, 100.0, 10.0, 1});
+  };
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      if (c + 1 < cols) add(r * cols + c, r * cols + c + 1);
+      if (r + 1 < rows) add(r * cols + c, (r + 1) * cols + c);
+    }
+  return StreetGraph(std::move(nodes), std::move(edges), options, "grid");
+}
+
+static std::string env_or(const char* name, const std::string& fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? v : fallback;
+}
+
+std::string source_dir() { return env_or("FLEETPLAY_SOURCE_DIR", FLEETPLAY_TEST_SOURCE_DIR); }
+std::string shared_dir() { return env_or("FLEETPLAY_SHARED_DIR", FLEETPLAY_TEST_SHARED_DIR); }
+std::string fleetplay_bin() { return env_or("FLEETPLAY_BIN", FLEETPLAY_TEST_BIN); }
+
+std::string temp_dir(const std::string& name) {
+  const fs::path dir = fs::path(env_or("FLEETPLAY_TEST_TMP", FLEETPLAY_TEST_TMP_DIR)) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << text;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CommandResult run_command(const std::string& command) {
+  CommandResult result;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) result.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+}  // namespace fleetplay::testing

@@ -1,0 +1,28 @@
+#pragma once
+// Shared helpers for the test suites: small hand-checkable graphs, paths, running programs.
+#include <string>
+
+#include "graph/street_graph.h"
+
+namespace fleetplay::testing {
+
+// A rows x cols grid, 100 m blocks, every street two-way, one epoch per edge.
+// Node r*cols+c is at (100 c, 100 r); ids "r_c".
+StreetGraph grid_graph(int rows, int cols, const GraphOptions& options = {});
+
+std::string source_dir();  // the repository
+std::string shared_dir();  // ../shared beside it
+// A fresh empty folder for one test.
+std::string temp_dir(const std::string& name);
+void write_file(const std::string& path, const std::string& text);
+std::string read_file(const std::string& path);
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+CommandResult run_command(const std::string& command);
+// The fleetplay binary under test.
+std::string fleetplay_bin();
+
+}  // namespace fleetplay::testing
