@@ -23,6 +23,8 @@ find_package(CLI11 REQUIRED)
 list(APPEND CMAKE_PREFIX_PATH /usr/share/sumo)
 find_package(SUMO CONFIG REQUIRED)
 find_package(Torch REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -36,6 +38,13 @@ add_library(fleetplay_core STATIC
   src/model/planning_model.cc
   src/policy/greedy.cc
   src/policy/registry.cc
+  src/policy/auction.cc
+  src/policy/lookahead_scenarios.cc
+  src/policy/rollout.cc
+  src/policy/milp.cc
+  src/policy/oracle.cc
+  src/policy/tss.cc
+  src/util/thread_pool.cc
   src/run/scenario.cc
   src/run/episode.cc
   src/run/evaluation.cc
@@ -45,7 +54,8 @@ add_library(fleetplay_core STATIC
 )
 target_include_directories(fleetplay_core PUBLIC src)
 target_compile_definitions(fleetplay_core PRIVATE FLEETPLAY_DATA_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlplusplus Threads::Threads)
+target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlplusplus Threads::Threads
+  PRIVATE PkgConfig::CBC)
 
 # The only code that includes SUMO headers.
 add_library(fleetplay_sumo STATIC src/sumo/sumo_version.cc)

@@ -19,6 +19,8 @@ add_executable(core_tests
   greedy_test.cc
   evaluation_test.cc
   config_test.cc
+  rollout_test.cc
+  baselines_test.cc
 )
 target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})

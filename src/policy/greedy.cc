@@ -40,3 +40,9 @@ void GreedyPolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
 }
 
 }  // namespace fleetplay
+
+#include "policy/base_heuristic.h"
+
+namespace fleetplay {
+void GreedyHeuristic::controls(const State& state, Control* out) { GreedyPolicy::decide_all(*g_, state, out); }
+}  // namespace fleetplay

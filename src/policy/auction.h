@@ -1,0 +1,65 @@
+#pragma once
+// Instantaneous assignment (the paper's "Inst. assign." baseline, Sec. IV-F): every epoch,
+// available taxis are matched to outstanding requests by shortest-path travel time with
+// Bertsekas' auction algorithm; matched taxis head for (and board) their request,
+// unmatched taxis stay. No look at future requests.
+#include <cstdint>
+#include <vector>
+
+#include "policy/base_heuristic.h"
+#include "policy/policy.h"
+
+namespace fleetplay {
+
+// Forward auction for the asymmetric assignment problem with persons <= objects, every
+// person assigned, maximising the total integer benefit. Benefits are scaled by
+// (persons + 1) and bids raise prices by at least 1, which makes the result exactly
+// optimal (Bertsekas 1988, eps < 1/persons). Unassigned objects keep price 0, which keeps
+// the asymmetric case optimal too. Reuses its buffers between calls.
+class AuctionSolver {
+ public:
+  // benefit[i * objects + j]; assignment[i] = object of person i. Returns the total benefit.
+  int64_t solve(int persons, int objects, const int64_t* benefit, int32_t* assignment);
+
+ private:
+  std::vector<int64_t> price_;
+  std::vector<int32_t> owner_, queue_;
+};
+
+// The assignment of available taxis to outstanding requests, as controls.
+class InstantAssignment {
+ public:
+  explicit InstantAssignment(const StreetGraph& g) : g_(&g) {}
+  void controls(const State& state, Control* out);
+  // Request index (into state.outstanding) matched to each agent, -1 if none, from the
+  // last call.
+  const std::vector<int32_t>& matched() const { return matched_; }
+
+ private:
+  const StreetGraph* g_;
+  AuctionSolver solver_;
+  std::vector<int32_t> taxis_, assignment_, matched_;
+  std::vector<int64_t> benefit_;
+};
+
+class AuctionPolicy : public Policy {
+ public:
+  explicit AuctionPolicy(const PlanningModel& model) : assign_(model.graph()) {}
+  void decide(const State& state, Rng& rng, Controls& out) override;
+
+ private:
+  InstantAssignment assign_;
+};
+
+// The assignment as a rollout base policy (rollout-ce).
+class AuctionHeuristic : public BaseHeuristic {
+ public:
+  explicit AuctionHeuristic(const StreetGraph& g) : assign_(g) {}
+  void controls(const State& state, Control* out) override { assign_.controls(state, out); }
+  std::unique_ptr<BaseHeuristic> clone() const override { return std::make_unique<AuctionHeuristic>(*this); }
+
+ private:
+  InstantAssignment assign_;
+};
+
+}  // namespace fleetplay

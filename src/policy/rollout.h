@@ -1,0 +1,69 @@
+#pragma once
+// One-agent-at-a-time rollout (Sec. III-A, Eq. 2). For agents l = 1..m in turn, each
+// control u of U^l(x_k) is scored by the Monte-Carlo estimate of
+//   g_k(x_k, u_bar) + sum_{i=1..t} g_{k+i}(base policy) + |r| at truncation,
+// with u_bar = (chosen u^1..u^{l-1}, u, base mu^{l+1..m}(x_k)), and the minimiser is kept.
+// The lookahead stops at the horizon N (then without terminal cost).
+//
+//  - `rollout`: greedy base policy, independent demand draws, 5000 samples, t = 10;
+//  - `rollout-ce`: instantaneous assignment (auction) as base policy and certainty-
+//    equivalent futures (Sec. IV-H, scalability), 2000 samples.
+// All candidates are scored on the same sampled futures (common random numbers). Samples
+// are split over threads in fixed blocks and costs are integers, so the decision is the
+// same for any thread count.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "policy/base_heuristic.h"
+#include "policy/lookahead_scenarios.h"
+#include "policy/policy.h"
+#include "util/thread_pool.h"
+
+namespace fleetplay {
+
+struct RolloutOptions {
+  int samples = 5000;
+  int lookahead = 10;  // t, base-policy steps after the first
+  int threads = 1;
+  bool certainty_equivalent = false;
+};
+
+struct RolloutStats {
+  int64_t trajectories = 0;
+  int64_t steps = 0;  // model steps simulated
+};
+
+class RolloutPolicy : public Policy {
+ public:
+  RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options, std::unique_ptr<BaseHeuristic> base);
+  void decide(const State& state, Rng& rng, Controls& out) override;
+  const RolloutStats& stats() const { return stats_; }
+  // Q-factor estimates (total over samples) of the last agent optimised, for tests.
+  const std::vector<int64_t>& last_q() const { return last_q_; }
+  const Controls& last_candidates() const { return candidates_; }
+
+ private:
+  struct Worker {
+    std::unique_ptr<BaseHeuristic> base;
+    State scratch;
+    Controls controls;
+    std::vector<int64_t> q;
+    int64_t steps = 0;
+  };
+  void score(const State& x, int agent, int steps, bool truncated);
+
+  const PlanningModel* model_;
+  const DemandModel* demand_;
+  int horizon_;
+  RolloutOptions options_;
+  std::unique_ptr<BaseHeuristic> base_;
+  std::unique_ptr<ThreadPool> pool_;
+  std::vector<Worker> workers_;
+  LookaheadScenarios futures_;
+  Controls mu_, chosen_, candidates_;
+  std::vector<int64_t> last_q_;
+  RolloutStats stats_;
+};
+
+}  // namespace fleetplay

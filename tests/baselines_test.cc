@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "config/scenario_config.h"
+#include "policy/auction.h"
+#include "policy/oracle.h"
+#include "policy/tss.h"
+#include "run/episode.h"
+#include "test_support.h"
+
+namespace fleetplay {
+namespace {
+
+// Best total benefit over all assignments of persons to distinct objects.
+int64_t brute_force(int persons, int objects, const std::vector<int64_t>& b) {
+  std::vector<int> perm(objects);
+  std::iota(perm.begin(), perm.end(), 0);
+  int64_t best = INT64_MIN;
+  do {
+    int64_t total = 0;
+    for (int i = 0; i < persons; ++i) total += b[i * objects + perm[i]];
+    best = std::max(best, total);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return best;
+}
+
+TEST(Auction, EqualsBruteForceOptimalMatching) {
+  Rng rng(17);
+  AuctionSolver solver;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int persons = 1 + rng.below(5);
+    const int objects = persons + rng.below(3);
+    std::vector<int64_t> b(persons * objects);
+    for (auto& x : b) x = -static_cast<int64_t>(rng.below(trial % 2 ? 4 : 40));  // many ties half the time
+    std::vector<int32_t> a(persons);
+    const int64_t total = solver.solve(persons, objects, b.data(), a.data());
+    EXPECT_EQ(total, brute_force(persons, objects, b)) << "trial " << trial;
+    std::vector<int32_t> sorted(a);
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "object used twice";
+  }
+}
+
+TEST(Auction, MatchesTaxisToRequestsAndBoards) {
+  const StreetGraph g = testing::grid_graph(3, 3);
+  const PlanningModel model(g);
+  State s = initial_state({0, 8, 4});
+  std::vector<Request> arrivals(2);
+  arrivals[0].pickup = 6, arrivals[0].dropoff = 0;
+  arrivals[1].pickup = 4, arrivals[1].dropoff = 0;
+  model.step(s, Controls(3), arrivals);
+  InstantAssignment assign(g);
+  Controls u(3);
+  assign.controls(s, u.data());
+  // Taxi 2 stands on request 1 and boards it; taxi 0 (2 away) beats taxi 8 (2 away) by order.
+  EXPECT_EQ(u[2], Control::pickup(1));
+  EXPECT_EQ(u[0].type, ControlType::kMove);
+  EXPECT_EQ(u[1], Control::stay());
+}
+
+Scenario default_scenario() {
+  return build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+}
+
+TEST(Tss, WithoutSamplesIsTheInstantaneousAssignment) {
+  const Scenario sc = default_scenario();
+  PolicyEnv env;
+  env.model = sc.model.get();
+  env.demand = &sc.demand("high");
+  TssPolicy tss(env, 0);
+  InstantAssignment assign(*sc.graph);
+  Rng rng(5);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<int32_t> taxis;
+    for (int l = 0; l < 3; ++l) taxis.push_back(rng.below(42));
+    State s = initial_state(taxis);
+    std::vector<Request> arrivals(1 + rng.below(5));
+    for (auto& r : arrivals) r.pickup = rng.below(42), r.dropoff = rng.below(42);
+    sc.model->step(s, Controls(3), arrivals);
+    Controls u_tss, u_auction(3);
+    tss.decide(s, rng, u_tss);
+    assign.controls(s, u_auction.data());
+    int64_t auction_cost = 0;
+    int auction_matched = 0;
+    for (int l = 0; l < 3; ++l)
+      if (assign.matched()[l] >= 0) {
+        ++auction_matched;
+        auction_cost += sc.graph->distance(s.agents[l].node, s.outstanding[assign.matched()[l]].pickup);
+      }
+    EXPECT_EQ(tss.last_matched(), auction_matched) << trial;
+    EXPECT_EQ(tss.last_first_stage_cost(), auction_cost) << trial;
+  }
+}
+
+TEST(Oracle, IsALowerBoundAndItsPlanIsExecutedExactly) {
+  Scenario sc = default_scenario();
+  sc.params.values["rollout.samples"] = 300;
+  sc.params.values["tss.samples"] = 50;
+  for (int episode = 0; episode < 2; ++episode) {
+    const uint64_t seed = 1000 + episode;
+    const DemandModel& d = sc.demand(episode == 0 ? "medium" : "high");
+    const EpisodeResult oracle = run_model_episode(sc, d, "oracle", seed);
+    // The executed plan costs what the MILP says.
+    const EpisodeDraw draw = draw_episode(sc, d, seed);
+    const OraclePlan plan = plan_oracle(*sc.graph, draw.taxi_nodes, draw.arrivals, sc.horizon, 60);
+    ASSERT_TRUE(plan.optimal);
+    EXPECT_EQ(oracle.total_wait_epochs, std::lround(plan.objective));
+    for (const std::string policy : {"greedy", "auction", "rollout", "tss"}) {
+      const EpisodeResult r = run_model_episode(sc, d, policy, seed);
+      EXPECT_EQ(r.requests, oracle.requests);
+      EXPECT_LE(oracle.total_wait_epochs, r.total_wait_epochs) << policy << " episode " << episode;
+    }
+  }
+}
+
+TEST(Oracle, HandChecked) {
+  // One taxi at 0 on the 3x3 grid; a request at 2 arrives in epoch 3. The oracle drives there
+  // ahead of time and boards in epoch 4: wait 1.
+  const StreetGraph g = testing::grid_graph(3, 3);
+  std::vector<std::vector<Request>> arrivals(10);
+  Request r;
+  r.id = 0, r.pickup = 2, r.dropoff = 8, r.arrival = 3;
+  arrivals[3].push_back(r);
+  const OraclePlan plan = plan_oracle(g, {0}, arrivals, 10, 10);
+  EXPECT_TRUE(plan.optimal);
+  EXPECT_DOUBLE_EQ(plan.objective, 1);
+  EXPECT_EQ(plan.controls[4][0], Control::pickup(0));
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -1,0 +1,186 @@
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "config/scenario_config.h"
+#include "policy/greedy.h"
+#include "policy/registry.h"
+#include "policy/rollout.h"
+#include "run/evaluation.h"
+#include "test_support.h"
+
+namespace fleetplay {
+namespace {
+
+// 3x3 grid, node r*3+c:
+//   6 7 8
+//   3 4 5
+//   0 1 2
+struct Tiny {
+  StreetGraph g = testing::grid_graph(3, 3);
+  PlanningModel model{g};
+  DemandModel demand;
+  Tiny(double p_one_request) {
+    demand.name = "tiny";
+    demand.epoch_s = 60;
+    demand.eta = Categorical({1 - p_one_request, p_one_request});
+    std::vector<double> pickup(9, 0.0), dropoff(9, 0.0);
+    pickup[8] = 0.7, pickup[6] = 0.3;  // requests appear in the top corners
+    dropoff[0] = 1.0;
+    demand.pickup = Categorical(pickup);
+    demand.dropoff = Categorical(dropoff);
+  }
+  PolicyEnv env(int horizon = 60) const {
+    PolicyEnv e;
+    e.model = &model;
+    e.demand = &demand;
+    e.horizon = horizon;
+    return e;
+  }
+  State state(std::vector<int32_t> taxis, std::vector<std::pair<int, int>> requests) const {
+    State s = initial_state(taxis);
+    std::vector<Request> arrivals;
+    for (auto [p, d] : requests) {
+      Request r;
+      r.pickup = p, r.dropoff = d;
+      arrivals.push_back(r);
+    }
+    model.step(s, Controls(taxis.size()), arrivals);
+    return s;
+  }
+};
+
+// Exact Q-factor of first controls `u` with lookahead t = 1: stage cost of u plus one greedy
+// step plus terminal |r|, the expectation taken by enumerating every arrival outcome of both
+// steps (B = 1).
+double exact_q(const Tiny& tiny, const State& x, const Controls& u) {
+  std::vector<std::pair<double, std::vector<Request>>> outcomes = {{tiny.demand.eta.probability(0), {}}};
+  for (int p = 0; p < 9; ++p)
+    for (int d = 0; d < 9; ++d) {
+      const double pr = tiny.demand.eta.probability(1) * tiny.demand.pickup.probability(p) * tiny.demand.dropoff.probability(d);
+      if (pr == 0) continue;
+      Request r;
+      r.pickup = p, r.dropoff = d;
+      outcomes.push_back({pr, {r}});
+    }
+  double q = 0;
+  for (const auto& [p0, w0] : outcomes)
+    for (const auto& [p1, w1] : outcomes) {
+      State s = x;
+      double cost = tiny.model.step(s, u, w0);
+      Controls g(s.agents.size());
+      GreedyPolicy::decide_all(tiny.g, s, g.data());
+      cost += tiny.model.step(s, g, w1);
+      cost += s.outstanding.size();
+      q += p0 * p1 * cost;
+    }
+  return q;
+}
+
+TEST(Rollout, QFactorsEqualBruteForceEnumeration) {
+  const Tiny tiny(0.4);
+  // One taxi at the centre, one request waiting at 2.
+  const State x = tiny.state({4}, {{2, 0}});
+  RolloutOptions o;
+  o.samples = 200000;
+  o.lookahead = 1;
+  RolloutPolicy rollout(tiny.env(), o, std::make_unique<GreedyHeuristic>(tiny.g));
+  Rng rng(3);
+  Controls decided;
+  rollout.decide(x, rng, decided);
+  const Controls& candidates = rollout.last_candidates();
+  ASSERT_EQ(candidates.size(), 5u);  // stay and four moves
+  double best = 1e300;
+  Control best_u;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    const double exact = exact_q(tiny, x, {candidates[c]});
+    EXPECT_NEAR(double(rollout.last_q()[c]) / o.samples, exact, 0.02) << "candidate " << c;
+    if (exact < best - 1e-9) best = exact, best_u = candidates[c];
+  }
+  EXPECT_EQ(decided[0], best_u);
+  // Towards the waiting request (1 and 5 tie with a one-step lookahead).
+  EXPECT_TRUE(best_u == Control::move(1) || best_u == Control::move(5));
+}
+
+TEST(Rollout, DecisionEqualsBruteForceOneStepLookahead) {
+  const Tiny tiny(0.4);
+  // Taxi 0 at the centre, taxi 1 at the bottom left; one request waits at 2.
+  const State x = tiny.state({4, 0}, {{2, 0}});
+  RolloutOptions o;
+  o.samples = 200000;
+  o.lookahead = 1;
+  RolloutPolicy rollout(tiny.env(), o, std::make_unique<GreedyHeuristic>(tiny.g));
+  Rng rng(3);
+  Controls decided;
+  rollout.decide(x, rng, decided);
+
+  // Brute force, one agent at a time, exact expectations: agents before l fixed to their
+  // decided controls, agents after l on greedy. Each decided control must be an exact argmin
+  // (up to Monte-Carlo noise where two controls tie exactly).
+  Controls chosen(2);
+  GreedyPolicy::decide_all(tiny.g, x, chosen.data());
+  for (int l = 0; l < 2; ++l) {
+    Controls candidates;
+    tiny.model.legal_controls(x, l, true, candidates);
+    double best = 1e300;
+    for (const Control& c : candidates) {
+      Controls u = chosen;
+      u[l] = c;
+      best = std::min(best, exact_q(tiny, x, u));
+    }
+    Controls u = chosen;
+    u[l] = decided[l];
+    EXPECT_NEAR(exact_q(tiny, x, u), best, 1e-9) << "agent " << l;
+    chosen[l] = decided[l];
+  }
+}
+
+TEST(Rollout, SameDecisionForAnyThreadCount) {
+  const Scenario s = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  Tiny tiny(0.3);
+  const State x = tiny.state({4, 0, 8}, {{2, 0}, {6, 8}});
+  Controls one, two;
+  for (int threads : {1, 2, 3}) {
+    RolloutOptions o;
+    o.samples = 3001;
+    o.threads = threads;
+    RolloutPolicy rollout(tiny.env(), o, std::make_unique<GreedyHeuristic>(tiny.g));
+    Rng rng(11);
+    Controls u;
+    rollout.decide(x, rng, u);
+    if (threads == 1) one = u, two = u;
+    EXPECT_EQ(u, one) << threads << " threads";
+  }
+}
+
+TEST(Rollout, KnowsTheHorizon) {
+  // One epoch before the horizon nothing can change the cost: the base control is kept.
+  const Tiny tiny(0.4);
+  const State x = tiny.state({4}, {{2, 0}});
+  RolloutOptions o;
+  o.samples = 100;
+  RolloutPolicy rollout(tiny.env(2), o, std::make_unique<GreedyHeuristic>(tiny.g));
+  Rng rng(1);
+  Controls u;
+  rollout.decide(x, rng, u);
+  EXPECT_EQ(u[0], Control::move(tiny.g.next_hop(4, 2)));
+}
+
+TEST(Rollout, ImprovesOnGreedyOverTwentyEpisodes) {
+  const Scenario s = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  Scenario fast = s;
+  fast.params.values["rollout.samples"] = 500;
+  EvalSpec spec;
+  spec.policies = {"greedy", "rollout"};
+  spec.demands = {"high"};
+  spec.episodes = 20;
+  spec.jobs = 2;
+  spec.seed = 2024;
+  const auto rows = run_evaluation(fast, spec);
+  double greedy = 0, rollout = 0;
+  for (const auto& r : rows) (r.policy == "greedy" ? greedy : rollout) += r.total_wait_min / 20;
+  EXPECT_LT(rollout, greedy * 0.95) << "rollout " << rollout << " greedy " << greedy;
+}
+
+}  // namespace
+}  // namespace fleetplay
