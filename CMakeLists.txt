@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 list(APPEND CMAKE_PREFIX_PATH /usr/share/sumo)
 find_package(SUMO CONFIG REQUIRED)
 find_package(Torch REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
@@ -33,8 +34,12 @@ add_library(fleetplay_core STATIC
   src/graph/sumo_net.cc
   src/graph/strongly_connected.cc
   src/graph/street_graph.cc
+  src/graph/projection.cc
+  src/graph/map_import.cc
   src/demand/categorical.cc
   src/demand/demand_model.cc
+  src/demand/cabspotting.cc
+  src/demand/hourly_demand.cc
   src/model/planning_model.cc
   src/policy/greedy.cc
   src/policy/registry.cc
@@ -49,12 +54,14 @@ add_library(fleetplay_core STATIC
   src/run/episode.cc
   src/run/evaluation.cc
   src/run/results_writer.cc
+  src/run/chart.cc
   src/config/scenario_config.cc
   src/util/progress.cc
+  src/util/subprocess.cc
 )
 target_include_directories(fleetplay_core PUBLIC src)
 target_compile_definitions(fleetplay_core PRIVATE FLEETPLAY_DATA_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlplusplus Threads::Threads
+target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlplusplus Threads::Threads ZLIB::ZLIB
   PRIVATE PkgConfig::CBC)
 
 # The only code that includes SUMO headers.
@@ -73,6 +80,7 @@ add_executable(fleetplay
   src/app/cmd_run.cc
   src/app/cmd_eval.cc
   src/app/cmd_graph.cc
+  src/app/cmd_import.cc
 )
 target_link_libraries(fleetplay PRIVATE fleetplay_core fleetplay_sumo fleetplay_learn CLI11::CLI11)
 

@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "policy/registry.h"
+#include "run/chart.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
 #include "util/input_error.h"
@@ -57,13 +58,18 @@ Command add_eval_command(CLI::App& app) {
     std::filesystem::create_directories(*out);
     const std::vector<ResultRow> rows = run_evaluation(scenario, spec);
     write_results_csv(*out + "/results.csv", rows);
-    const std::string table = format_table_md(
-        rows, scenario.name + " — " + std::to_string(scenario.taxis) + " taxis, " +
-                  std::to_string(scenario.horizon) + " epochs of " + std::to_string(static_cast<int>(scenario.epoch_s)) +
-                  " s, " + std::to_string(spec.episodes) + " episodes, world " + *world + ", seed " +
-                  std::to_string(spec.seed));
+    const std::string title = scenario.name + " — " + std::to_string(scenario.taxis) + " taxis, " +
+                              std::to_string(scenario.horizon) + " epochs of " +
+                              std::to_string(static_cast<int>(scenario.epoch_s)) + " s, " +
+                              std::to_string(spec.episodes) + " episodes, world " + *world + ", seed " +
+                              std::to_string(spec.seed);
+    const std::string table = format_table_md(rows, title);
     std::ofstream(*out + "/table.md") << table;
-    std::printf("%s\nwrote %s/results.csv and %s/table.md\n", table.c_str(), out->c_str(), out->c_str());
+    std::string chart_message;
+    const bool chart = write_chart(rows, *out, scenario.name + ": normalised total wait", &chart_message);
+    std::printf("%s\nwrote %s/results.csv, %s/table.md%s\n", table.c_str(), out->c_str(), out->c_str(),
+                chart ? (" and " + *out + "/chart.png").c_str() : "");
+    if (!chart) std::fprintf(stderr, "fleetplay: %s\n", chart_message.c_str());
     return 0;
   };
 }

@@ -15,6 +15,9 @@ using Command = std::function<int()>;
 Command add_run_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
 Command add_graph_command(CLI::App& app);
+Command add_import_map_command(CLI::App& app);
+Command add_import_trips_command(CLI::App& app);
+Command add_demand_command(CLI::App& app);
 
 // Options shared by run and eval: --config, --seed, --taxis, --horizon, --param.
 struct ScenarioOptions {

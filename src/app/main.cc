@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   const Command run = add_run_command(app);
   const Command eval = add_eval_command(app);
   const Command graph = add_graph_command(app);
+  const Command import_map = add_import_map_command(app);
+  const Command import_trips = add_import_trips_command(app);
+  const Command demand = add_demand_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,6 +35,9 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("eval")) return eval();
     if (app.got_subcommand("graph")) return graph();
+    if (app.got_subcommand("import-map")) return import_map();
+    if (app.got_subcommand("import-trips")) return import_trips();
+    if (app.got_subcommand("demand")) return demand();
     return run();
   } catch (const InputError& e) {
     std::fprintf(stderr, "fleetplay: %s\n", e.what());

@@ -1,0 +1,62 @@
+#include "run/chart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "run/results_writer.h"
+
+namespace fleetplay {
+
+bool write_chart(const std::vector<ResultRow>& rows, const std::string& dir, const std::string& title,
+                 std::string* message) {
+  const std::vector<PolicySummary> sums = summarise(rows);
+  std::vector<std::string> demands, policies;
+  for (const auto& s : sums) {
+    if (std::find(demands.begin(), demands.end(), s.demand) == demands.end()) demands.push_back(s.demand);
+    if (std::find(policies.begin(), policies.end(), s.policy) == policies.end()) policies.push_back(s.policy);
+  }
+  // One row per demand level, one column per policy: normalised wait (raw mean in a comment).
+  std::ofstream dat(dir + "/chart.dat");
+  dat << "demand";
+  for (const auto& p : policies) dat << ' ' << p;
+  dat << '\n';
+  for (const auto& d : demands) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& s : sums)
+      if (s.demand == d) lo = std::min(lo, s.mean_total_wait_min), hi = std::max(hi, s.mean_total_wait_min);
+    char label[128];
+    std::snprintf(label, sizeof label, "\"%s\\n(%.1f / %.1f min)\"", d.c_str(), lo, hi);
+    dat << label;
+    for (const auto& p : policies)
+      for (const auto& s : sums)
+        if (s.demand == d && s.policy == p) dat << ' ' << (std::isnan(s.normalised) ? 0.0 : s.normalised);
+    dat << '\n';
+  }
+  dat.close();
+  std::ofstream gp(dir + "/chart.gp");
+  gp << "set terminal pngcairo size 900,520 font 'sans,11'\n"
+     << "set output '" << dir << "/chart.png'\n"
+     << "set title \"" << title << "\" noenhanced\n"
+     << "set ylabel 'normalised total wait (0 = best, 1 = worst)'\n"
+     << "set xlabel 'demand level (min / max mean total wait)'\n"
+     << "set yrange [0:1.15]\nset style data histograms\nset style histogram clustered gap 1\n"
+     << "set style fill solid 0.85 border -1\nset boxwidth 0.9\nset key outside right top noenhanced\n"
+     << "set grid ytics\nset xtics noenhanced\n"
+     << "plot for [i=2:" << policies.size() + 1 << "] '" << dir << "/chart.dat' using i:xtic(1) title columnheader(i)\n";
+  gp.close();
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    if (message) *message = "gnuplot not found: wrote chart.dat and chart.gp but no chart.png";
+    return false;
+  }
+  const std::string cmd = "gnuplot '" + dir + "/chart.gp' 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    if (message) *message = "gnuplot failed on " + dir + "/chart.gp";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace fleetplay
