@@ -127,7 +127,9 @@ TEST(Oracle, HandChecked) {
   const OraclePlan plan = plan_oracle(g, {0}, arrivals, 10, 10);
   EXPECT_TRUE(plan.optimal);
   EXPECT_DOUBLE_EQ(plan.objective, 1);
-  EXPECT_EQ(plan.controls[4][0], Control::pickup(0));
+  ASSERT_EQ(plan.services[0].size(), 1u);
+  EXPECT_EQ(plan.services[0][0].request_id, 0);
+  EXPECT_EQ(plan.services[0][0].epoch, 4);
 }
 
 }  // namespace

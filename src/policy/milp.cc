@@ -1,6 +1,7 @@
 #include "policy/milp.h"
 
 #include <coin/Cbc_C_Interface.h>
+#include <coin/Clp_C_Interface.h>
 
 #include <cmath>
 #include <mutex>
@@ -38,6 +39,32 @@ Milp::Result Milp::minimize(double time_limit_s) const {
       value.push_back(coef);
     }
     start.push_back(static_cast<int>(index.size()));
+  }
+  // The LP relaxation first (Clp): network-like programs (the oracle's) are mostly
+  // integral already, which proves optimality without branch and bound.
+  {
+    Clp_Simplex* lp = Clp_newModel();
+    Clp_setLogLevel(lp, 0);
+    Clp_loadProblem(lp, num_columns(), num_rows(), start.data(), index.data(), value.data(), lower_.data(),
+                    upper_.data(), cost_.data(), row_lower_.data(), row_upper_.data());
+    Clp_setMaximumSeconds(lp, time_limit_s);
+    Clp_initialSolve(lp);
+    const bool solved = Clp_isProvenOptimal(lp);
+    const double* x = solved ? Clp_getColSolution(lp) : nullptr;
+    bool integral = solved;
+    for (int c = 0; integral && c < num_columns(); ++c)
+      if (integer_[c] && std::abs(x[c] - std::round(x[c])) > 1e-7) integral = false;
+    if (integral) {
+      Result r;
+      r.feasible = r.optimal = true;
+      r.objective = r.bound = Clp_objectiveValue(lp);
+      r.values.assign(x, x + num_columns());
+      for (int c = 0; c < num_columns(); ++c)
+        if (integer_[c]) r.values[c] = std::round(r.values[c]);
+      Clp_deleteModel(lp);
+      return r;
+    }
+    Clp_deleteModel(lp);
   }
   std::lock_guard<std::mutex> lock(cbc_mutex());
   Cbc_Model* model = Cbc_newModel();

@@ -1,116 +1,100 @@
 #include "policy/oracle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include "policy/milp.h"
 
 namespace fleetplay {
-namespace {
-
-struct Arc {
-  int from, to;           // state indices; to = -1 is the end of the horizon
-  Control control;
-  int32_t request = -1;   // index into the flat request list for service arcs
-};
-
-}  // namespace
 
 OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
                        const std::vector<std::vector<Request>>& arrivals, int horizon, double time_limit_s) {
-  const int n = g.num_nodes(), m = static_cast<int>(starts.size()), N = horizon;
-  std::vector<Request> requests;
+  const int m = static_cast<int>(starts.size()), N = horizon;
+  std::vector<Request> req;
   for (const auto& step : arrivals)
-    for (const Request& r : step) requests.push_back(r);
-  // States (v, t) a taxi can reach: min_l d(start_l, v) <= t.
-  std::vector<int32_t> earliest(n, StreetGraph::kUnreachable);
-  for (int32_t s : starts)
-    for (int v = 0; v < n; ++v) earliest[v] = std::min(earliest[v], g.distance(s, v));
-  std::vector<int> state_of(static_cast<size_t>(n) * N, -1), state_time;
-  int states = 0;
-  for (int t = 0; t < N; ++t)
-    for (int v = 0; v < n; ++v)
-      if (earliest[v] <= t) {
-        state_of[static_cast<size_t>(t) * n + v] = states++;
-        state_time.push_back(t);
-      }
-  auto state = [&](int v, int t) { return t >= N ? -1 : state_of[static_cast<size_t>(t) * n + v]; };
-
-  std::vector<std::vector<int>> serving_node_time(static_cast<size_t>(n) * N);
-  for (size_t j = 0; j < requests.size(); ++j)
-    for (int t = requests[j].arrival + 1; t < N; ++t)
-      serving_node_time[static_cast<size_t>(t) * n + requests[j].pickup].push_back(static_cast<int>(j));
+    for (const Request& r : step)
+      if (r.arrival + 1 < N) req.push_back(r);  // one arriving in the last epoch cannot be served
+  const int R = static_cast<int>(req.size());
+  // Chain node of request j at epoch t: first_node[j] + (t - (a_j + 1)).
+  std::vector<int> first_node(R + 1, 0);
+  for (int j = 0; j < R; ++j) first_node[j + 1] = first_node[j] + (N - 1 - req[j].arrival);
+  const int chain_nodes = first_node[R];
+  auto chain = [&](int j, int t) { return first_node[j] + t - (req[j].arrival + 1); };
+  const int source0 = chain_nodes, nodes = chain_nodes + m;  // then one source per taxi
 
   Milp milp;
-  std::vector<Arc> arcs;
-  std::vector<std::vector<int>> out_arcs(states), in_arcs(states), request_arcs(requests.size());
-  std::vector<int> end_arcs;
-  auto add_arc = [&](int from, int to, Control c, int32_t req, double cost) {
-    const int col = milp.add_column(0, m, cost, true);
-    arcs.push_back({from, to, c, req});
-    out_arcs[from].push_back(col);
-    if (to >= 0) in_arcs[to].push_back(col);
-    else end_arcs.push_back(col);
-    if (req >= 0) request_arcs[req].push_back(col);
+  std::vector<std::vector<int>> out(nodes), in(nodes), serve_cols(R);
+  struct Column {
+    int kind;  // 0 travel, wait or end; 1 service
+    int request, epoch;
+    int head;  // node the arc leads to, -1 = the end
   };
-  for (int t = 0; t < N; ++t)
-    for (int v = 0; v < n; ++v) {
-      const int s = state(v, t);
-      if (s < 0) continue;
-      add_arc(s, state(v, t + 1), Control::stay(), -1, 0);
-      for (int k = 0; k < g.out_degree(v); ++k) {
-        const GraphEdge& e = g.edge(g.neighbour_edge(v, k));
-        add_arc(s, state(e.to, t + e.epochs), Control::move(e.to), -1, 0);
-      }
-      for (int j : serving_node_time[static_cast<size_t>(t) * n + v]) {
-        const Request& r = requests[j];
-        const int done = t + 1 + g.distance(r.pickup, r.dropoff);
-        add_arc(s, state(r.dropoff, done), Control::pickup(r.id), j, -static_cast<double>(N - t));
-      }
+  std::vector<Column> columns;
+  auto arc = [&](int from, int to, double cost, int kind, int j, int t) {
+    const int c = milp.add_column(0, 1, cost, true);
+    columns.push_back({kind, j, t, to});
+    out[from].push_back(c);
+    if (to >= 0) in[to].push_back(c);
+    return c;
+  };
+  // From a position at a time to the earliest boarding chance of each request.
+  auto fan_out = [&](int from, int32_t node, int ready) {
+    for (int k = 0; k < R; ++k) {
+      const int t = std::max(req[k].arrival + 1, ready + g.distance(node, req[k].pickup));
+      if (t <= N - 1) arc(from, chain(k, t), 0, 0, k, t);
     }
-  // Flow conservation: supply at the starts, the end of the horizon absorbs all taxis.
-  std::vector<int> supply(states, 0);
-  for (int32_t s : starts) ++supply[state(s, 0)];
-  for (int s = 0; s < states; ++s) {
+    arc(from, -1, 0, 0, -1, -1);  // idle to the end
+  };
+  for (int l = 0; l < m; ++l) fan_out(source0 + l, starts[l], 0);
+  for (int j = 0; j < R; ++j)
+    for (int t = req[j].arrival + 1; t <= N - 1; ++t) {
+      const int at = chain(j, t);
+      arc(at, t + 1 <= N - 1 ? chain(j, t + 1) : -1, 0, 0, -1, -1);  // wait at the pickup
+      // Serving: a column into an "after serving j at t" node, which fans out.
+      const int after = static_cast<int>(out.size());
+      out.emplace_back();
+      in.emplace_back();
+      serve_cols[j].push_back(arc(at, after, -static_cast<double>(N - t), 1, j, t));
+      fan_out(after, req[j].dropoff, t + 1 + g.distance(req[j].pickup, req[j].dropoff));
+    }
+  for (int v = 0; v < static_cast<int>(out.size()); ++v) {
     std::vector<int> cols;
     std::vector<double> coef;
-    for (int c : out_arcs[s]) cols.push_back(c), coef.push_back(1);
-    for (int c : in_arcs[s]) cols.push_back(c), coef.push_back(-1);
-    milp.add_row(cols, coef, supply[s], supply[s]);
+    for (int c : out[v]) cols.push_back(c), coef.push_back(1);
+    for (int c : in[v]) cols.push_back(c), coef.push_back(-1);
+    const double supply = (v >= source0 && v < nodes) ? 1 : 0;
+    milp.add_row(cols, coef, supply, supply);
   }
-  for (const auto& cols : request_arcs)
+  for (const auto& cols : serve_cols)
     if (!cols.empty()) milp.add_row(cols, std::vector<double>(cols.size(), 1.0), 0, 1);
 
   double unserved_total = 0;
-  for (const Request& r : requests) unserved_total += N - r.arrival;
+  for (const auto& step : arrivals)
+    for (const Request& r : step) unserved_total += N - r.arrival;
   OraclePlan plan;
-  plan.controls.assign(N, Controls(m, Control::stay()));
+  plan.services.assign(m, {});
   const Milp::Result result = milp.minimize(time_limit_s);
   plan.optimal = result.optimal;
   plan.bound = unserved_total + result.bound;
-  if (!result.feasible) {
-    plan.objective = unserved_total;
-    return plan;
-  }
-  plan.objective = unserved_total + result.objective;
-  // Decompose the flow into one path per taxi.
-  std::vector<int> flow(arcs.size());
-  for (size_t a = 0; a < arcs.size(); ++a) flow[a] = static_cast<int>(std::lround(result.values[a]));
+  plan.objective = unserved_total + (result.feasible ? result.objective : 0);
+  if (!result.feasible) return plan;
+  // Follow each taxi's unit of flow and record its boardings.
+  auto used = [&](int c) { return result.values[c] > 0.5; };
   for (int l = 0; l < m; ++l) {
-    int s = state(starts[l], 0), t = 0;
-    while (s >= 0 && t < N) {
-      int chosen = -1;
-      for (int c : out_arcs[s])
-        if (flow[c] > 0) {
-          chosen = c;
+    int v = source0 + l;
+    for (;;) {
+      int next_col = -1;
+      for (int c : out[v])
+        if (used(c)) {
+          next_col = c;
           break;
         }
-      if (chosen < 0) break;
-      --flow[chosen];
-      plan.controls[t][l] = arcs[chosen].control;
-      s = arcs[chosen].to;
-      if (s >= 0) t = state_time[s];
+      if (next_col < 0) break;
+      const Column& col = columns[next_col];
+      if (col.kind == 1) plan.services[l].push_back({req[col.request].id, req[col.request].pickup, col.epoch});
+      if (col.head < 0) break;
+      v = col.head;
     }
   }
   return plan;
@@ -126,14 +110,33 @@ void OraclePolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
     std::vector<int32_t> starts;
     for (const Agent& a : initial_.agents) starts.push_back(a.node);
     plan_ = plan_oracle(model_->graph(), starts, future_.arrivals, horizon_, time_limit_s_);
+    next_service_.assign(starts.size(), 0);
     planned_ = true;
     if (!plan_.optimal)
       std::fprintf(stderr, "oracle: not proven optimal within %.0f s: plan %.0f, bound %.1f epochs (gap %.1f%%)\n",
                    time_limit_s_, plan_.objective, plan_.bound,
                    plan_.objective > 0 ? 100.0 * (plan_.objective - plan_.bound) / plan_.objective : 0.0);
   }
+  const StreetGraph& g = model_->graph();
   out.assign(state.agents.size(), Control::stay());
-  if (state.time < static_cast<int>(plan_.controls.size())) out = plan_.controls[state.time];
+  for (size_t l = 0; l < state.agents.size() && l < plan_.services.size(); ++l) {
+    const Agent& a = state.agents[l];
+    if (!a.available()) continue;
+    const auto& services = plan_.services[l];
+    size_t& next = next_service_[l];
+    // Skip boardings that can no longer happen (another taxi took the request).
+    while (next < services.size() && PlanningModel::pickup_index(state, services[next].pickup, services[next].request_id) < 0 &&
+           services[next].epoch < state.time)
+      ++next;
+    if (next >= services.size()) continue;
+    const OracleService& s = services[next];
+    if (a.node != s.pickup) {
+      out[l] = Control::move(g.next_hop(a.node, s.pickup));
+    } else if (state.time >= s.epoch && PlanningModel::pickup_index(state, s.pickup, s.request_id) >= 0) {
+      out[l] = Control::pickup(s.request_id);
+      ++next;
+    }
+  }
 }
 
 }  // namespace fleetplay

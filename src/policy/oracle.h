@@ -2,14 +2,17 @@
 // The oracle (Sec. IV-F): knowing every request of the episode in advance (arrival epoch,
 // pickup, dropoff), the minimum total wait over the horizon, a lower bound for every policy.
 //
-// Solved exactly as a MILP on the time-expanded street graph: taxis are units of flow from
-// their start (node, epoch 0) through arcs "stay", "move along an edge" (its epochs) and
-// "serve request j at epoch t" (from (rho_j, t) to (delta_j, t + 1 + d_j), for
-// a_j + 1 <= t <= N - 1), with each request served at most once. Minimising
-//   sum_j (N - a_j) - sum_{served at t} (N - t)
-// is the total wait (served: t - a_j; never served: N - a_j). The network LP is nearly
-// integral, so CBC proves optimality quickly on the paper's maps; if the time limit stops it,
-// the plan of the best solution is executed and the bound and gap are reported.
+// Solved exactly as a MILP on a network of service events, whose size depends on the
+// requests, not on the map: a taxi is a unit of flow from its start; "at rho_j in epoch t"
+// nodes for a_j + 1 <= t <= N - 1 form a waiting chain per request; serving j in epoch t
+// (at most once per request) leads, after the trip, to the earliest epoch it can stand at
+// every other request's pickup (t + 1 + d(rho_j, delta_j) + d(delta_j, rho_k)), or to the end.
+// Going to a pickup without serving it is never needed (the triangle inequality makes the
+// direct way at least as early), so the network is exact. Minimising
+//   sum_j (N - a_j) - sum_{j served in t} (N - t)
+// is the total wait (served: t - a_j; never served: N - a_j). The LP relaxation is solved
+// first and is usually integral; otherwise CBC branches within the time limit, and if it
+// stops there the best plan is executed and the bound and gap are reported.
 #include <string>
 #include <vector>
 
@@ -17,12 +20,16 @@
 
 namespace fleetplay {
 
+struct OracleService {
+  int32_t request_id, pickup, epoch;  // board request_id at node pickup in epoch
+};
+
 struct OraclePlan {
   bool optimal = false;
   double objective = 0;  // total wait in epochs of the plan
   double bound = 0;      // proven lower bound
-  // controls[t][l]: taxi l's control in epoch t (ignored while it is busy).
-  std::vector<Controls> controls;
+  // services[l]: taxi l's boardings in time order.
+  std::vector<std::vector<OracleService>> services;
 };
 
 // Plans the episode for taxis starting at `starts` and the given arrivals.
@@ -47,6 +54,7 @@ class OraclePolicy : public Policy {
   State initial_;
   bool planned_ = false;
   OraclePlan plan_;
+  std::vector<size_t> next_service_;
 };
 
 }  // namespace fleetplay
