@@ -21,8 +21,9 @@ add_executable(core_tests
   config_test.cc
   rollout_test.cc
   baselines_test.cc
+  import_test.cc
 )
-target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(core_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 gtest_discover_tests(core_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 

@@ -118,3 +118,31 @@ TEST(Cli, BadOptionValues) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+TEST(CliImport, BadInputExitsWithTwo) {
+  const std::string bin = testing::fleetplay_bin();
+  const std::string dir = testing::temp_dir("cli_import");
+  auto r = testing::run_command(bin + " import-map --osm /nonexistent/x.osm --bbox=-122.5,37.7,-122.4,37.8 --out " + dir + "/x.net.xml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/x.osm"), std::string::npos) << r.output;
+  r = testing::run_command(bin + " import-map --osm /nonexistent/x.osm --bbox=1,2 --out " + dir + "/x.net.xml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  // The default grid has no geographic reference: GPS points cannot be placed on it.
+  r = testing::run_command(bin + " import-trips --cabspotting " + dir + " --net " + testing::source_dir() +
+                           "/nets/downtown.net.xml --out " + dir + "/t.csv");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("geographic reference"), std::string::npos) << r.output;
+  testing::write_file(dir + "/trips.csv", "not,a,trips,file\n");
+  r = testing::run_command(bin + " demand --trips " + dir + "/trips.csv --net " + testing::source_dir() +
+                           "/nets/downtown.net.xml --out " + dir + "/d.txt");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("trips.csv:1"), std::string::npos) << r.output;
+  for (const std::string sub : {"import-map", "import-trips", "demand"})
+    EXPECT_EQ(testing::run_command(bin + " " + sub + " --help").exit_code, 0) << sub;
+}
+
+}  // namespace
+}  // namespace fleetplay
