@@ -65,9 +65,14 @@ target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlp
   PRIVATE PkgConfig::CBC)
 
 # The only code that includes SUMO headers.
-add_library(fleetplay_sumo STATIC src/sumo/sumo_version.cc)
+add_library(fleetplay_sumo STATIC
+  src/sumo/sumo_version.cc
+  src/sumo/libsumo_bridge.cc
+  src/sumo/traci_bridge.cc
+  src/sumo/make_bridge.cc
+)
 target_include_directories(fleetplay_sumo PUBLIC src)
-target_link_libraries(fleetplay_sumo PUBLIC SUMO::libsumocpp)
+target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO::libtracicpp)
 
 # The only code that includes libtorch headers.
 add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc)

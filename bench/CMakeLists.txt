@@ -1,3 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_model bench_model.cc)
 target_link_libraries(bench_model PRIVATE fleetplay_core benchmark::benchmark)
+add_executable(bench_rollout bench_rollout.cc)
+target_link_libraries(bench_rollout PRIVATE fleetplay_core benchmark::benchmark)
+target_compile_definitions(bench_rollout PRIVATE FLEETPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

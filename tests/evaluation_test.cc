@@ -103,11 +103,11 @@ TEST(ResultsWriter, CsvRoundTripAndTableForm) {
 
 TEST(WaitStats, MeanAndNearestRankP90) {
   ResultRow r;
-  fill_wait_stats({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 60, r);
+  fill_wait_stats({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, r);
   EXPECT_DOUBLE_EQ(r.mean_wait_min, 5.5);
   EXPECT_DOUBLE_EQ(r.p90_wait_min, 9);
-  fill_wait_stats({4}, 15, r);
-  EXPECT_DOUBLE_EQ(r.mean_wait_min, 1);
+  fill_wait_stats({1.5}, r);
+  EXPECT_DOUBLE_EQ(r.p90_wait_min, 1.5);
 }
 
 }  // namespace

@@ -39,18 +39,7 @@ Command add_run_command(CLI::App& app) {
     const uint64_t seed = episode_seed(config.seed, 0);
     const EpisodeResult r = run_model_episode(scenario, d, policy_name, seed,
                                               std::max(1u, std::thread::hardware_concurrency()));
-    ResultRow row;
-    row.scenario = scenario.name;
-    row.world = *world;
-    row.demand = level;
-    row.policy = policy_name;
-    row.seed = seed;
-    row.requests = r.requests;
-    row.served = r.served;
-    row.total_wait_min = r.total_wait_epochs * scenario.epoch_s / 60.0;
-    fill_wait_stats(r.waits, scenario.epoch_s, row);
-    row.decision_ms_mean = r.decision_ms_mean;
-    row.decision_ms_max = r.decision_ms_max;
+    const ResultRow row = make_row(scenario.name, *world, level, policy_name, 0, seed, r);
     std::printf("scenario   %s (%d nodes, %d edges), world %s\n", scenario.name.c_str(),
                 scenario.graph->num_nodes(), scenario.graph->num_edges(), world->c_str());
     std::printf("fleet      %d taxis, horizon %d epochs of %.0f s\n", scenario.taxis, scenario.horizon, scenario.epoch_s);

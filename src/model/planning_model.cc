@@ -16,6 +16,11 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
   for (int l = 0; l < m; ++l) {
     Agent& a = state.agents[l];
     if (a.tau > 0) {  // carrying a passenger along the shortest path
+      if (a.transit == 0 && a.node == a.dropoff) {
+        // Already there (a trip time estimated from outside, e.g. SUMO, ran longer): wait.
+        if (--a.tau == 0) a.dropoff = -1;
+        continue;
+      }
       if (a.transit > 0) {
         --a.transit;
       } else {

@@ -63,6 +63,9 @@ EpisodeResult run_model_episode(const Scenario& scenario, const DemandModel& dem
   }
   for (const auto& r : state.outstanding) result.waits.push_back(scenario.horizon - r.arrival);
   result.decision_ms_mean = scenario.horizon > 0 ? decision_ms_total / scenario.horizon : 0;
+  const double minutes = scenario.epoch_s / 60.0;
+  result.total_wait_min = result.total_wait_epochs * minutes;
+  for (int w : result.waits) result.waits_min.push_back(w * minutes);
   return result;
 }
 

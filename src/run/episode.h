@@ -12,10 +12,15 @@ namespace fleetplay {
 
 struct EpisodeResult {
   int requests = 0;
-  int served = 0;                // picked up before the horizon
-  int64_t total_wait_epochs = 0; // sum_k |r_k|
-  std::vector<int> waits;        // per request, in epochs (unserved: until the horizon)
+  int served = 0;                  // picked up before the horizon
+  double total_wait_min = 0;       // the paper's cost, in minutes
+  std::vector<double> waits_min;   // per request (unserved: until the horizon)
   double decision_ms_mean = 0, decision_ms_max = 0;
+  int rejected = 0;                // world sumo: requests SUMO cannot route
+  int teleports = 0;               // world sumo: taxis SUMO teleported
+  // Model world only: the same in epochs, exact integers.
+  int64_t total_wait_epochs = 0;   // sum_k |r_k|
+  std::vector<int> waits;
 };
 
 // The world's draws for one episode: initial taxi nodes and every epoch's requests.

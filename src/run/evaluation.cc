@@ -16,19 +16,36 @@ uint64_t episode_seed(uint64_t seed, int episode) {
   return mix_seed(seed, static_cast<uint64_t>(episode) + 1) >> 1;  // fits a signed 64-bit too
 }
 
-void fill_wait_stats(const std::vector<int>& waits_epochs, double epoch_s, ResultRow& row) {
-  const double minutes = epoch_s / 60.0;
-  if (waits_epochs.empty()) {
+void fill_wait_stats(const std::vector<double>& waits_min, ResultRow& row) {
+  if (waits_min.empty()) {
     row.mean_wait_min = row.p90_wait_min = 0;
     return;
   }
-  std::vector<int> w(waits_epochs);
+  std::vector<double> w(waits_min);
   std::sort(w.begin(), w.end());
   double total = 0;
-  for (int x : w) total += x;
-  row.mean_wait_min = total / w.size() * minutes;
+  for (double x : w) total += x;
+  row.mean_wait_min = total / w.size();
   const size_t rank = static_cast<size_t>(std::ceil(0.9 * w.size()));  // nearest rank
-  row.p90_wait_min = w[std::max<size_t>(rank, 1) - 1] * minutes;
+  row.p90_wait_min = w[std::max<size_t>(rank, 1) - 1];
+}
+
+ResultRow make_row(const std::string& scenario, const std::string& world, const std::string& demand,
+                   const std::string& policy, int episode, uint64_t seed, const EpisodeResult& r) {
+  ResultRow row;
+  row.scenario = scenario;
+  row.world = world;
+  row.demand = demand;
+  row.policy = policy;
+  row.episode = episode;
+  row.seed = seed;
+  row.requests = r.requests;
+  row.served = r.served;
+  row.total_wait_min = r.total_wait_min;
+  fill_wait_stats(r.waits_min, row);
+  row.decision_ms_mean = r.decision_ms_mean;
+  row.decision_ms_max = r.decision_ms_max;
+  return row;
 }
 
 std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec) {
@@ -57,19 +74,7 @@ std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& 
         const Task& t = tasks[i];
         const uint64_t seed = episode_seed(spec.seed, t.episode);
         const EpisodeResult r = run_model_episode(scenario, scenario.demand(t.demand), t.policy, seed, policy_threads);
-        ResultRow& row = rows[i];
-        row.scenario = scenario.name;
-        row.world = "model";
-        row.demand = t.demand;
-        row.policy = t.policy;
-        row.episode = t.episode;
-        row.seed = seed;
-        row.requests = r.requests;
-        row.served = r.served;
-        row.total_wait_min = r.total_wait_epochs * scenario.epoch_s / 60.0;
-        fill_wait_stats(r.waits, scenario.epoch_s, row);
-        row.decision_ms_mean = r.decision_ms_mean;
-        row.decision_ms_max = r.decision_ms_max;
+        rows[i] = make_row(scenario.name, "model", t.demand, t.policy, t.episode, seed, r);
         progress.tick();
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);

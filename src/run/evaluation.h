@@ -34,7 +34,11 @@ uint64_t episode_seed(uint64_t seed, int episode);
 
 std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec);
 
-// Per-request wait statistics into a row (minutes).
-void fill_wait_stats(const std::vector<int>& waits_epochs, double epoch_s, ResultRow& row);
+// Per-request wait statistics (minutes) into a row.
+void fill_wait_stats(const std::vector<double>& waits_min, ResultRow& row);
+struct EpisodeResult;
+// The results.csv row of one episode.
+ResultRow make_row(const std::string& scenario, const std::string& world, const std::string& demand,
+                   const std::string& policy, int episode, uint64_t seed, const EpisodeResult& result);
 
 }  // namespace fleetplay

@@ -1,0 +1,82 @@
+// Rollout decision latency, the paper's hot path: one-agent-at-a-time rollout on the
+// default 42-node map (m = 3, 5000 trajectories x t = 10, greedy base) and the
+// certainty-equivalent rollout on the ~800-node SF cut (m = 15, 2000 trajectories, auction
+// base; built by tools/build_sf_scenarios.sh, skipped when absent). The decisions are taken
+// at states of a greedy episode at high demand, where taxis are free and requests wait.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "config/scenario_config.h"
+#include "policy/auction.h"
+#include "policy/rollout.h"
+#include "run/episode.h"
+
+namespace fleetplay {
+namespace {
+
+// States of one greedy episode with at least one free taxi and one waiting request.
+std::vector<State> decision_states(const Scenario& s, const DemandModel& d, uint64_t seed) {
+  const EpisodeDraw draw = draw_episode(s, d, seed);
+  State x = initial_state(draw.taxi_nodes);
+  std::vector<State> out;
+  Controls u(s.taxis);
+  GreedyHeuristic greedy(*s.graph);
+  for (int k = 0; k < s.horizon; ++k) {
+    bool free = false;
+    for (const Agent& a : x.agents) free = free || a.available();
+    if (free && !x.outstanding.empty()) out.push_back(x);
+    greedy.controls(x, u.data());
+    s.model->step(x, u, draw.arrivals[k]);
+  }
+  return out;
+}
+
+void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel& d, RolloutOptions o,
+                   std::unique_ptr<BaseHeuristic> base) {
+  const std::vector<State> states = decision_states(s, d, 7);
+  PolicyEnv env;
+  env.model = s.model.get();
+  env.demand = &d;
+  env.horizon = s.horizon;
+  o.threads = static_cast<int>(bench.range(0));
+  RolloutPolicy rollout(env, o, std::move(base));
+  Rng rng(1);
+  Controls u;
+  size_t i = 0;
+  for (auto _ : bench) {
+    rollout.decide(states[i++ % states.size()], rng, u);
+    benchmark::DoNotOptimize(u.data());
+  }
+  bench.counters["traj_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(rollout.stats().steps), benchmark::Counter::kIsRate);
+  bench.counters["states"] = static_cast<double>(states.size());
+}
+
+void BM_RolloutDefaultMap(benchmark::State& bench) {
+  static const Scenario s = build_scenario(load_scenario_config(default_config_path()));
+  RolloutOptions o;  // 5000 x 10, the paper's
+  run_decisions(bench, s, s.demand("high"), o, std::make_unique<GreedyHeuristic>(*s.graph));
+}
+BENCHMARK(BM_RolloutDefaultMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RolloutCeLargeMap(benchmark::State& bench) {
+  const std::string config = std::string(FLEETPLAY_SOURCE_DIR) + "/configs/sf-mission-large.toml";
+  const std::string net = std::string(FLEETPLAY_SOURCE_DIR) + "/build/sf/mission-large.net.xml";
+  if (!std::filesystem::exists(net)) {
+    bench.SkipWithError("build/sf/mission-large.net.xml missing: run tools/build_sf_scenarios.sh");
+    return;
+  }
+  static const Scenario s = build_scenario(load_scenario_config(config));
+  RolloutOptions o;
+  o.samples = 2000;
+  o.certainty_equivalent = true;
+  run_decisions(bench, s, s.demand("high"), o, std::make_unique<AuctionHeuristic>(*s.graph));
+}
+BENCHMARK(BM_RolloutCeLargeMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace fleetplay
+
+BENCHMARK_MAIN();

@@ -1,0 +1,75 @@
+#pragma once
+// The SUMO side of the co-simulation, behind an interface without SUMO headers: the
+// controller (src/run/) talks to SUMO only through this. Two implementations over Debian's
+// SUMO 1.15: libsumo (in-process, the default; one simulation per process) and TraCI
+// (libtraci; a separate sumo / sumo-gui started on a free loopback port, or an existing
+// server at host:port).
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fleetplay {
+
+// SUMO refused to start or failed while running; the message says why.
+class SumoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SumoLaunch {
+  std::vector<std::string> args;  // sumo's options (no program name)
+  bool gui = false;               // sumo-gui instead of sumo (TraCI only)
+  std::string connect;            // "host:port" of a running SUMO (TraCI only): args unused
+};
+
+struct TaxiSnapshot {
+  std::string edge;          // the normal edge it is on or about to enter ("" if unknown)
+  double lane_position = 0;  // metres along `edge` (0 while parked: see `stopped`)
+  bool stopped = false;      // parked at a stop
+  bool moving = false;
+  int taxi_state = 0;        // SUMO's device.taxi.state: 0 empty, 1 to pickup, 2 occupied, 3 both
+  double remaining_route_m = 0;  // along its route from where it is to the route's end
+};
+
+struct ReservationInfo {
+  std::string id;
+  std::string person;
+  int state = 0;  // bits: 1 new, 2 retrieved, 4 assigned, 8 picked up
+};
+
+class SumoBridge {
+ public:
+  virtual ~SumoBridge() = default;
+  virtual std::string name() const = 0;
+  // Throws SumoError when SUMO does not start.
+  virtual void start(const SumoLaunch& launch) = 0;
+  virtual void close() = 0;
+  virtual double time() = 0;
+  virtual void step_to(double time_s) = 0;
+  // A taxi of type `vtype` entering `edge` now, parked at `stop_pos` on it.
+  virtual void add_taxi(const std::string& id, const std::string& vtype, const std::string& edge, double stop_pos) = 0;
+  // A person at (from_edge, pos) asking for a taxi ride to to_edge.
+  virtual void add_request(const std::string& person, const std::string& from_edge, double pos,
+                           const std::string& to_edge) = 0;
+  virtual bool route_exists(const std::string& from_edge, const std::string& to_edge, const std::string& vtype) = 0;
+  virtual std::vector<ReservationInfo> reservations() = 0;
+  virtual TaxiSnapshot taxi(const std::string& id) = 0;
+  virtual void dispatch(const std::string& taxi, const std::string& reservation) = 0;
+  // Drive an idle taxi to `edge` and park it at `stop_pos` there.
+  virtual void move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos) = 0;
+  // Vehicles that began a teleport in the last step.
+  virtual std::vector<std::string> teleporting() = 0;
+  virtual std::string vtype_parameter(const std::string& vtype, const std::string& key) = 0;
+};
+
+std::unique_ptr<SumoBridge> make_libsumo_bridge();
+std::unique_ptr<SumoBridge> make_traci_bridge();
+// "libsumo" or "traci"; throws InputError for anything else.
+std::unique_ptr<SumoBridge> make_sumo_bridge(const std::string& kind);
+
+// SUMO_HOME, defaulted to /usr/share/sumo when unset and present; throws InputError
+// when SUMO's data cannot be found.
+std::string ensure_sumo_home();
+
+}  // namespace fleetplay

@@ -1,0 +1,111 @@
+// The TraCI bridge: libtraci talking to a separate sumo / sumo-gui. We start the server
+// ourselves on a free loopback port and connect with Simulation::init, which avoids
+// libtraci's ~1 s retry sleep in Simulation::start.
+#include <libsumo/libtraci.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "sumo/sumo_bridge.h"
+
+extern char** environ;
+
+namespace API = libtraci;
+#define BRIDGE_CLASS TraciBridge
+#define BRIDGE_NAME "traci"
+#include "sumo/bridge_impl.inc"
+
+namespace fleetplay {
+namespace {
+
+int free_loopback_port() {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  socklen_t len = sizeof a;
+  int port = -1;
+  if (bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0)
+    port = ntohs(a.sin_port);
+  ::close(s);
+  return port;
+}
+
+bool port_open(const std::string& host, int port) {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  inet_pton(AF_INET, host == "localhost" ? "127.0.0.1" : host.c_str(), &a.sin_addr);
+  const bool ok = connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  ::close(s);
+  return ok;
+}
+
+}  // namespace
+
+void TraciBridge::start(const SumoLaunch& launch) {
+  std::string host = "127.0.0.1";
+  int port = -1;
+  if (!launch.connect.empty()) {
+    const auto colon = launch.connect.rfind(':');
+    if (colon == std::string::npos) throw SumoError("--connect expects host:port, got '" + launch.connect + "'");
+    host = launch.connect.substr(0, colon);
+    port = std::atoi(launch.connect.c_str() + colon + 1);
+  } else {
+    port = free_loopback_port();
+    if (port <= 0) throw SumoError("no free loopback port for TraCI");
+    std::vector<std::string> argv = {launch.gui ? "sumo-gui" : "sumo", "--remote-port", std::to_string(port)};
+    if (launch.gui) argv.insert(argv.end(), {"--start", "true", "--quit-on-end", "true"});
+    argv.insert(argv.end(), launch.args.begin(), launch.args.end());
+    std::vector<char*> cargs;
+    for (auto& s : argv) cargs.push_back(const_cast<char*>(s.c_str()));
+    cargs.push_back(nullptr);
+    pid_t pid;
+    if (posix_spawnp(&pid, cargs[0], nullptr, nullptr, cargs.data(), environ) != 0)
+      throw SumoError(std::string("cannot run ") + cargs[0] + ": is SUMO installed?");
+    server_pid_ = pid;
+    // Wait for the server to listen, or to die on bad input.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    for (;;) {
+      int status = 0;
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        server_pid_ = -1;
+        throw SumoError("sumo exited before accepting TraCI (exit code " +
+                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "); see its message above");
+      }
+      if (port_open(host, port)) break;
+      if (std::chrono::steady_clock::now() > deadline) throw SumoError("sumo did not open TraCI port " + std::to_string(port));
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  guarded("connecting to SUMO over TraCI", [&] { API::Simulation::init(port, 1, host); });
+  running_ = true;
+}
+
+void TraciBridge::after_close() {
+  if (server_pid_ > 0) {
+    int status = 0;
+    for (int i = 0; i < 200 && waitpid(server_pid_, &status, WNOHANG) == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (waitpid(server_pid_, &status, WNOHANG) == 0) {
+      kill(server_pid_, SIGTERM);
+      waitpid(server_pid_, &status, 0);
+    }
+    server_pid_ = -1;
+  }
+}
+
+std::unique_ptr<SumoBridge> make_traci_bridge() { return std::make_unique<TraciBridge>(); }
+
+}  // namespace fleetplay
