@@ -74,6 +74,11 @@ add_library(fleetplay_sumo STATIC
 target_include_directories(fleetplay_sumo PUBLIC src)
 target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO::libtracicpp)
 
+# The co-simulation controller: the planning core driven by SUMO through the bridge.
+add_library(fleetplay_cosim STATIC src/run/sumo_world.cc)
+target_include_directories(fleetplay_cosim PUBLIC src)
+target_link_libraries(fleetplay_cosim PUBLIC fleetplay_core fleetplay_sumo)
+
 # The only code that includes libtorch headers.
 add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc)
 target_include_directories(fleetplay_learn PUBLIC src)
@@ -87,7 +92,7 @@ add_executable(fleetplay
   src/app/cmd_graph.cc
   src/app/cmd_import.cc
 )
-target_link_libraries(fleetplay PRIVATE fleetplay_core fleetplay_sumo fleetplay_learn CLI11::CLI11)
+target_link_libraries(fleetplay PRIVATE fleetplay_cosim fleetplay_learn CLI11::CLI11)
 
 if(FLEETPLAY_BUILD_TESTS)
   enable_testing()

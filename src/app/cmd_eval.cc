@@ -6,10 +6,14 @@
 #include "app/commands.h"
 #include "policy/registry.h"
 #include "run/chart.h"
+#include "run/episode.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
+#include "run/sumo_world.h"
+#include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
 #include "util/progress.h"
+#include "util/subprocess.h"
 
 namespace fleetplay {
 namespace {
@@ -22,31 +26,74 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
+// World sumo with --jobs J > 1: libsumo holds one simulation per process, so J worker
+// processes (this program, re-executed with --shard i/J) each run every J-th episode.
+std::vector<ResultRow> run_sumo_workers(const EvalSpec& spec, const std::string& out_dir) {
+  std::vector<int> pids;
+  std::vector<std::string> shard_files;
+  const std::string self = self_executable();
+  for (int i = 0; i < spec.jobs; ++i) {
+    shard_files.push_back(out_dir + "/shard-" + std::to_string(i) + ".csv");
+    std::vector<std::string> argv = {self};
+    argv.insert(argv.end(), command_line().begin() + 1, command_line().end());
+    argv.insert(argv.end(), {"--shard", std::to_string(i) + "/" + std::to_string(spec.jobs), "--shard-out", shard_files.back()});
+    const int pid = spawn_subprocess(argv);
+    if (pid < 0) throw std::runtime_error("cannot start a worker process (" + self + ")");
+    pids.push_back(pid);
+  }
+  Progress progress("eval workers", spec.jobs, spec.progress);
+  int failed = 0;
+  for (int pid : pids) {
+    failed += wait_subprocess(pid) != 0;
+    progress.tick();
+  }
+  progress.finish();
+  if (failed) throw std::runtime_error(std::to_string(failed) + " worker process(es) failed; see their messages above");
+  std::vector<ResultRow> rows;
+  for (const auto& f : shard_files) {
+    const auto part = read_results_csv(f);
+    rows.insert(rows.end(), part.begin(), part.end());
+    std::filesystem::remove(f);
+  }
+  return merge_shards(spec, rows);
+}
+
 }  // namespace
 
 Command add_eval_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("eval", "Evaluate policies over demand levels and episodes; write results.csv and table.md");
+  auto* cmd = app.add_subcommand("eval", "Evaluate policies over demand levels and episodes; write results.csv, table.md and chart.png");
   auto opts = std::make_shared<ScenarioOptions>();
   auto policies = std::make_shared<std::string>();
   auto demands = std::make_shared<std::string>();
   auto episodes = std::make_shared<int>(0);
   auto jobs = std::make_shared<int>(1);
   auto world = std::make_shared<std::string>("model");
+  auto bridge = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto progress = std::make_shared<bool>(false);
+  auto shard = std::make_shared<std::string>();
+  auto shard_out = std::make_shared<std::string>();
   opts->add_to(*cmd);
-  cmd->add_option("--policies", *policies, "comma-separated policies (default: the scenario's eval.policies)");
+  cmd->add_option("--policies", *policies,
+                  "comma-separated policies (default: the scenario's eval.policies); world sumo also takes "
+                  "sumo:greedyClosest and SUMO's other dispatchers");
   cmd->add_option("--demands", *demands, "comma-separated demand levels (default: all of the scenario's)");
   cmd->add_option("--episodes", *episodes, "episodes per (demand, policy) (default: eval.episodes)")->check(CLI::Range(1, 1000000));
-  cmd->add_option("--jobs", *jobs, "episodes run at once (threads); results do not depend on it")->check(CLI::Range(1, 256));
-  cmd->add_option("--world", *world, "world: model (the paper's DP)")->check(CLI::IsMember({"model"}));
-  cmd->add_option("--out", *out, "output folder for results.csv and table.md")->required();
+  cmd->add_option("--jobs", *jobs, "episodes run at once (threads; processes in world sumo); results do not depend on it")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--world", *world, "model (the paper's DP) or sumo (SUMO moves the taxis)")->check(CLI::IsMember({"model", "sumo"}));
+  cmd->add_option("--bridge", *bridge, "world sumo: libsumo or traci (default: sumo.bridge)")->check(CLI::IsMember({"libsumo", "traci"}));
+  cmd->add_option("--out", *out, "output folder for results.csv, table.md and chart.png")->required();
   cmd->add_flag("--progress", *progress, "report progress even when stderr is not a terminal");
+  cmd->add_option("--shard", *shard, "(internal) run only the episodes i of I as a worker")->group("");
+  cmd->add_option("--shard-out", *shard_out, "(internal) the worker's results file")->group("");
   return [=] {
-    ScenarioConfig config = opts->load();
+    const ScenarioConfig config = for_world(opts->load(), *world);
     EvalSpec spec;
     spec.policies = policies->empty() ? config.eval_policies : split_list(*policies);
-    check_policy_names(spec.policies);
+    const bool sumo = *world == "sumo";
+    for (const auto& p : spec.policies)
+      if (!(sumo && is_sumo_dispatcher(p))) check_policy_names({p});
     const Scenario scenario = build_scenario(config);
     spec.demands = demands->empty() ? (config.eval_demands.empty() ? scenario.demand_names() : config.eval_demands)
                                     : split_list(*demands);
@@ -54,9 +101,30 @@ Command add_eval_command(CLI::App& app) {
     spec.episodes = *episodes > 0 ? *episodes : config.eval_episodes;
     spec.jobs = *jobs;
     spec.seed = config.seed;
-    spec.progress = *progress || Progress::stderr_is_terminal();
+    spec.progress = (*progress || Progress::stderr_is_terminal()) && shard->empty();
     std::filesystem::create_directories(*out);
-    const std::vector<ResultRow> rows = run_evaluation(scenario, spec);
+    std::vector<ResultRow> rows;
+    if (!sumo) {
+      rows = run_evaluation(scenario, spec);
+    } else {
+      SumoWorldOptions so;
+      so.bridge = bridge->empty() ? config.sumo.bridge : *bridge;
+      so.sumocfg = config.sumo.sumocfg;
+      so.vtype_file = config.sumo.vtype_file;
+      so.vtype = config.sumo.vtype;
+      const EpisodeRunner runner = [&](const std::string& d, const std::string& p, uint64_t seed, int threads) {
+        return run_sumo_episode(scenario, scenario.demand(d), p, seed, so, threads);
+      };
+      if (!shard->empty()) {
+        int i = 0, n = 1;
+        if (std::sscanf(shard->c_str(), "%d/%d", &i, &n) != 2 || i < 0 || i >= n)
+          throw InputError("--shard expects i/I with 0 <= i < I, got '" + *shard + "'");
+        spec.jobs = n;  // thread budget per worker
+        write_results_csv(*shard_out, run_evaluation_serial(scenario.name, "sumo", spec, runner, i, n));
+        return 0;
+      }
+      rows = spec.jobs > 1 ? run_sumo_workers(spec, *out) : run_evaluation_serial(scenario.name, "sumo", spec, runner);
+    }
     write_results_csv(*out + "/results.csv", rows);
     const std::string title = scenario.name + " — " + std::to_string(scenario.taxis) + " taxis, " +
                               std::to_string(scenario.horizon) + " epochs of " +
@@ -66,7 +134,7 @@ Command add_eval_command(CLI::App& app) {
     const std::string table = format_table_md(rows, title);
     std::ofstream(*out + "/table.md") << table;
     std::string chart_message;
-    const bool chart = write_chart(rows, *out, scenario.name + ": normalised total wait", &chart_message);
+    const bool chart = write_chart(rows, *out, scenario.name + ": normalised total wait (world " + *world + ")", &chart_message);
     std::printf("%s\nwrote %s/results.csv, %s/table.md%s\n", table.c_str(), out->c_str(), out->c_str(),
                 chart ? (" and " + *out + "/chart.png").c_str() : "");
     if (!chart) std::fprintf(stderr, "fleetplay: %s\n", chart_message.c_str());

@@ -1,5 +1,5 @@
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
@@ -8,27 +8,43 @@
 #include "run/episode.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
+#include "run/sumo_world.h"
+#include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
 
 Command add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "Run one episode of a scenario and print its summary");
+  auto* cmd = app.add_subcommand("run", "Run one episode of a scenario (in SUMO or in the planning model) and print its summary");
   auto opts = std::make_shared<ScenarioOptions>();
   auto policy = std::make_shared<std::string>();
   auto demand = std::make_shared<std::string>();
-  auto world = std::make_shared<std::string>("model");
+  auto world = std::make_shared<std::string>();
+  auto bridge = std::make_shared<std::string>();
+  auto connect = std::make_shared<std::string>();
+  auto gui = std::make_shared<bool>(false);
+  auto verbose = std::make_shared<bool>(false);
   auto out = std::make_shared<std::string>();
   opts->add_to(*cmd);
-  cmd->add_option("--policy", *policy, "dispatch policy (default: the scenario's run.policy)");
+  cmd->add_option("--policy", *policy,
+                  "dispatch policy (default: the scenario's run.policy); in world sumo also sumo:greedyClosest, "
+                  "sumo:greedy, ... for SUMO's own dispatcher");
   cmd->add_option("--demand", *demand, "demand level (default: medium if the scenario has it, else its first)");
-  cmd->add_option("--world", *world, "world that moves the taxis: model (the paper's DP)")
-      ->check(CLI::IsMember({"model"}));
-  cmd->add_option("--out", *out, "folder for results.csv (one row)");
+  cmd->add_option("--world", *world, "what moves the taxis: sumo (SUMO) or model (the paper's DP); default: run.world")
+      ->check(CLI::IsMember({"model", "sumo"}));
+  cmd->add_option("--bridge", *bridge, "world sumo: libsumo (in-process) or traci (a separate sumo); default: sumo.bridge")
+      ->check(CLI::IsMember({"libsumo", "traci"}));
+  cmd->add_flag("--gui", *gui, "show the run live in sumo-gui (through TraCI)");
+  cmd->add_option("--connect", *connect, "world sumo: use a running SUMO server at host:port (TraCI)");
+  cmd->add_flag("--verbose", *verbose, "log SUMO warnings and teleports");
+  cmd->add_option("--out", *out, "folder for results.csv (one row) and SUMO's outputs (tripinfo.xml)");
   return [=] {
-    ScenarioConfig config = opts->load();
+    const ScenarioConfig loaded = opts->load();
+    const std::string world_name = world->empty() ? loaded.world : *world;
+    const ScenarioConfig config = for_world(loaded, world_name);
     const std::string policy_name = policy->empty() ? config.policy : *policy;
-    check_policy_names({policy_name});
+    const bool sumo_world = world_name == "sumo";
+    if (!(sumo_world && is_sumo_dispatcher(policy_name))) check_policy_names({policy_name});
     const Scenario scenario = build_scenario(config);
     std::string level = *demand;
     if (level.empty()) {
@@ -37,25 +53,51 @@ Command add_run_command(CLI::App& app) {
     }
     const DemandModel& d = scenario.demand(level);
     const uint64_t seed = episode_seed(config.seed, 0);
-    const EpisodeResult r = run_model_episode(scenario, d, policy_name, seed,
-                                              std::max(1u, std::thread::hardware_concurrency()));
-    const ResultRow row = make_row(scenario.name, *world, level, policy_name, 0, seed, r);
-    std::printf("scenario   %s (%d nodes, %d edges), world %s\n", scenario.name.c_str(),
-                scenario.graph->num_nodes(), scenario.graph->num_edges(), world->c_str());
+    const int threads = std::max(1u, std::thread::hardware_concurrency());
+    if (!out->empty()) std::filesystem::create_directories(*out);
+    EpisodeResult r;
+    std::string bridge_name;
+    int exit_code = 0;
+    if (sumo_world) {
+      SumoWorldOptions so;
+      so.bridge = bridge->empty() ? config.sumo.bridge : *bridge;
+      if (*gui || !connect->empty()) so.bridge = "traci";
+      so.gui = *gui;
+      so.connect = *connect;
+      so.sumocfg = config.sumo.sumocfg;
+      so.vtype_file = config.sumo.vtype_file;
+      so.vtype = config.sumo.vtype;
+      so.out_dir = *out;
+      so.verbose = *verbose;
+      bridge_name = so.bridge;
+      try {
+        r = run_sumo_episode(scenario, d, policy_name, seed, so, threads, &r);
+      } catch (const SumoError& e) {
+        std::fprintf(stderr, "fleetplay: SUMO failed during the run: %s\n", e.what());
+        exit_code = 1;  // what was measured so far is still reported and written
+      }
+    } else {
+      r = run_model_episode(scenario, d, policy_name, seed, threads);
+    }
+    const ResultRow row = make_row(scenario.name, world_name, level, policy_name, 0, seed, r);
+    std::printf("scenario   %s (%d nodes, %d edges), world %s%s\n", scenario.name.c_str(), scenario.graph->num_nodes(),
+                scenario.graph->num_edges(), world_name.c_str(),
+                sumo_world ? (" through " + bridge_name + (*gui ? " + sumo-gui" : "")).c_str() : "");
     std::printf("fleet      %d taxis, horizon %d epochs of %.0f s\n", scenario.taxis, scenario.horizon, scenario.epoch_s);
     std::printf("demand     %s: %.1f requests/hour expected\n", level.c_str(), d.requests_per_hour());
     std::printf("policy     %s, seed %llu\n", policy_name.c_str(), static_cast<unsigned long long>(seed));
-    std::printf("requests   %d, served %d (%.0f%%)\n", r.requests, r.served,
-                r.requests ? 100.0 * r.served / r.requests : 100.0);
+    std::printf("requests   %d, served %d (%.0f%%)%s\n", r.requests, r.served,
+                r.requests ? 100.0 * r.served / r.requests : 100.0,
+                r.rejected ? (", " + std::to_string(r.rejected) + " rejected (no route in SUMO)").c_str() : "");
     std::printf("wait       total %.1f min, mean %.2f min, p90 %.2f min per request\n", row.total_wait_min,
                 row.mean_wait_min, row.p90_wait_min);
     std::printf("decisions  %.3f ms mean, %.3f ms max\n", r.decision_ms_mean, r.decision_ms_max);
+    if (r.teleports) std::printf("teleports  %d (SUMO moved a stuck taxi)\n", r.teleports);
     if (!out->empty()) {
-      std::filesystem::create_directories(*out);
       write_results_csv(*out + "/results.csv", {row});
-      std::printf("wrote      %s/results.csv\n", out->c_str());
+      std::printf("wrote      %s/results.csv%s\n", out->c_str(), sumo_world ? " and SUMO's tripinfo.xml" : "");
     }
-    return 0;
+    return exit_code;
   };
 }
 

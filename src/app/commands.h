@@ -12,6 +12,10 @@ namespace fleetplay {
 
 using Command = std::function<int()>;
 
+// The program's arguments as main received them (worker processes re-use them).
+const std::vector<std::string>& command_line();
+void set_command_line(int argc, char** argv);
+
 Command add_run_command(CLI::App& app);
 Command add_eval_command(CLI::App& app);
 Command add_graph_command(CLI::App& app);

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   const Command import_map = add_import_map_command(app);
   const Command import_trips = add_import_trips_command(app);
   const Command demand = add_demand_command(app);
+  set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,15 @@
 #include "app/commands.h"
 
 namespace fleetplay {
+namespace {
+std::vector<std::string>& arguments() {
+  static std::vector<std::string> args;
+  return args;
+}
+}  // namespace
+
+const std::vector<std::string>& command_line() { return arguments(); }
+void set_command_line(int argc, char** argv) { arguments().assign(argv, argv + argc); }
 
 void ScenarioOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--config", config, "scenario file (TOML); default: the embedded downtown grid");

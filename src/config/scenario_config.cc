@@ -173,11 +173,35 @@ ScenarioConfig load_scenario_config(const std::string& path) {
   }
   if (c.demand_file.empty() && c.synthetic_order.empty())
     throw InputError(path, 0, "the scenario needs demand: 'demand.file' or a [demand.requests_per_hour] table");
+  c.sumo.vtype_file = (fs::path(std::getenv("FLEETPLAY_DATA_DIR") ? std::getenv("FLEETPLAY_DATA_DIR") : FLEETPLAY_DATA_DIR) /
+                       "sumo_scenarios" / "taxi.vtype.xml").string();
+  if (const toml::table* t = top.table("sumo")) {
+    TableReader r(*t, path, "sumo");
+    r.string("sumocfg", c.sumo.sumocfg);
+    c.sumo.sumocfg = resolve(base, c.sumo.sumocfg);
+    std::string vtype_file;
+    r.string("vtype_file", vtype_file);
+    if (!vtype_file.empty()) c.sumo.vtype_file = resolve(base, vtype_file);
+    r.string("vtype", c.sumo.vtype);
+    r.string("bridge", c.sumo.bridge);
+    if (c.sumo.bridge != "libsumo" && c.sumo.bridge != "traci")
+      r.fail(*t->get("bridge"), "bridge", "expected \"libsumo\" or \"traci\", got \"" + c.sumo.bridge + "\"");
+    r.number("epoch_s", c.sumo.epoch_s, 1, 3600);
+    std::string edge_time = "free-flow";
+    r.string("edge_time", edge_time);
+    if (edge_time == "one-epoch") c.sumo.edge_time = EdgeTime::kOneEpoch;
+    else if (edge_time == "free-flow") c.sumo.edge_time = EdgeTime::kFreeFlow;
+    else r.fail(*t->get("edge_time"), "edge_time", "expected \"one-epoch\" or \"free-flow\", got \"" + edge_time + "\"");
+    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time");
+  }
   if (const toml::table* t = top.table("run")) {
     TableReader r(*t, path, "run");
+    r.string("world", c.world);
+    if (c.world != "model" && c.world != "sumo")
+      r.fail(*t->get("world"), "world", "expected \"model\" or \"sumo\", got \"" + c.world + "\"");
     r.string("policy", c.policy);
     if (!find_policy_info(c.policy)) r.fail(*t->get("policy"), "policy", "unknown policy '" + c.policy + "'");
-    r.finish("policy");
+    r.finish("world, policy");
   }
   if (const toml::table* t = top.table("eval")) {
     TableReader r(*t, path, "eval");
@@ -207,7 +231,17 @@ ScenarioConfig load_scenario_config(const std::string& path) {
     }
     r.finish("a table per policy");
   }
-  top.finish("[scenario], [demand], [run], [eval], [policies]");
+  top.finish("[scenario], [demand], [sumo], [run], [eval], [policies]");
+  return c;
+}
+
+ScenarioConfig for_world(const ScenarioConfig& config, const std::string& world) {
+  if (world == "model") return config;
+  if (world != "sumo") throw InputError("unknown world '" + world + "' (expected model or sumo)");
+  ScenarioConfig c = config;
+  c.horizon = std::max(1, static_cast<int>(std::lround(config.horizon * config.epoch_s / config.sumo.epoch_s)));
+  c.epoch_s = config.sumo.epoch_s;
+  c.edge_time = config.sumo.edge_time;
   return c;
 }
 

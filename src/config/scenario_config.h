@@ -28,7 +28,18 @@ struct ScenarioConfig {
   std::map<std::string, double> synthetic_requests_per_hour;
   std::vector<std::string> synthetic_order;
   int max_per_epoch = 6;
+  // World "sumo": SUMO moves the taxis. Its epochs are shorter than the paper's minute (a
+  // 100 m street takes ~8 s in SUMO) and edges take their free-flow time: see README.
+  struct Sumo {
+    std::string sumocfg;     // a SUMO configuration; when empty: -n net -a vtype_file
+    std::string vtype_file;  // default: sumo_scenarios/taxi.vtype.xml of the data folder
+    std::string vtype = "fleetplay_taxi";
+    std::string bridge = "libsumo";
+    double epoch_s = 15;
+    EdgeTime edge_time = EdgeTime::kFreeFlow;
+  } sumo;
   // Defaults for `run` and `eval`.
+  std::string world = "model";
   std::string policy = "greedy";
   std::vector<std::string> eval_policies = {"greedy"};
   std::vector<std::string> eval_demands;  // empty = all levels
@@ -43,6 +54,9 @@ ScenarioConfig load_scenario_config(const std::string& path);
 std::string default_config_path();
 // Builds graph, planning model and demand levels; throws InputError.
 Scenario build_scenario(const ScenarioConfig& config);
+// The config as world `world` ("model" or "sumo") runs it: for "sumo" the epoch, the
+// horizon (same duration) and the edge times of the [sumo] table. Throws InputError.
+ScenarioConfig for_world(const ScenarioConfig& config, const std::string& world);
 // Applies "name.key=value" (e.g. "rollout.samples=200"); throws InputError.
 void apply_param_override(ScenarioConfig& config, const std::string& assignment);
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "run/episode.h"
+#include <stdexcept>
 #include "util/progress.h"
 #include "util/rng.h"
 
@@ -48,15 +49,49 @@ ResultRow make_row(const std::string& scenario, const std::string& world, const 
   return row;
 }
 
-std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec) {
-  struct Task {
-    std::string demand, policy;
-    int episode;
-  };
-  std::vector<Task> tasks;
+std::vector<EvalTask> eval_tasks(const EvalSpec& spec) {
+  std::vector<EvalTask> tasks;
   for (const auto& d : spec.demands)
     for (const auto& p : spec.policies)
       for (int e = 0; e < spec.episodes; ++e) tasks.push_back({d, p, e});
+  return tasks;
+}
+
+std::vector<ResultRow> run_evaluation_serial(const std::string& scenario_name, const std::string& world,
+                                             const EvalSpec& spec, const EpisodeRunner& runner, int shard, int shards) {
+  const std::vector<EvalTask> tasks = eval_tasks(spec);
+  int mine = 0;
+  for (size_t i = 0; i < tasks.size(); ++i) mine += static_cast<int>(i % shards) == shard;
+  Progress progress("eval", mine, spec.progress);
+  std::vector<ResultRow> rows;
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    if (static_cast<int>(i % shards) != shard) continue;
+    const EvalTask& t = tasks[i];
+    const uint64_t seed = episode_seed(spec.seed, t.episode);
+    const int threads = std::max(1u, std::thread::hardware_concurrency()) / std::max(1, spec.jobs);
+    rows.push_back(make_row(scenario_name, world, t.demand, t.policy, t.episode, seed,
+                            runner(t.demand, t.policy, seed, std::max(1, threads))));
+    progress.tick();
+  }
+  progress.finish();
+  return rows;
+}
+
+std::vector<ResultRow> merge_shards(const EvalSpec& spec, const std::vector<ResultRow>& rows) {
+  std::vector<ResultRow> out;
+  for (const EvalTask& t : eval_tasks(spec)) {
+    const auto it = std::find_if(rows.begin(), rows.end(), [&](const ResultRow& r) {
+      return r.demand == t.demand && r.policy == t.policy && r.episode == t.episode;
+    });
+    if (it == rows.end())
+      throw std::runtime_error("a worker lost episode " + std::to_string(t.episode) + " of " + t.policy + " at " + t.demand);
+    out.push_back(*it);
+  }
+  return out;
+}
+
+std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec) {
+  const std::vector<EvalTask> tasks = eval_tasks(spec);
   for (const auto& d : spec.demands) scenario.demand(d);  // unknown level: fail before work
 
   std::vector<ResultRow> rows(tasks.size());
@@ -71,7 +106,7 @@ std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& 
   auto worker = [&] {
     for (size_t i; !failed && (i = next.fetch_add(1)) < tasks.size();) {
       try {
-        const Task& t = tasks[i];
+        const EvalTask& t = tasks[i];
         const uint64_t seed = episode_seed(spec.seed, t.episode);
         const EpisodeResult r = run_model_episode(scenario, scenario.demand(t.demand), t.policy, seed, policy_threads);
         rows[i] = make_row(scenario.name, "model", t.demand, t.policy, t.episode, seed, r);

@@ -4,6 +4,7 @@
 // alone and results are stored by task index, so the output is identical for any number
 // of jobs.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,24 @@ struct EvalSpec {
 uint64_t episode_seed(uint64_t seed, int episode);
 
 std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec);
+
+struct EpisodeResult;
+// One episode of some world: (demand level, policy, seed, thread budget) -> result.
+using EpisodeRunner = std::function<EpisodeResult(const std::string& demand, const std::string& policy,
+                                                  uint64_t seed, int threads)>;
+struct EvalTask {
+  std::string demand, policy;
+  int episode;
+};
+// The tasks of an evaluation in their fixed order (demand, policy, episode).
+std::vector<EvalTask> eval_tasks(const EvalSpec& spec);
+// Runs the tasks with index % shards == shard, one at a time (worlds that are not
+// thread-safe: libsumo holds one simulation per process), in task order.
+std::vector<ResultRow> run_evaluation_serial(const std::string& scenario_name, const std::string& world,
+                                             const EvalSpec& spec, const EpisodeRunner& runner, int shard = 0,
+                                             int shards = 1);
+// Orders rows from shards into task order; throws when one is missing.
+std::vector<ResultRow> merge_shards(const EvalSpec& spec, const std::vector<ResultRow>& rows);
 
 // Per-request wait statistics (minutes) into a row.
 void fill_wait_stats(const std::vector<double>& waits_min, ResultRow& row);

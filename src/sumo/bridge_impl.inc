@@ -82,6 +82,7 @@ class BRIDGE_CLASS : public SumoBridge {
       const std::string road = API::Vehicle::getRoadID(id);
       s.moving = API::Vehicle::getSpeed(id) > 0.1;
       if (index >= 0 && index < static_cast<int>(route.size())) s.edge = route[index];
+      if (!route.empty()) s.target_edge = route.back();
       const bool internal = !road.empty() && road[0] == ':';
       const double pos = API::Vehicle::getLanePosition(id);
       s.lane_position = (!internal && pos > -1e6) ? pos : 0;
@@ -94,13 +95,29 @@ class BRIDGE_CLASS : public SumoBridge {
     });
   }
   void dispatch(const std::string& taxi, const std::string& reservation) override {
-    guarded(("dispatching " + taxi).c_str(), [&] { API::Vehicle::dispatchTaxi(taxi, {reservation}); });
+    guarded(("dispatching " + taxi).c_str(), [&] {
+      release_hold(taxi);
+      API::Vehicle::dispatchTaxi(taxi, {reservation});
+    });
   }
   void move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos) override {
     guarded(("moving " + taxi + " to " + edge).c_str(), [&] {
-      if (API::Vehicle::getStopState(taxi) & 1) API::Vehicle::resume(taxi);
+      release_hold(taxi);
       API::Vehicle::changeTarget(taxi, edge);
-      API::Vehicle::setStop(taxi, edge, stop_pos, 0, 1e9, libsumo::STOP_PARKING);
+      if (try_hold(taxi, edge, stop_pos)) return;
+      // Already too close to brake there, or the target is not ahead any more (a U-turn
+      // the taxi has passed): hold it at the end of whatever route SUMO found, or of the
+      // edge after that, so that it never leaves the simulation.
+      ++late_stops_;
+      const std::vector<std::string> route = API::Vehicle::getRoute(taxi);
+      const std::string last = route.empty() ? edge : route.back();
+      if (try_hold(taxi, last, API::Lane::getLength(last + "_0") - 1.0)) return;
+      for (const auto& link : API::Lane::getLinks(last + "_0")) {
+        const std::string next = API::Lane::getEdgeID(link.approachedLane);
+        API::Vehicle::changeTarget(taxi, next);
+        if (try_hold(taxi, next, API::Lane::getLength(next + "_0") - 1.0)) return;
+      }
+      throw libsumo::TraCIException("no place ahead to park the taxi");
     });
   }
   std::vector<std::string> teleporting() override {
@@ -111,7 +128,22 @@ class BRIDGE_CLASS : public SumoBridge {
   }
 
  private:
+  // Lets a held taxi go: resumes it where it is parked, or drops the parking stop it is
+  // still driving to, so that it passes the junction without braking.
+  static void release_hold(const std::string& taxi) {
+    if (API::Vehicle::getStopState(taxi) & 1) API::Vehicle::resume(taxi);
+    else if (!API::Vehicle::getStops(taxi, 1).empty()) API::Vehicle::replaceStop(taxi, 0, "");
+  }
+  static bool try_hold(const std::string& taxi, const std::string& edge, double pos) {
+    try {
+      API::Vehicle::setStop(taxi, edge, std::max(1.0, pos), 0, 1e9, libsumo::STOP_PARKING);
+      return true;
+    } catch (const libsumo::TraCIException&) {
+      return false;
+    }
+  }
   void after_close();
+  int late_stops_ = 0;
   bool running_ = false;
   int server_pid_ = -1;  // TraCI: the sumo process we started
 };

@@ -25,6 +25,7 @@ struct SumoLaunch {
 
 struct TaxiSnapshot {
   std::string edge;          // the normal edge it is on or about to enter ("" if unknown)
+  std::string target_edge;   // the last edge of its route
   double lane_position = 0;  // metres along `edge` (0 while parked: see `stopped`)
   bool stopped = false;      // parked at a stop
   bool moving = false;

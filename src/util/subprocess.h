@@ -15,4 +15,11 @@ struct SubprocessResult {
 // Runs argv[0] (looked up in PATH) with the arguments and waits for it.
 SubprocessResult run_subprocess(const std::vector<std::string>& argv);
 
+// Starts argv[0] sharing our stdout/stderr; returns its pid, or -1.
+int spawn_subprocess(const std::vector<std::string>& argv);
+// Waits for a spawned process; its exit code, -1 when killed by a signal.
+int wait_subprocess(int pid);
+// This program's own path (for worker processes).
+std::string self_executable();
+
 }  // namespace fleetplay
