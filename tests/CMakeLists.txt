@@ -33,3 +33,10 @@ target_link_libraries(cli_tests PRIVATE fleetplay_core GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 add_dependencies(cli_tests fleetplay)
 gtest_discover_tests(cli_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# Real SUMO: a libsumo-linked binary (starts fast; libsumo allows one simulation per
+# process, and gtest_discover_tests runs every test in a process of its own).
+add_executable(sumo_tests test_support.cc sumo_test.cc)
+target_link_libraries(sumo_tests PRIVATE fleetplay_cosim GTest::gtest_main)
+target_compile_definitions(sumo_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
+gtest_discover_tests(sumo_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,10 @@
 // line where there is one) on bad input; nothing crashes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
 #include "test_support.h"
 
 namespace fleetplay {
@@ -142,6 +146,44 @@ TEST(CliImport, BadInputExitsWithTwo) {
   EXPECT_NE(r.output.find("trips.csv:1"), std::string::npos) << r.output;
   for (const std::string sub : {"import-map", "import-trips", "demand"})
     EXPECT_EQ(testing::run_command(bin + " " + sub + " --help").exit_code, 0) << sub;
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// results.csv without the two timing columns, which measure this machine, not the policy.
+std::string without_timings(const std::string& csv) {
+  std::string out;
+  std::stringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
+TEST(CliSumo, RunInSumoIsTheDefaultAndEvalIsTheSameForAnyJobs) {
+  const std::string bin = testing::fleetplay_bin();
+  const std::string dir = testing::temp_dir("cli_sumo");
+  auto r = testing::run_command(bin + " run --horizon 10 --out " + dir + "/run");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("world sumo through libsumo"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/run/tripinfo.xml"));
+  r = testing::run_command(bin + " run --bridge traci --horizon 10");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const std::string common = " eval --world sumo --policies greedy,sumo:greedyClosest --demands high --episodes 3 --horizon 10 ";
+  r = testing::run_command(bin + common + "--jobs 1 --out " + dir + "/j1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = testing::run_command(bin + common + "--jobs 2 --out " + dir + "/j2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string a = testing::read_file(dir + "/j1/results.csv"), b = testing::read_file(dir + "/j2/results.csv");
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 7);
+  EXPECT_EQ(without_timings(a), without_timings(b));
+  // SUMO's dispatchers exist only in world sumo.
+  EXPECT_EQ(testing::run_command(bin + " run --world model --policy sumo:greedyClosest").exit_code, 2);
 }
 
 }  // namespace

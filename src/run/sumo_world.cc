@@ -80,6 +80,13 @@ bool is_sumo_dispatcher(const std::string& policy) {
 EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& demand, const std::string& policy_name,
                                uint64_t seed, const SumoWorldOptions& options, int policy_threads,
                                EpisodeResult* partial) {
+  return run_sumo_episode(scenario, demand, draw_episode(scenario, demand, seed), policy_name, seed, options,
+                          policy_threads, partial);
+}
+
+EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& demand, const EpisodeDraw& draw,
+                               const std::string& policy_name, uint64_t seed, const SumoWorldOptions& options,
+                               int policy_threads, EpisodeResult* partial) {
   ensure_sumo_home();
   const StreetGraph& g = *scenario.graph;
   const bool sumo_dispatch = is_sumo_dispatcher(policy_name);
@@ -88,7 +95,6 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
   if (options.sumocfg.empty() && !fs::exists(scenario.net_path)) throw InputError(scenario.net_path, 0, "cannot open the SUMO network");
   if (options.sumocfg.empty() && !fs::exists(options.vtype_file)) throw InputError(options.vtype_file, 0, "cannot open the taxi type file");
 
-  const EpisodeDraw draw = draw_episode(scenario, demand, seed);
   std::string out_dir = options.out_dir;
   const bool temporary = out_dir.empty();
   if (temporary) {
@@ -153,6 +159,10 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
   env.params = scenario.params;
   env.threads = policy_threads;
   std::unique_ptr<Policy> policy = sumo_dispatch ? nullptr : make_policy(policy_name, env);
+  if (policy) {
+    policy->begin_episode(initial_state(draw.taxi_nodes));
+    if (policy->wants_foresight()) policy->set_foresight({draw.arrivals});
+  }
   Rng policy_rng(mix_seed(seed, 0x706f6c696379ull));
 
   std::vector<LiveRequest> live;

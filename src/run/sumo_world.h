@@ -39,5 +39,9 @@ bool is_sumo_dispatcher(const std::string& policy);
 EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& demand, const std::string& policy,
                                uint64_t seed, const SumoWorldOptions& options, int policy_threads = 1,
                                EpisodeResult* partial = nullptr);
+// The same with given taxi starts and requests (tests, replayed trips).
+EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& demand, const EpisodeDraw& draw,
+                               const std::string& policy, uint64_t seed, const SumoWorldOptions& options,
+                               int policy_threads = 1, EpisodeResult* partial = nullptr);
 
 }  // namespace fleetplay

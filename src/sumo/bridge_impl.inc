@@ -13,6 +13,8 @@ auto guarded(const char* what, F&& f) -> decltype(f()) {
     throw SumoError(std::string(what) + ": " + e.what());
   } catch (const libsumo::FatalTraCIError& e) {
     throw SumoError(std::string(what) + ": the connection to SUMO was lost (" + e.what() + ")");
+  } catch (const std::exception& e) {  // libtraci's socket errors (tcpip::SocketException)
+    throw SumoError(std::string(what) + ": the connection to SUMO was lost (" + e.what() + ")");
   }
 }
 

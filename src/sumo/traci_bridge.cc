@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <thread>
 
@@ -41,15 +43,27 @@ int free_loopback_port() {
   return port;
 }
 
-bool port_open(const std::string& host, int port) {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<uint16_t>(port));
-  inet_pton(AF_INET, host == "localhost" ? "127.0.0.1" : host.c_str(), &a.sin_addr);
-  const bool ok = connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  ::close(s);
-  return ok;
+// Whether some socket listens on `port`, read from /proc/net/tcp{,6}. Probing with a
+// connection would not do: SUMO takes the first client that connects as its TraCI client
+// and quits when it hangs up.
+bool port_listening(int port) {
+  char wanted[8];
+  std::snprintf(wanted, sizeof wanted, "%04X", port);
+  for (const char* table : {"/proc/net/tcp", "/proc/net/tcp6"}) {
+    FILE* f = std::fopen(table, "r");
+    if (!f) continue;
+    char line[512];
+    bool found = false;
+    while (!found && std::fgets(line, sizeof line, f)) {
+      char local[128], remote[128], state[8];
+      if (std::sscanf(line, " %*d: %127s %127s %7s", local, remote, state) != 3) continue;
+      const char* colon = std::strrchr(local, ':');
+      found = colon && std::strcmp(colon + 1, wanted) == 0 && std::strcmp(state, "0A") == 0;
+    }
+    std::fclose(f);
+    if (found) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -84,7 +98,7 @@ void TraciBridge::start(const SumoLaunch& launch) {
         throw SumoError("sumo exited before accepting TraCI (exit code " +
                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "); see its message above");
       }
-      if (port_open(host, port)) break;
+      if (port_listening(port)) break;
       if (std::chrono::steady_clock::now() > deadline) throw SumoError("sumo did not open TraCI port " + std::to_string(port));
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }

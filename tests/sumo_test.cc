@@ -1,0 +1,223 @@
+// The co-simulation against real SUMO (no mocks): every policy serves requests, a single
+// request on a 3x3 net is boarded when it should be, TraCI against a separately started
+// sumo, both bridges agree, and SUMO's failures become clear errors.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "config/scenario_config.h"
+#include "policy/registry.h"
+#include "run/sumo_world.h"
+#include "sumo/sumo_bridge.h"
+#include "test_support.h"
+#include "util/input_error.h"
+#include "util/subprocess.h"
+
+namespace fleetplay {
+namespace {
+
+ScenarioConfig default_sumo_config(int minutes) {
+  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/default.toml");
+  c.horizon = minutes;  // in the config's one-minute epochs; for_world keeps the duration
+  c.params.values["rollout.samples"] = 200;
+  c.params.values["rollout-ce.samples"] = 100;
+  c.params.values["tss.samples"] = 30;
+  return for_world(c, "sumo");
+}
+
+SumoWorldOptions options_for(const ScenarioConfig& c, const std::string& bridge = "libsumo") {
+  SumoWorldOptions o;
+  o.bridge = bridge;
+  o.sumocfg = c.sumo.sumocfg;
+  o.vtype_file = c.sumo.vtype_file;
+  o.vtype = c.sumo.vtype;
+  return o;
+}
+
+class EveryPolicyInSumo : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryPolicyInSumo, ServesRequestsInFifteenMinutes) {
+  const ScenarioConfig c = default_sumo_config(15);
+  const Scenario s = build_scenario(c);
+  ASSERT_EQ(s.horizon, std::lround(15 * 60 / 8.0));
+  const EpisodeResult r = run_sumo_episode(s, s.demand("high"), GetParam(), 11, options_for(c));
+  EXPECT_GT(r.requests, 0);
+  EXPECT_GT(r.served, 0) << GetParam();
+  EXPECT_EQ(static_cast<int>(r.waits_min.size()), r.requests);
+  for (double w : r.waits_min) {
+    EXPECT_GE(w, 0);
+    EXPECT_LE(w, 15.0);
+  }
+}
+
+std::vector<std::string> all_policies() {
+  std::vector<std::string> names;
+  for (const auto& p : registered_policies()) names.push_back(p.name);
+  names.push_back("sumo:greedyClosest");
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRegistered, EveryPolicyInSumo, ::testing::ValuesIn(all_policies()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n)
+                             if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+// A 3x3 netgenerate grid: one taxi at a corner, one request at the opposite corner in
+// epoch 0. With the paper's one-minute epochs and one epoch per edge, greedy learns of it
+// in epoch 1, drives four edges (epochs 1-4) and SUMO boards it at the start of minute 5,
+// exactly as in the planning model.
+TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
+  const std::string dir = testing::temp_dir("sumo_3x3");
+  const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
+  ASSERT_EQ(gen.exit_code, 0) << gen.output;
+  Scenario s;
+  s.name = "grid3";
+  s.net_path = dir + "/grid.net.xml";
+  s.graph = std::make_shared<StreetGraph>(load_street_graph(s.net_path));
+  s.model = std::make_shared<PlanningModel>(*s.graph);
+  s.taxis = 1;
+  s.horizon = 10;
+  s.epoch_s = 60;
+  const StreetGraph& g = *s.graph;
+  ASSERT_EQ(g.num_nodes(), 9);
+  const int a = g.find_node("A0"), c = g.find_node("C2");
+  ASSERT_GE(a, 0);
+  ASSERT_GE(c, 0);
+  ASSERT_EQ(g.distance(a, c), 4);
+  s.demands.push_back(synthetic_demand(g, 1, 60, 6, "any"));
+  EpisodeDraw draw;
+  draw.taxi_nodes = {a};
+  draw.arrivals.resize(10);
+  Request r;
+  r.id = 0, r.pickup = c, r.dropoff = a, r.arrival = 0;
+  draw.arrivals[0].push_back(r);
+  SumoWorldOptions o;
+  o.vtype_file = testing::source_dir() + "/sumo_scenarios/taxi.vtype.xml";
+  o.out_dir = dir + "/out";
+  const EpisodeResult res = run_sumo_episode(s, s.demands[0], draw, "greedy", 1, o);
+  ASSERT_EQ(res.requests, 1);
+  ASSERT_EQ(res.served, 1);
+  // Boarded in minute 5: the taxi parks at C2 within epoch 4 and is dispatched at the start
+  // of epoch 5 to the person standing on the first street towards A0.
+  EXPECT_GE(res.waits_min[0], 5.0);
+  EXPECT_LT(res.waits_min[0], 6.0);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/tripinfo.xml"));
+}
+
+TEST(SumoWorld, BothBridgesGiveTheSameResult) {
+  const ScenarioConfig c = default_sumo_config(20);
+  const Scenario s = build_scenario(c);
+  const EpisodeResult lib = run_sumo_episode(s, s.demand("high"), "greedy", 5, options_for(c, "libsumo"));
+  const EpisodeResult traci = run_sumo_episode(s, s.demand("high"), "greedy", 5, options_for(c, "traci"));
+  EXPECT_GT(lib.served, 0);
+  EXPECT_EQ(lib.requests, traci.requests);
+  EXPECT_EQ(lib.served, traci.served);
+  EXPECT_EQ(lib.waits_min, traci.waits_min);
+  EXPECT_DOUBLE_EQ(lib.total_wait_min, traci.total_wait_min);
+}
+
+// A sumo server started on its own, as a user would, with the controller connecting to it.
+int start_server(const std::string& dir, int port, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> argv = {"sumo", "-c", testing::source_dir() + "/sumo_scenarios/downtown.sumocfg",
+                                   "--remote-port", std::to_string(port), "--device.taxi.dispatch-algorithm", "traci",
+                                   "--tripinfo-output", dir + "/tripinfo.xml", "--tripinfo-output.write-unfinished",
+                                   "true", "--no-step-log", "true"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return spawn_subprocess(argv);
+}
+
+TEST(SumoWorld, TraciAgainstASeparatelyStartedServer) {
+  ensure_sumo_home();
+  const std::string dir = testing::temp_dir("sumo_remote");
+  const int port = 20000 + static_cast<int>(getpid() % 20000);
+  const int pid = start_server(dir, port);
+  ASSERT_GT(pid, 0);
+  const ScenarioConfig c = default_sumo_config(15);
+  const Scenario s = build_scenario(c);
+  SumoWorldOptions o = options_for(c, "traci");
+  o.connect = "127.0.0.1:" + std::to_string(port);
+  o.out_dir = dir;
+  EpisodeResult r;
+  for (int attempt = 0; attempt < 100; ++attempt) {  // the server needs a moment to listen
+    try {
+      r = run_sumo_episode(s, s.demand("high"), "greedy", 11, o);
+      break;
+    } catch (const InputError& e) {
+      if (attempt == 99) FAIL() << e.what();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  EXPECT_EQ(wait_subprocess(pid), 0);
+  EXPECT_GT(r.requests, 0);
+  EXPECT_GT(r.served, 0);
+}
+
+TEST(SumoFaults, MissingNetAndBadOptionAreInputErrors) {
+  ScenarioConfig c = default_sumo_config(5);
+  const Scenario s = build_scenario(c);
+  SumoWorldOptions o = options_for(c);
+  o.sumocfg = "/nonexistent/city.sumocfg";
+  try {
+    run_sumo_episode(s, s.demand("low"), "greedy", 1, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/city.sumocfg"), std::string::npos) << e.what();
+  }
+  o = options_for(c, "traci");
+  o.extra_args = {"--no-such-option", "1"};
+  try {
+    run_sumo_episode(s, s.demand("low"), "greedy", 1, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("SUMO failed to start"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SumoFaults, SumoDyingMidRunIsReportedWithTheResultsSoFar) {
+  ensure_sumo_home();
+  const std::string dir = testing::temp_dir("sumo_dies");
+  const int port = 40000 + static_cast<int>(getpid() % 20000);
+  const int pid = start_server(dir, port);
+  ASSERT_GT(pid, 0);
+  ScenarioConfig c = default_sumo_config(60);
+  c.params.values["rollout.samples"] = 3000;  // slow enough to be killed half way
+  const Scenario s = build_scenario(c);
+  SumoWorldOptions o = options_for(c, "traci");
+  o.connect = "127.0.0.1:" + std::to_string(port);
+  o.out_dir = dir;
+  std::thread killer([pid] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    kill(pid, SIGKILL);
+  });
+  EpisodeResult partial;
+  bool failed = false;
+  for (int attempt = 0; attempt < 100 && !failed; ++attempt) {
+    try {
+      run_sumo_episode(s, s.demand("high"), "rollout", 11, o, 1, &partial);
+      ADD_FAILURE() << "the episode should not complete";
+      break;
+    } catch (const SumoError& e) {
+      failed = true;
+      EXPECT_NE(std::string(e.what()).find("connection to SUMO was lost"), std::string::npos) << e.what();
+    } catch (const InputError&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));  // not listening yet
+    }
+  }
+  killer.join();
+  wait_subprocess(pid);
+  EXPECT_TRUE(failed);
+  EXPECT_GT(partial.requests, 0);  // what was injected before SUMO went away is reported
+  EXPECT_EQ(static_cast<int>(partial.waits_min.size()), partial.requests);
+}
+
+}  // namespace
+}  // namespace fleetplay
