@@ -69,6 +69,8 @@ bool port_listening(int port) {
 }  // namespace
 
 void TraciBridge::start(const SumoLaunch& launch) {
+  // A write to a SUMO that died must fail with an error we report, not kill us.
+  signal(SIGPIPE, SIG_IGN);
   std::string host = "127.0.0.1";
   int port = -1;
   if (!launch.connect.empty()) {
