@@ -55,6 +55,8 @@ add_library(fleetplay_core STATIC
   src/run/evaluation.cc
   src/run/results_writer.cc
   src/run/chart.cc
+  src/run/ride_edges.cc
+  src/run/replay.cc
   src/config/scenario_config.cc
   src/util/progress.cc
   src/util/subprocess.cc

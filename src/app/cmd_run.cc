@@ -7,6 +7,9 @@
 #include "policy/registry.h"
 #include "run/episode.h"
 #include "run/evaluation.h"
+#include "demand/cabspotting.h"
+#include "demand/hourly_demand.h"
+#include "run/replay.h"
 #include "run/results_writer.h"
 #include "run/sumo_world.h"
 #include "sumo/sumo_bridge.h"
@@ -25,7 +28,16 @@ Command add_run_command(CLI::App& app) {
   auto gui = std::make_shared<bool>(false);
   auto verbose = std::make_shared<bool>(false);
   auto out = std::make_shared<std::string>();
+  auto replay = std::make_shared<std::string>();
+  auto replay_start = std::make_shared<std::string>();
+  auto utc_offset = std::make_shared<double>(-7);
+  auto routes = std::make_shared<std::string>();
   opts->add_to(*cmd);
+  cmd->add_option("--replay", *replay, "replay real trips (trips.csv of import-trips) as the requests instead of sampling");
+  cmd->add_option("--replay-start", *replay_start, "local start of the replayed window, \"YYYY-MM-DD HH:MM\"");
+  cmd->add_option("--utc-offset", *utc_offset, "local time minus UTC in hours for --replay-start (San Francisco 2008: -7)");
+  cmd->add_option("--write-routes", *routes,
+                  "also write the episode's taxis and requests as a SUMO route file, for SUMO alone to serve");
   cmd->add_option("--policy", *policy,
                   "dispatch policy (default: the scenario's run.policy); in world sumo also sumo:greedyClosest, "
                   "sumo:greedy, ... for SUMO's own dispatcher");
@@ -53,6 +65,17 @@ Command add_run_command(CLI::App& app) {
     }
     const DemandModel& d = scenario.demand(level);
     const uint64_t seed = episode_seed(config.seed, 0);
+    EpisodeDraw draw = draw_episode(scenario, d, seed);
+    if (!replay->empty()) {
+      int y, mo, day, h, mi;
+      if (std::sscanf(replay_start->c_str(), "%d-%d-%d %d:%d", &y, &mo, &day, &h, &mi) != 5)
+        throw InputError("--replay-start expects \"YYYY-MM-DD HH:MM\", got '" + *replay_start + "'");
+      char date[16];
+      std::snprintf(date, sizeof date, "%04d-%02d-%02d", y, mo, day);
+      const double start = local_midnight(date, *utc_offset) + h * 3600.0 + mi * 60.0;
+      draw = replay_draw(scenario, read_trips_csv(*replay, scenario.graph->num_nodes()), start, seed);
+    }
+    if (!routes->empty()) write_sumo_routes(*routes, scenario, draw, config.sumo.vtype);
     const int threads = std::max(1u, std::thread::hardware_concurrency());
     if (!out->empty()) std::filesystem::create_directories(*out);
     EpisodeResult r;
@@ -71,13 +94,13 @@ Command add_run_command(CLI::App& app) {
       so.verbose = *verbose;
       bridge_name = so.bridge;
       try {
-        r = run_sumo_episode(scenario, d, policy_name, seed, so, threads, &r);
+        r = run_sumo_episode(scenario, d, draw, policy_name, seed, so, threads, &r);
       } catch (const SumoError& e) {
         std::fprintf(stderr, "fleetplay: SUMO failed during the run: %s\n", e.what());
         exit_code = 1;  // what was measured so far is still reported and written
       }
     } else {
-      r = run_model_episode(scenario, d, policy_name, seed, threads);
+      r = run_model_episode(scenario, d, draw, policy_name, seed, threads);
     }
     const ResultRow row = make_row(scenario.name, world_name, level, policy_name, 0, seed, r);
     std::printf("scenario   %s (%d nodes, %d edges), world %s%s\n", scenario.name.c_str(), scenario.graph->num_nodes(),

@@ -27,7 +27,11 @@ EpisodeDraw draw_episode(const Scenario& scenario, const DemandModel& demand, ui
 
 EpisodeResult run_model_episode(const Scenario& scenario, const DemandModel& demand,
                                 const std::string& policy_name, uint64_t seed, int policy_threads) {
-  const EpisodeDraw draw = draw_episode(scenario, demand, seed);
+  return run_model_episode(scenario, demand, draw_episode(scenario, demand, seed), policy_name, seed, policy_threads);
+}
+
+EpisodeResult run_model_episode(const Scenario& scenario, const DemandModel& demand, const EpisodeDraw& draw,
+                                const std::string& policy_name, uint64_t seed, int policy_threads) {
   PolicyEnv env;
   env.model = scenario.model.get();
   env.demand = &demand;

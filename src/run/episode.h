@@ -35,5 +35,8 @@ EpisodeDraw draw_episode(const Scenario& scenario, const DemandModel& demand, ui
 EpisodeResult run_model_episode(const Scenario& scenario, const DemandModel& demand,
                                 const std::string& policy_name, uint64_t seed,
                                 int policy_threads = 1);
+// The same with given taxi starts and requests (replayed trips, tests).
+EpisodeResult run_model_episode(const Scenario& scenario, const DemandModel& demand, const EpisodeDraw& draw,
+                                const std::string& policy_name, uint64_t seed, int policy_threads = 1);
 
 }  // namespace fleetplay

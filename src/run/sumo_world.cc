@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "policy/registry.h"
+#include "run/ride_edges.h"
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
 
@@ -29,32 +30,6 @@ struct LiveRequest {
   int state = 0;            // last reservation state seen
   double boarded_s = -1;    // from polling (epoch resolution) or tripinfo (exact)
 };
-
-// Where a request's person stands and where it rides to: the first edge of the shortest
-// path out of the pickup junction (near its start) and the last edge into the dropoff one.
-struct RideEdges {
-  int pickup_edge, dropoff_edge;
-};
-
-RideEdges ride_edges(const StreetGraph& g, int pickup, int dropoff, const std::vector<int>& in_edge) {
-  RideEdges r{};
-  if (pickup == dropoff) {
-    r.pickup_edge = g.neighbour_edge(pickup, 0);
-    r.dropoff_edge = in_edge[dropoff];
-    return r;
-  }
-  r.pickup_edge = g.edge_between(pickup, g.next_hop(pickup, dropoff));
-  int v = pickup, last = r.pickup_edge;
-  while (v != dropoff) {
-    const int h = g.next_hop(v, dropoff);
-    last = g.edge_between(v, h);
-    v = h;
-  }
-  r.dropoff_edge = last;
-  return r;
-}
-
-double stop_position(const GraphEdge& e) { return std::max(1.0, e.length_m - 1.0); }
 
 // Boarding times from SUMO's tripinfo: personinfo/ride@depart (-1 while never boarded).
 void read_boardings(const std::string& path, std::unordered_map<std::string, double>& boarded) {
@@ -129,10 +104,7 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
     throw InputError(std::string("SUMO failed to start: ") + e.what());
   }
 
-  // Per node an edge entering it (taxis park at its end); edge ids to graph edges.
-  std::vector<int> in_edge(g.num_nodes(), -1);
-  for (int e = 0; e < g.num_edges(); ++e)
-    if (in_edge[g.edge(e).to] < 0) in_edge[g.edge(e).to] = e;
+  const std::vector<int> in_edge = parking_edges(g);
   std::unordered_map<std::string, int> edge_index;
   for (int e = 0; e < g.num_edges(); ++e) edge_index.emplace(g.edge(e).id, e);
   double mean_speed = 0;
@@ -148,7 +120,7 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
   for (int l = 0; l < m; ++l) {
     taxi_id[l] = "taxi" + std::to_string(l);
     const GraphEdge& e = g.edge(in_edge[draw.taxi_nodes[l]]);
-    sumo->add_taxi(taxi_id[l], options.vtype, e.id, stop_position(e));
+    sumo->add_taxi(taxi_id[l], options.vtype, e.id, parking_position(e));
   }
 
   PolicyEnv env;
@@ -271,7 +243,7 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
           } else if (c.type == ControlType::kMove) {
             const int e = g.edge_between(a.node, c.target);
             if (e < 0) continue;
-            sumo->move_and_hold(taxi_id[l], g.edge(e).id, stop_position(g.edge(e)));
+            sumo->move_and_hold(taxi_id[l], g.edge(e).id, parking_position(g.edge(e)));
           }
         }
       }
@@ -291,7 +263,7 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
           std::fprintf(stderr, "fleetplay: warning: request %s from %s to %s has no route in SUMO: rejected\n",
                        q.person.c_str(), g.node(r.pickup).id.c_str(), g.node(r.dropoff).id.c_str());
         } else {
-          sumo->add_request(q.person, from.id, std::min(5.0, from.length_m / 2), to.id);
+          sumo->add_request(q.person, from.id, pickup_position(from), to.id);
         }
         by_person[q.person] = live.size();
         live.push_back(q);

@@ -1,0 +1,24 @@
+#pragma once
+// Where requests and taxis sit on SUMO's edges, shared by the co-simulation and the
+// route files for SUMO alone so that both serve exactly the same persons.
+#include <vector>
+
+#include "graph/street_graph.h"
+
+namespace fleetplay {
+
+// Per node an edge entering it: taxis standing "at" a junction park at its end.
+std::vector<int> parking_edges(const StreetGraph& g);
+
+// A person at the pickup junction stands near the start of the first street of the
+// shortest path to the dropoff and rides to the end of its last street.
+struct RideEdges {
+  int pickup_edge, dropoff_edge;
+};
+RideEdges ride_edges(const StreetGraph& g, int pickup, int dropoff, const std::vector<int>& parking);
+
+// Positions on those edges.
+inline double parking_position(const GraphEdge& e) { return e.length_m > 2.0 ? e.length_m - 1.0 : e.length_m / 2; }
+inline double pickup_position(const GraphEdge& e) { return e.length_m > 10.0 ? 5.0 : e.length_m / 2; }
+
+}  // namespace fleetplay
