@@ -9,6 +9,7 @@
 #include "demand/hourly_demand.h"
 #include "graph/map_import.h"
 #include "graph/projection.h"
+#include "run/replay.h"
 #include "test_support.h"
 #include "util/input_error.h"
 
@@ -127,6 +128,35 @@ TEST(CabspottingImport, HandWrittenTracesGiveExactlyTheExpectedTrips) {
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[1].dropoff_node, trips[1].dropoff_node);
   EXPECT_THROW(read_trips_csv(dir + "/trips.csv", 2), InputError);  // nodes of another net
+}
+
+TEST(Replay, TripsInTheWindowBecomeRequestsAndOffMapDropoffsTheNearestNode) {
+  const GeoSquare sq;
+  Scenario sc;
+  sc.graph = std::make_shared<StreetGraph>(parse_sumo_net(sq.xml, "square.net.xml"), GraphOptions{});
+  sc.model = std::make_shared<PlanningModel>(*sc.graph);
+  sc.taxis = 2;
+  sc.horizon = 10;
+  sc.epoch_s = 60;
+  sc.demands.push_back(synthetic_demand(*sc.graph, 1, 60, 6, "any"));
+  const StreetGraph& g = *sc.graph;
+  std::vector<Trip> trips(4);
+  trips[0].request_time_s = 1000 + 130, trips[0].pickup_node = 0, trips[0].dropoff_node = 2;  // epoch 2
+  trips[1].request_time_s = 1000 + 10, trips[1].pickup_node = 1, trips[1].dropoff_node = -1;  // epoch 0, leaves
+  trips[1].dropoff_lat = GeoSquare::lat0 + 5000 / 111000.0, trips[1].dropoff_lon = GeoSquare::lon0 + 150 / 87900.0;
+  trips[2].request_time_s = 1000 + 700, trips[2].pickup_node = 0;  // after the window
+  trips[3].request_time_s = 1000 + 20, trips[3].pickup_node = -1, trips[3].dropoff_node = 3;  // only ends here
+  const EpisodeDraw d = replay_draw(sc, trips, 1000, 7);
+  ASSERT_EQ(d.taxi_nodes.size(), 2u);
+  ASSERT_EQ(d.arrivals[0].size(), 1u);
+  EXPECT_EQ(d.arrivals[0][0].pickup, 1);
+  EXPECT_EQ(d.arrivals[0][0].dropoff, g.find_node("c"));  // 5 km north of b, nearest is c (200,200)
+  EXPECT_EQ(d.arrivals[0][0].id, 0);
+  ASSERT_EQ(d.arrivals[2].size(), 1u);
+  EXPECT_EQ(d.arrivals[2][0].id, 1);
+  int total = 0;
+  for (const auto& step : d.arrivals) total += static_cast<int>(step.size());
+  EXPECT_EQ(total, 2);
 }
 
 TEST(CabspottingImport, NeedsAGeoreferencedNet) {
