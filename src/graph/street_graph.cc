@@ -186,13 +186,6 @@ void StreetGraph::compute_shortest_paths() {
   }
 }
 
-int StreetGraph::edge_between(int i, int j) const {
-  const int32_t* b = neighbours_begin(i);
-  const int32_t* e = neighbours_end(i);
-  const int32_t* it = std::lower_bound(b, e, j);
-  return (it != e && *it == j) ? adj_edge_[adj_offset_[i] + (it - b)] : -1;
-}
-
 int StreetGraph::find_node(const std::string& id) const {
   for (int i = 0; i < num_nodes(); ++i)
     if (nodes_[i].id == id) return i;

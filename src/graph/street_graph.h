@@ -77,8 +77,13 @@ class StreetGraph {
   const int32_t* neighbours_end(int i) const { return adj_target_.data() + adj_offset_[i + 1]; }
   int out_degree(int i) const { return adj_offset_[i + 1] - adj_offset_[i]; }
   int32_t neighbour_edge(int i, int k) const { return adj_edge_[adj_offset_[i] + k]; }
-  // Edge index from i to j, or -1.
-  int edge_between(int i, int j) const;
+  // Edge index from i to j, or -1. Inline and linear: street degrees are small, and the
+  // planning model's step asks for every move.
+  int edge_between(int i, int j) const {
+    for (int k = adj_offset_[i]; k < adj_offset_[i + 1]; ++k)
+      if (adj_target_[k] == j) return adj_edge_[k];
+    return -1;
+  }
 
   // Shortest travel time from i to j in epochs (kUnreachable never occurs after restriction).
   int32_t distance(int i, int j) const { return dist_[static_cast<size_t>(i) * nodes_.size() + j]; }

@@ -96,13 +96,15 @@ SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::stri
       ++net.skipped_internal_edges;
       continue;
     }
-    const long line = line_of_offset(xml, e.offset_debug());
+    // The line is counted only for an error message: counting it for every edge made
+    // reading a city-sized net quadratic.
+    auto line = [&] { return line_of_offset(xml, e.offset_debug()); };
     NetEdge edge;
     edge.id = e.attribute("id").value();
     const auto from = junction_index.find(e.attribute("from").value());
     const auto to = junction_index.find(e.attribute("to").value());
     if (from == junction_index.end() || to == junction_index.end())
-      throw InputError(name, line,
+      throw InputError(name, line(),
                        "edge '" + edge.id + "' connects junctions that the network does not define ('" +
                            e.attribute("from").value() + "' -> '" + e.attribute("to").value() + "')");
     edge.from = from->second;
@@ -117,13 +119,13 @@ SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::stri
       edge.length_m = std::max(edge.length_m, attribute_number(lane, "length", name, xml));
       edge.speed_ms = std::max(edge.speed_ms, attribute_number(lane, "speed", name, xml));
     }
-    if (!any_lane) throw InputError(name, line, "edge '" + edge.id + "' has no <lane>");
+    if (!any_lane) throw InputError(name, line(), "edge '" + edge.id + "' has no <lane>");
     if (!permitted) {
       ++net.skipped_forbidden_edges;
       continue;
     }
     if (edge.speed_ms <= 0)
-      throw InputError(name, line, "edge '" + edge.id + "' has a non-positive lane speed");
+      throw InputError(name, line(), "edge '" + edge.id + "' has a non-positive lane speed");
     net.edges.push_back(std::move(edge));
   }
   return net;
