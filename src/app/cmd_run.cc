@@ -116,6 +116,9 @@ Command add_run_command(CLI::App& app) {
                 row.mean_wait_min, row.p90_wait_min);
     std::printf("decisions  %.3f ms mean, %.3f ms max\n", r.decision_ms_mean, r.decision_ms_max);
     if (r.teleports) std::printf("teleports  %d (SUMO moved a stuck taxi)\n", r.teleports);
+    if (sumo_world)
+      std::printf("timing     %.3f s wall for the episode, %.3f s inside SUMO, controller %.2f ms per simulated minute\n",
+                  r.wall_s, r.simulator_s, 1000.0 * (r.wall_s - r.simulator_s) / (scenario.horizon * scenario.epoch_s / 60.0));
     if (!out->empty()) {
       write_results_csv(*out + "/results.csv", {row});
       std::printf("wrote      %s/results.csv%s\n", out->c_str(), sumo_world ? " and SUMO's tripinfo.xml" : "");

@@ -18,6 +18,8 @@ struct EpisodeResult {
   double decision_ms_mean = 0, decision_ms_max = 0;
   int rejected = 0;                // world sumo: requests SUMO cannot route
   int teleports = 0;               // world sumo: taxis SUMO teleported
+  double wall_s = 0;               // the episode's wall time
+  double simulator_s = 0;          // world sumo: of which inside SUMO (start, steps, close)
   // Model world only: the same in epochs, exact integers.
   int64_t total_wait_epochs = 0;   // sum_k |r_k|
   std::vector<int> waits;

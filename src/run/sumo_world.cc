@@ -97,9 +97,17 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
   launch.args.insert(launch.args.end(), common.begin(), common.end());
   launch.args.insert(launch.args.end(), options.extra_args.begin(), options.extra_args.end());
 
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  double simulator_s = 0;
+  auto timed = [&simulator_s](auto&& f) {
+    const auto t0 = Clock::now();
+    f();
+    simulator_s += std::chrono::duration<double>(Clock::now() - t0).count();
+  };
   std::unique_ptr<SumoBridge> sumo = make_sumo_bridge(options.bridge);
   try {
-    sumo->start(launch);
+    timed([&] { sumo->start(launch); });
   } catch (const SumoError& e) {
     throw InputError(std::string("SUMO failed to start: ") + e.what());
   }
@@ -165,6 +173,8 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
       r.total_wait_min += wait;
     }
     r.decision_ms_mean = decisions ? decision_ms_total / decisions : 0;
+    r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    r.simulator_s = simulator_s;
   };
 
   try {
@@ -268,9 +278,9 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
         by_person[q.person] = live.size();
         live.push_back(q);
       }
-      sumo->step_to(now + epoch);
+      timed([&] { sumo->step_to(now + epoch); });
     }
-    sumo->close();
+    timed([&] { sumo->close(); });
   } catch (const SumoError&) {
     sumo->close();
     if (partial) {
