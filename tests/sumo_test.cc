@@ -32,11 +32,8 @@ ScenarioConfig default_sumo_config(int minutes) {
 }
 
 SumoWorldOptions options_for(const ScenarioConfig& c, const std::string& bridge = "libsumo") {
-  SumoWorldOptions o;
+  SumoWorldOptions o = sumo_world_options(c);
   o.bridge = bridge;
-  o.sumocfg = c.sumo.sumocfg;
-  o.vtype_file = c.sumo.vtype_file;
-  o.vtype = c.sumo.vtype;
   return o;
 }
 

@@ -107,11 +107,8 @@ Command add_eval_command(CLI::App& app) {
     if (!sumo) {
       rows = run_evaluation(scenario, spec);
     } else {
-      SumoWorldOptions so;
-      so.bridge = bridge->empty() ? config.sumo.bridge : *bridge;
-      so.sumocfg = config.sumo.sumocfg;
-      so.vtype_file = config.sumo.vtype_file;
-      so.vtype = config.sumo.vtype;
+      SumoWorldOptions so = sumo_world_options(config);
+      if (!bridge->empty()) so.bridge = *bridge;
       const EpisodeRunner runner = [&](const std::string& d, const std::string& p, uint64_t seed, int threads) {
         return run_sumo_episode(scenario, scenario.demand(d), p, seed, so, threads);
       };

@@ -82,14 +82,11 @@ Command add_run_command(CLI::App& app) {
     std::string bridge_name;
     int exit_code = 0;
     if (sumo_world) {
-      SumoWorldOptions so;
-      so.bridge = bridge->empty() ? config.sumo.bridge : *bridge;
+      SumoWorldOptions so = sumo_world_options(config);
+      if (!bridge->empty()) so.bridge = *bridge;
       if (*gui || !connect->empty()) so.bridge = "traci";
       so.gui = *gui;
       so.connect = *connect;
-      so.sumocfg = config.sumo.sumocfg;
-      so.vtype_file = config.sumo.vtype_file;
-      so.vtype = config.sumo.vtype;
       so.out_dir = *out;
       so.verbose = *verbose;
       bridge_name = so.bridge;

@@ -12,6 +12,16 @@
 namespace fleetplay {
 namespace {
 
+// Rollout's parameters under `name` ("rollout" or "rollout-ce").
+RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name, int default_samples) {
+  RolloutOptions o;
+  o.samples = static_cast<int>(env.params.get(name + ".samples", default_samples));
+  o.lookahead = static_cast<int>(env.params.get(name + ".lookahead", 10));
+  const int threads = static_cast<int>(env.params.get(name + ".threads", 0));
+  o.threads = threads > 0 ? threads : env.threads;
+  return o;
+}
+
 struct Entry {
   PolicyInfo info;
   std::function<std::unique_ptr<Policy>(const PolicyEnv&)> make;
@@ -26,23 +36,15 @@ const std::vector<Entry>& entries() {
          {"lookahead", 10, 0, 1000, "base-policy steps t before truncation"},
          {"threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"}}},
        [](const PolicyEnv& env) {
-         RolloutOptions o;
-         o.samples = static_cast<int>(env.params.get("rollout.samples", 5000));
-         o.lookahead = static_cast<int>(env.params.get("rollout.lookahead", 10));
-         const int threads = static_cast<int>(env.params.get("rollout.threads", 0));
-         o.threads = threads > 0 ? threads : env.threads;
-         return std::make_unique<RolloutPolicy>(env, o, std::make_unique<GreedyHeuristic>(env.model->graph()));
+         return std::make_unique<RolloutPolicy>(env, rollout_options(env, "rollout", 5000),
+                                                std::make_unique<GreedyHeuristic>(env.model->graph()));
        }},
       {{"rollout-ce", "one-agent-at-a-time rollout over auction with certainty-equivalent futures (Sec. IV-H)",
         {{"samples", 2000, 1, 1e7, "Monte-Carlo trajectories per candidate control"},
          {"lookahead", 10, 0, 1000, "base-policy steps t before truncation"},
          {"threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"}}},
        [](const PolicyEnv& env) {
-         RolloutOptions o;
-         o.samples = static_cast<int>(env.params.get("rollout-ce.samples", 2000));
-         o.lookahead = static_cast<int>(env.params.get("rollout-ce.lookahead", 10));
-         const int threads = static_cast<int>(env.params.get("rollout-ce.threads", 0));
-         o.threads = threads > 0 ? threads : env.threads;
+         RolloutOptions o = rollout_options(env, "rollout-ce", 2000);
          o.certainty_equivalent = true;
          return std::make_unique<RolloutPolicy>(env, o, std::make_unique<AuctionHeuristic>(env.model->graph()));
        }},

@@ -45,6 +45,15 @@ void read_boardings(const std::string& path, std::unordered_map<std::string, dou
 
 }  // namespace
 
+SumoWorldOptions sumo_world_options(const ScenarioConfig& config) {
+  SumoWorldOptions o;
+  o.bridge = config.sumo.bridge;
+  o.sumocfg = config.sumo.sumocfg;
+  o.vtype_file = config.sumo.vtype_file;
+  o.vtype = config.sumo.vtype;
+  return o;
+}
+
 bool is_sumo_dispatcher(const std::string& policy) {
   if (policy.rfind("sumo:", 0) != 0) return false;
   for (const char* d : kSumoDispatchers)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "config/scenario_config.h"
 #include "run/episode.h"
 #include "run/scenario.h"
 
@@ -30,6 +31,9 @@ struct SumoWorldOptions {
   std::vector<std::string> extra_args;
   bool verbose = false;            // log teleports and rejected requests
 };
+
+// The options a scenario's [sumo] table sets (bridge, configuration, taxi type).
+SumoWorldOptions sumo_world_options(const ScenarioConfig& config);
 
 // SUMO's own dispatch algorithms usable as "sumo:NAME" policies.
 bool is_sumo_dispatcher(const std::string& policy);
