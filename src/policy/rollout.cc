@@ -68,9 +68,12 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
   const bool no_requests = x.outstanding.empty();
   pool_->run_on_all([&](int w) {
     Worker& wk = workers_[w];
-    wk.q.assign(num_candidates, 0);
     wk.controls.resize(x.agents.size());
-    wk.steps = 0;
+    // Sums in locals, written back once: workers' counters share cache lines otherwise.
+    int64_t q[64] = {0};
+    std::vector<int64_t> q_heap(num_candidates > 64 ? num_candidates : 0, 0);
+    int64_t* sums = num_candidates > 64 ? q_heap.data() : q;
+    int64_t steps_done = 0;
     Controls first = chosen_;
     const int begin = static_cast<int>(static_cast<int64_t>(samples) * w / threads);
     const int end = static_cast<int>(static_cast<int64_t>(samples) * (w + 1) / threads);
@@ -87,10 +90,12 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
           cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
         }
         if (truncated) cost += static_cast<int64_t>(st.outstanding.size());
-        wk.q[c] += cost;
-        wk.steps += steps;
+        sums[c] += cost;
+        steps_done += steps;
       }
     }
+    wk.q.assign(sums, sums + num_candidates);
+    wk.steps = steps_done;
   });
   last_q_.assign(num_candidates, 0);
   for (const Worker& wk : workers_) {

@@ -44,7 +44,7 @@ class RolloutPolicy : public Policy {
   const Controls& last_candidates() const { return candidates_; }
 
  private:
-  struct Worker {
+  struct alignas(64) Worker {
     std::unique_ptr<BaseHeuristic> base;
     State scratch;
     Controls controls;
