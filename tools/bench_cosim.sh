@@ -16,7 +16,7 @@ median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
 for bridge in libsumo traci; do
   for i in $(seq "$REPS"); do
-    "$FP" run --bridge "$bridge" --policy greedy --demand "$DEMAND" | awk '/^timing/ {print $2, $6, $9}'
+    "$FP" run --bridge "$bridge" --policy greedy --demand "$DEMAND" | awk '/^timing/ {print $2, $8, $13}'
   done > "$TMP/$bridge"
   printf "%-8s episode wall %s s, inside SUMO %s s, controller %s ms per simulated minute\n" "$bridge" \
     "$(cut -d' ' -f1 "$TMP/$bridge" | median)" "$(cut -d' ' -f2 "$TMP/$bridge" | median)" \
