@@ -188,3 +188,17 @@ TEST(CliSumo, RunInSumoIsTheDefaultAndEvalIsTheSameForAnyJobs) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+TEST(CliSumo, GuiRunsInSumoGui) {
+  if (testing::run_command("command -v xvfb-run && command -v sumo-gui").exit_code != 0)
+    GTEST_SKIP() << "xvfb-run or sumo-gui is not installed (tools/setup.sh installs them)";
+  const auto r = testing::run_command("xvfb-run -a " + testing::fleetplay_bin() + " run --gui --demand high --horizon 10");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("through traci + sumo-gui"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -13,6 +13,7 @@ PACKAGES=(
   libeigen3-dev libpugixml-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   coinor-libcbc-dev                  # MILP solver for the oracle
   libgtest-dev libbenchmark-dev gnuplot-nox
+  xvfb xauth                         # tests run sumo-gui (fleetplay run --gui) on a virtual display
 )
 
 missing=()
