@@ -82,7 +82,6 @@ class BRIDGE_CLASS : public SumoBridge {
       const std::vector<std::string> route = API::Vehicle::getRoute(id);
       const int index = API::Vehicle::getRouteIndex(id);
       const std::string road = API::Vehicle::getRoadID(id);
-      s.moving = API::Vehicle::getSpeed(id) > 0.1;
       if (index >= 0 && index < static_cast<int>(route.size())) s.edge = route[index];
       if (!route.empty()) s.target_edge = route.back();
       const bool internal = !road.empty() && road[0] == ':';
@@ -110,7 +109,6 @@ class BRIDGE_CLASS : public SumoBridge {
       // Already too close to brake there, or the target is not ahead any more (a U-turn
       // the taxi has passed): hold it at the end of whatever route SUMO found, or of the
       // edge after that, so that it never leaves the simulation.
-      ++late_stops_;
       const std::vector<std::string> route = API::Vehicle::getRoute(taxi);
       const std::string last = route.empty() ? edge : route.back();
       if (try_hold(taxi, last, API::Lane::getLength(last + "_0") - 1.0)) return;
@@ -145,7 +143,6 @@ class BRIDGE_CLASS : public SumoBridge {
     }
   }
   void after_close();
-  int late_stops_ = 0;
   bool running_ = false;
   int server_pid_ = -1;  // TraCI: the sumo process we started
 };

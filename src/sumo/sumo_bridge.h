@@ -28,7 +28,6 @@ struct TaxiSnapshot {
   std::string target_edge;   // the last edge of its route
   double lane_position = 0;  // metres along `edge` (0 while parked: see `stopped`)
   bool stopped = false;      // parked at a stop
-  bool moving = false;
   int taxi_state = 0;        // SUMO's device.taxi.state: 0 empty, 1 to pickup, 2 occupied, 3 both
   double remaining_route_m = 0;  // along its route from where it is to the route's end
 };
