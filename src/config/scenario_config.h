@@ -35,7 +35,7 @@ struct ScenarioConfig {
     std::string vtype_file;  // default: sumo_scenarios/taxi.vtype.xml of the data folder
     std::string vtype = "fleetplay_taxi";
     std::string bridge = "libsumo";
-    double epoch_s = 15;
+    double epoch_s = 8;  // about one street of a downtown grid (README, time scales)
     EdgeTime edge_time = EdgeTime::kFreeFlow;
   } sumo;
   // Defaults for `run` and `eval`.
