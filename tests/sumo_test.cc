@@ -132,27 +132,24 @@ int start_server(const std::string& dir, int port, const std::vector<std::string
   return spawn_subprocess(argv);
 }
 
+bool wait_for_server(int port) {
+  for (int i = 0; i < 1000 && !port_listening(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return port_listening(port);
+}
+
 TEST(SumoWorld, TraciAgainstASeparatelyStartedServer) {
   ensure_sumo_home();
   const std::string dir = testing::temp_dir("sumo_remote");
   const int port = 20000 + static_cast<int>(getpid() % 20000);
   const int pid = start_server(dir, port);
   ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for_server(port));
   const ScenarioConfig c = default_sumo_config(15);
   const Scenario s = build_scenario(c);
   SumoWorldOptions o = options_for(c, "traci");
   o.connect = "127.0.0.1:" + std::to_string(port);
   o.out_dir = dir;
-  EpisodeResult r;
-  for (int attempt = 0; attempt < 100; ++attempt) {  // the server needs a moment to listen
-    try {
-      r = run_sumo_episode(s, s.demand("high"), "greedy", 11, o);
-      break;
-    } catch (const InputError& e) {
-      if (attempt == 99) FAIL() << e.what();
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  }
+  const EpisodeResult r = run_sumo_episode(s, s.demand("high"), "greedy", 11, o);
   EXPECT_EQ(wait_subprocess(pid), 0);
   EXPECT_GT(r.requests, 0);
   EXPECT_GT(r.served, 0);
@@ -185,29 +182,25 @@ TEST(SumoFaults, SumoDyingMidRunIsReportedWithTheResultsSoFar) {
   const int port = 40000 + static_cast<int>(getpid() % 20000);
   const int pid = start_server(dir, port);
   ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for_server(port));
   ScenarioConfig c = default_sumo_config(60);
-  c.params.values["rollout.samples"] = 3000;  // slow enough to be killed half way
+  c.params.values["rollout.samples"] = 50000;  // ~10 s of decisions: killed long before the end
   const Scenario s = build_scenario(c);
   SumoWorldOptions o = options_for(c, "traci");
   o.connect = "127.0.0.1:" + std::to_string(port);
   o.out_dir = dir;
   std::thread killer([pid] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
     kill(pid, SIGKILL);
   });
   EpisodeResult partial;
   bool failed = false;
-  for (int attempt = 0; attempt < 100 && !failed; ++attempt) {
-    try {
-      run_sumo_episode(s, s.demand("high"), "rollout", 11, o, 1, &partial);
-      ADD_FAILURE() << "the episode should not complete";
-      break;
-    } catch (const SumoError& e) {
-      failed = true;
-      EXPECT_NE(std::string(e.what()).find("connection to SUMO was lost"), std::string::npos) << e.what();
-    } catch (const InputError&) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));  // not listening yet
-    }
+  try {
+    run_sumo_episode(s, s.demand("high"), "rollout", 11, o, 1, &partial);
+    ADD_FAILURE() << "the episode should not complete";
+  } catch (const SumoError& e) {
+    failed = true;
+    EXPECT_NE(std::string(e.what()).find("connection to SUMO was lost"), std::string::npos) << e.what();
   }
   killer.join();
   wait_subprocess(pid);

@@ -68,6 +68,10 @@ std::unique_ptr<SumoBridge> make_traci_bridge();
 // "libsumo" or "traci"; throws InputError for anything else.
 std::unique_ptr<SumoBridge> make_sumo_bridge(const std::string& kind);
 
+// Whether a TCP socket listens on `port` on this machine (from /proc/net/tcp, without
+// connecting: SUMO takes the first connection as its one TraCI client).
+bool port_listening(int port);
+
 // SUMO_HOME, defaulted to /usr/share/sumo when unset and present; throws InputError
 // when SUMO's data cannot be found.
 std::string ensure_sumo_home();

@@ -43,29 +43,6 @@ int free_loopback_port() {
   return port;
 }
 
-// Whether some socket listens on `port`, read from /proc/net/tcp{,6}. Probing with a
-// connection would not do: SUMO takes the first client that connects as its TraCI client
-// and quits when it hangs up.
-bool port_listening(int port) {
-  char wanted[8];
-  std::snprintf(wanted, sizeof wanted, "%04X", port);
-  for (const char* table : {"/proc/net/tcp", "/proc/net/tcp6"}) {
-    FILE* f = std::fopen(table, "r");
-    if (!f) continue;
-    char line[512];
-    bool found = false;
-    while (!found && std::fgets(line, sizeof line, f)) {
-      char local[128], remote[128], state[8];
-      if (std::sscanf(line, " %*d: %127s %127s %7s", local, remote, state) != 3) continue;
-      const char* colon = std::strrchr(local, ':');
-      found = colon && std::strcmp(colon + 1, wanted) == 0 && std::strcmp(state, "0A") == 0;
-    }
-    std::fclose(f);
-    if (found) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 void TraciBridge::start(const SumoLaunch& launch) {
@@ -120,6 +97,26 @@ void TraciBridge::after_close() {
     }
     server_pid_ = -1;
   }
+}
+
+bool port_listening(int port) {
+  char wanted[8];
+  std::snprintf(wanted, sizeof wanted, "%04X", port);
+  for (const char* table : {"/proc/net/tcp", "/proc/net/tcp6"}) {
+    FILE* f = std::fopen(table, "r");
+    if (!f) continue;
+    char line[512];
+    bool found = false;
+    while (!found && std::fgets(line, sizeof line, f)) {
+      char local[128], remote[128], state[8];
+      if (std::sscanf(line, " %*d: %127s %127s %7s", local, remote, state) != 3) continue;
+      const char* colon = std::strrchr(local, ':');
+      found = colon && std::strcmp(colon + 1, wanted) == 0 && std::strcmp(state, "0A") == 0;
+    }
+    std::fclose(f);
+    if (found) return true;
+  }
+  return false;
 }
 
 std::unique_ptr<SumoBridge> make_traci_bridge() { return std::make_unique<TraciBridge>(); }
