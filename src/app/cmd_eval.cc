@@ -76,7 +76,7 @@ Command add_eval_command(CLI::App& app) {
   opts->add_to(*cmd);
   cmd->add_option("--policies", *policies,
                   "comma-separated policies (default: the scenario's eval.policies); world sumo also takes "
-                  "sumo:greedyClosest and SUMO's other dispatchers");
+                  "sumo:greedyClosest and SUMO's other dispatchers:" + policy_help());
   cmd->add_option("--demands", *demands, "comma-separated demand levels (default: all of the scenario's)");
   cmd->add_option("--episodes", *episodes, "episodes per (demand, policy) (default: eval.episodes)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--jobs", *jobs, "episodes run at once (threads; processes in world sumo); results do not depend on it")

@@ -40,7 +40,7 @@ Command add_run_command(CLI::App& app) {
                   "also write the episode's taxis and requests as a SUMO route file, for SUMO alone to serve");
   cmd->add_option("--policy", *policy,
                   "dispatch policy (default: the scenario's run.policy); in world sumo also sumo:greedyClosest, "
-                  "sumo:greedy, ... for SUMO's own dispatcher");
+                  "sumo:greedy, ... for SUMO's own dispatcher:" + policy_help());
   cmd->add_option("--demand", *demand, "demand level (default: medium if the scenario has it, else its first)");
   cmd->add_option("--world", *world, "what moves the taxis: sumo (SUMO) or model (the paper's DP); default: run.world")
       ->check(CLI::IsMember({"model", "sumo"}));

@@ -23,6 +23,9 @@ Command add_import_map_command(CLI::App& app);
 Command add_import_trips_command(CLI::App& app);
 Command add_demand_command(CLI::App& app);
 
+// "greedy, rollout, ..." with one-line summaries, for --help.
+std::string policy_help();
+
 // Options shared by run and eval: --config, --seed, --taxis, --horizon, --param.
 struct ScenarioOptions {
   std::string config;

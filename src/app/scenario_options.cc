@@ -1,5 +1,7 @@
 #include "app/commands.h"
 
+#include "policy/registry.h"
+
 namespace fleetplay {
 namespace {
 std::vector<std::string>& arguments() {
@@ -10,6 +12,12 @@ std::vector<std::string>& arguments() {
 
 const std::vector<std::string>& command_line() { return arguments(); }
 void set_command_line(int argc, char** argv) { arguments().assign(argv, argv + argc); }
+
+std::string policy_help() {
+  std::string text;
+  for (const auto& p : registered_policies()) text += "\n  " + p.name + ": " + p.summary;
+  return text;
+}
 
 void ScenarioOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--config", config, "scenario file (TOML); default: the embedded downtown grid");
