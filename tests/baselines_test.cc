@@ -95,6 +95,36 @@ TEST(Tss, WithoutSamplesIsTheInstantaneousAssignment) {
   }
 }
 
+TEST(Tss, KeepsTheTaxiNearLikelyDemandFree) {
+  // 3x3 grid: a request at the centre 4, taxis at 3 and 5 (both one edge away). All future
+  // pickups appear at 0, next to the taxi at 3. The auction breaks the tie by order and
+  // sends the taxi at 3; TSS sends the taxi at 5 and keeps the one at 3 for what comes.
+  const StreetGraph g = testing::grid_graph(3, 3);
+  const PlanningModel model(g);
+  DemandModel d;
+  d.epoch_s = 60;
+  d.eta = Categorical({0.2, 0.8});
+  std::vector<double> at0(9, 0.0), anywhere(9, 1.0);
+  at0[0] = 1;
+  d.pickup = Categorical(at0);
+  d.dropoff = Categorical(anywhere);
+  PolicyEnv env;
+  env.model = &model;
+  env.demand = &d;
+  State s = initial_state({3, 5});
+  std::vector<Request> arrivals(1);
+  arrivals[0].pickup = 4, arrivals[0].dropoff = 8;
+  model.step(s, Controls(2), arrivals);
+  Rng rng(3);
+  Controls tss_u, auction_u(2);
+  TssPolicy(env, 200).decide(s, rng, tss_u);
+  InstantAssignment(g).controls(s, auction_u.data());
+  EXPECT_EQ(auction_u[0], Control::move(4));
+  EXPECT_EQ(auction_u[1], Control::stay());
+  EXPECT_EQ(tss_u[0], Control::stay());
+  EXPECT_EQ(tss_u[1], Control::move(4));
+}
+
 TEST(Oracle, IsALowerBoundAndItsPlanIsExecutedExactly) {
   Scenario sc = default_scenario();
   sc.params.values["rollout.samples"] = 300;
