@@ -145,6 +145,17 @@ TEST(StreetGraph, MultiEpochNextHopsFollowShortestPaths) {
     }
 }
 
+TEST(StreetGraph, NewEdgeTimesRecomputeShortestPaths) {
+  StreetGraph g = testing::grid_graph(1, 3);  // 0 - 1 - 2, two-way
+  ASSERT_EQ(g.distance(0, 2), 2);
+  std::vector<int32_t> epochs(g.num_edges(), 1);
+  epochs[g.edge_between(1, 2)] = 5;  // a jam from 1 to 2
+  EXPECT_TRUE(g.set_edge_epochs(epochs));
+  EXPECT_EQ(g.distance(0, 2), 6);
+  EXPECT_EQ(g.distance(2, 0), 2);
+  EXPECT_FALSE(g.set_edge_epochs(epochs));
+}
+
 TEST(StreetGraph, RespectsAllowAndDisallow) {
   EXPECT_TRUE(lane_permits(nullptr, nullptr, "taxi"));
   EXPECT_TRUE(lane_permits("passenger taxi", nullptr, "taxi"));

@@ -122,6 +122,15 @@ TEST(SumoWorld, BothBridgesGiveTheSameResult) {
   EXPECT_DOUBLE_EQ(lib.total_wait_min, traci.total_wait_min);
 }
 
+TEST(SumoWorld, EdgeTimesRefreshedFromSumo) {
+  ScenarioConfig c = default_sumo_config(15);
+  const Scenario s = build_scenario(c);
+  SumoWorldOptions o = options_for(c);
+  o.refresh_edge_times_s = 60;
+  const EpisodeResult r = run_sumo_episode(s, s.demand("high"), "rollout", 11, o);
+  EXPECT_GT(r.served, 0);
+}
+
 // A sumo server started on its own, as a user would, with the controller connecting to it.
 int start_server(const std::string& dir, int port, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> argv = {"sumo", "-c", testing::source_dir() + "/sumo_scenarios/downtown.sumocfg",

@@ -192,7 +192,8 @@ ScenarioConfig load_scenario_config(const std::string& path) {
     if (edge_time == "one-epoch") c.sumo.edge_time = EdgeTime::kOneEpoch;
     else if (edge_time == "free-flow") c.sumo.edge_time = EdgeTime::kFreeFlow;
     else r.fail(*t->get("edge_time"), "edge_time", "expected \"one-epoch\" or \"free-flow\", got \"" + edge_time + "\"");
-    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time");
+    r.number("refresh_edge_times_s", c.sumo.refresh_edge_times_s, 0, 1e6);
+    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time, refresh_edge_times_s");
   }
   if (const toml::table* t = top.table("run")) {
     TableReader r(*t, path, "run");

@@ -37,6 +37,7 @@ struct ScenarioConfig {
     std::string bridge = "libsumo";
     double epoch_s = 8;  // about one street of a downtown grid (README, time scales)
     EdgeTime edge_time = EdgeTime::kFreeFlow;
+    double refresh_edge_times_s = 0;  // 0 = free-flow times throughout
   } sumo;
   // Defaults for `run` and `eval`.
   std::string world = "model";

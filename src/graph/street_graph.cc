@@ -186,6 +186,17 @@ void StreetGraph::compute_shortest_paths() {
   }
 }
 
+bool StreetGraph::set_edge_epochs(const std::vector<int32_t>& epochs) {
+  bool changed = false;
+  for (size_t e = 0; e < edges_.size() && e < epochs.size(); ++e) {
+    const int32_t t = std::max<int32_t>(1, epochs[e]);
+    changed = changed || edges_[e].epochs != t;
+    edges_[e].epochs = t;
+  }
+  if (changed) compute_shortest_paths();
+  return changed;
+}
+
 int StreetGraph::find_node(const std::string& id) const {
   for (int i = 0; i < num_nodes(); ++i)
     if (nodes_[i].id == id) return i;

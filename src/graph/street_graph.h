@@ -91,6 +91,10 @@ class StreetGraph {
   int32_t next_hop(int i, int j) const { return next_[static_cast<size_t>(i) * nodes_.size() + j]; }
   const int32_t* distance_row(int i) const { return dist_.data() + static_cast<size_t>(i) * nodes_.size(); }
 
+  // New travel times (epochs >= 1, one per edge), e.g. SUMO's current estimates; shortest
+  // paths are recomputed. Returns whether anything changed.
+  bool set_edge_epochs(const std::vector<int32_t>& epochs);
+
   // Node index by SUMO junction id, or -1.
   int find_node(const std::string& id) const;
   // Nearest node to network coordinates (x, y), and its distance in metres.

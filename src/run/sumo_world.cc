@@ -51,6 +51,7 @@ SumoWorldOptions sumo_world_options(const ScenarioConfig& config) {
   o.sumocfg = config.sumo.sumocfg;
   o.vtype_file = config.sumo.vtype_file;
   o.vtype = config.sumo.vtype;
+  o.refresh_edge_times_s = config.sumo.refresh_edge_times_s;
   return o;
 }
 
@@ -72,7 +73,15 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
                                const std::string& policy_name, uint64_t seed, const SumoWorldOptions& options,
                                int policy_threads, EpisodeResult* partial) {
   ensure_sumo_home();
-  const StreetGraph& g = *scenario.graph;
+  // The planning model the policy plans on: the scenario's, or a private copy whose edge
+  // times follow SUMO's current travel times.
+  std::unique_ptr<StreetGraph> live_graph;
+  std::unique_ptr<PlanningModel> live_model;
+  if (options.refresh_edge_times_s > 0) {
+    live_graph = std::make_unique<StreetGraph>(*scenario.graph);
+    live_model = std::make_unique<PlanningModel>(*live_graph);
+  }
+  const StreetGraph& g = live_graph ? *live_graph : *scenario.graph;
   const bool sumo_dispatch = is_sumo_dispatcher(policy_name);
   if (!sumo_dispatch) check_policy_names({policy_name});
   if (!options.sumocfg.empty() && !fs::exists(options.sumocfg)) throw InputError(options.sumocfg, 0, "cannot open the SUMO configuration");
@@ -141,7 +150,7 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
   }
 
   PolicyEnv env;
-  env.model = scenario.model.get();
+  env.model = live_model ? live_model.get() : scenario.model.get();
   env.demand = &demand;
   env.horizon = scenario.horizon;
   env.epoch_s = epoch;
@@ -186,9 +195,17 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
     r.simulator_s = simulator_s;
   };
 
+  double next_refresh = options.refresh_edge_times_s;
+  std::vector<int32_t> sumo_epochs(g.num_edges());
   try {
     for (int k = 0; k < scenario.horizon; ++k) {
       const double now = k * epoch;
+      if (live_graph && now >= next_refresh) {
+        for (int e = 0; e < g.num_edges(); ++e)
+          sumo_epochs[e] = static_cast<int32_t>(std::lround(sumo->edge_travel_time(g.edge(e).id) / epoch));
+        live_graph->set_edge_epochs(sumo_epochs);
+        next_refresh += options.refresh_edge_times_s;
+      }
       // (a) what SUMO did: reservations and taxis.
       // (SUMO's reservation list exists only under dispatch-algorithm traci.)
       for (const ReservationInfo& r : sumo_dispatch ? std::vector<ReservationInfo>() : sumo->reservations()) {

@@ -29,6 +29,9 @@ struct SumoWorldOptions {
   std::string vtype = "fleetplay_taxi";
   std::string out_dir;             // SUMO's outputs (tripinfo.xml, ...); a temporary folder when empty
   std::vector<std::string> extra_args;
+  // Every this many simulated seconds, replace the planning model's edge times by SUMO's
+  // current travel time estimates (0 = keep the free-flow times).
+  double refresh_edge_times_s = 0;
   bool verbose = false;            // log teleports and rejected requests
 };
 

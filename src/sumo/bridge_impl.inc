@@ -123,6 +123,9 @@ class BRIDGE_CLASS : public SumoBridge {
   std::vector<std::string> teleporting() override {
     return guarded("reading teleports", [] { return API::Simulation::getStartingTeleportIDList(); });
   }
+  double edge_travel_time(const std::string& edge) override {
+    return guarded("reading an edge travel time", [&] { return API::Edge::getTraveltime(edge); });
+  }
   std::string vtype_parameter(const std::string& vtype, const std::string& key) override {
     return guarded("reading a vehicle type parameter", [&] { return API::VehicleType::getParameter(vtype, key); });
   }

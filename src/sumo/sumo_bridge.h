@@ -61,6 +61,8 @@ class SumoBridge {
   // Vehicles that began a teleport in the last step.
   virtual std::vector<std::string> teleporting() = 0;
   virtual std::string vtype_parameter(const std::string& vtype, const std::string& key) = 0;
+  // SUMO's current travel time estimate of an edge (s), from the vehicles on it now.
+  virtual double edge_travel_time(const std::string& edge) = 0;
 };
 
 std::unique_ptr<SumoBridge> make_libsumo_bridge();
