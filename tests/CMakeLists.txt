@@ -27,6 +27,12 @@ target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main ZLIB::
 target_compile_definitions(core_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 gtest_discover_tests(core_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
+# A binary of its own: it replaces the global operator new to count allocations.
+add_executable(allocation_tests test_support.cc allocation_test.cc)
+target_link_libraries(allocation_tests PRIVATE fleetplay_core GTest::gtest_main)
+target_compile_definitions(allocation_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
+gtest_discover_tests(allocation_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
 # The command line as a user runs it: exit codes and messages on bad input.
 add_executable(cli_tests test_support.cc cli_test.cc)
 target_link_libraries(cli_tests PRIVATE fleetplay_core GTest::gtest_main)
