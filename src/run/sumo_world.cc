@@ -164,7 +164,7 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
   Rng policy_rng(mix_seed(seed, 0x706f6c696379ull));
 
   std::vector<LiveRequest> live;
-  std::unordered_map<std::string, size_t> by_person, by_reservation;
+  std::unordered_map<std::string, size_t> by_person;
   std::vector<int> last_node(draw.taxi_nodes.begin(), draw.taxi_nodes.end());
   std::vector<int> carrying(m, -1);  // request index dispatched to each taxi
   EpisodeResult result;
@@ -214,7 +214,6 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
         LiveRequest& q = live[it->second];
         q.reservation = r.id;
         q.state = r.state;
-        by_reservation[r.id] = it->second;
         if ((r.state & 8) && q.boarded_s < 0) q.boarded_s = now;
       }
       for (const std::string& v : sumo->teleporting()) {
@@ -227,6 +226,8 @@ EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& dema
         for (int l = 0; l < m; ++l) {
           const TaxiSnapshot s = sumo->taxi(taxi_id[l]);
           Agent& a = state.agents[l];
+          // The node at the end of its route: where a moving taxi arrives, and where an
+          // occupied one becomes free again (the planning model lets it wait there for tau).
           const auto e = edge_index.find(s.target_edge.empty() ? s.edge : s.target_edge);
           int node = e != edge_index.end() ? g.edge(e->second).to : last_node[l];
           const double seconds_left = s.remaining_route_m / (0.8 * mean_speed);
