@@ -110,6 +110,45 @@ TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/tripinfo.xml"));
 }
 
+// SUMO's lane connections can forbid what the street graph allows: with every turn out of
+// A0->A1 deleted, a ride whose first street is A0->A1 has no route in SUMO. It is rejected
+// with a warning and counted, and the episode goes on.
+TEST(SumoWorld, UnroutableRequestIsRejectedAndCounted) {
+  ensure_sumo_home();
+  const std::string dir = testing::temp_dir("sumo_unroutable");
+  ASSERT_EQ(testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml").exit_code, 0);
+  testing::write_file(dir + "/del.con.xml",
+                      "<connections>\n  <delete from=\"A0A1\" to=\"A1A0\"/>\n  <delete from=\"A0A1\" to=\"A1A2\"/>\n"
+                      "  <delete from=\"A0A1\" to=\"A1B1\"/>\n</connections>\n");
+  const auto conv = testing::run_command("netconvert -s " + dir + "/grid.net.xml --connection-files " + dir +
+                                         "/del.con.xml --no-warnings -o " + dir + "/cut.net.xml");
+  ASSERT_EQ(conv.exit_code, 0) << conv.output;
+  Scenario s;
+  s.name = "cut";
+  s.net_path = dir + "/cut.net.xml";
+  s.graph = std::make_shared<StreetGraph>(load_street_graph(s.net_path));
+  s.model = std::make_shared<PlanningModel>(*s.graph);
+  s.taxis = 1;
+  s.horizon = 10;
+  s.epoch_s = 60;
+  const StreetGraph& g = *s.graph;
+  s.demands.push_back(synthetic_demand(g, 1, 60, 6, "any"));
+  EpisodeDraw draw;
+  draw.taxi_nodes = {g.find_node("C2")};
+  draw.arrivals.resize(10);
+  Request bad, good;
+  bad.id = 0, bad.pickup = g.find_node("A0"), bad.dropoff = g.find_node("A2"), bad.arrival = 0;
+  good.id = 1, good.pickup = g.find_node("C1"), good.dropoff = g.find_node("C0"), good.arrival = 0;
+  ASSERT_EQ(g.next_hop(bad.pickup, bad.dropoff), g.find_node("A1"));  // the ride starts on A0->A1
+  draw.arrivals[0] = {bad, good};
+  SumoWorldOptions o;
+  o.vtype_file = testing::source_dir() + "/sumo_scenarios/taxi.vtype.xml";
+  const EpisodeResult r = run_sumo_episode(s, s.demands[0], draw, "greedy", 1, o);
+  EXPECT_EQ(r.rejected, 1);
+  EXPECT_EQ(r.requests, 1);
+  EXPECT_EQ(r.served, 1);
+}
+
 TEST(SumoWorld, BothBridgesGiveTheSameResult) {
   const ScenarioConfig c = default_sumo_config(20);
   const Scenario s = build_scenario(c);
