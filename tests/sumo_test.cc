@@ -68,6 +68,20 @@ INSTANTIATE_TEST_SUITE_P(AllRegistered, EveryPolicyInSumo, ::testing::ValuesIn(a
                            return n;
                          });
 
+// One taxi, ten one-minute epochs, one epoch per street on `net` (the paper's setting).
+Scenario one_taxi_scenario(const std::string& net) {
+  Scenario s;
+  s.name = "one-taxi";
+  s.net_path = net;
+  s.graph = std::make_shared<StreetGraph>(load_street_graph(net));
+  s.model = std::make_shared<PlanningModel>(*s.graph);
+  s.taxis = 1;
+  s.horizon = 10;
+  s.epoch_s = 60;
+  s.demands.push_back(synthetic_demand(*s.graph, 1, 60, 6, "any"));
+  return s;
+}
+
 // A 3x3 netgenerate grid: one taxi at a corner, one request at the opposite corner in
 // epoch 0. With the paper's one-minute epochs and one epoch per edge, greedy learns of it
 // in epoch 1, drives four edges (epochs 1-4) and SUMO boards it at the start of minute 5,
@@ -76,21 +90,13 @@ TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
   const std::string dir = testing::temp_dir("sumo_3x3");
   const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
   ASSERT_EQ(gen.exit_code, 0) << gen.output;
-  Scenario s;
-  s.name = "grid3";
-  s.net_path = dir + "/grid.net.xml";
-  s.graph = std::make_shared<StreetGraph>(load_street_graph(s.net_path));
-  s.model = std::make_shared<PlanningModel>(*s.graph);
-  s.taxis = 1;
-  s.horizon = 10;
-  s.epoch_s = 60;
+  Scenario s = one_taxi_scenario(dir + "/grid.net.xml");
   const StreetGraph& g = *s.graph;
   ASSERT_EQ(g.num_nodes(), 9);
   const int a = g.find_node("A0"), c = g.find_node("C2");
   ASSERT_GE(a, 0);
   ASSERT_GE(c, 0);
   ASSERT_EQ(g.distance(a, c), 4);
-  s.demands.push_back(synthetic_demand(g, 1, 60, 6, "any"));
   EpisodeDraw draw;
   draw.taxi_nodes = {a};
   draw.arrivals.resize(10);
@@ -123,16 +129,8 @@ TEST(SumoWorld, UnroutableRequestIsRejectedAndCounted) {
   const auto conv = testing::run_command("netconvert -s " + dir + "/grid.net.xml --connection-files " + dir +
                                          "/del.con.xml --no-warnings -o " + dir + "/cut.net.xml");
   ASSERT_EQ(conv.exit_code, 0) << conv.output;
-  Scenario s;
-  s.name = "cut";
-  s.net_path = dir + "/cut.net.xml";
-  s.graph = std::make_shared<StreetGraph>(load_street_graph(s.net_path));
-  s.model = std::make_shared<PlanningModel>(*s.graph);
-  s.taxis = 1;
-  s.horizon = 10;
-  s.epoch_s = 60;
+  Scenario s = one_taxi_scenario(dir + "/cut.net.xml");
   const StreetGraph& g = *s.graph;
-  s.demands.push_back(synthetic_demand(g, 1, 60, 6, "any"));
   EpisodeDraw draw;
   draw.taxi_nodes = {g.find_node("C2")};
   draw.arrivals.resize(10);
