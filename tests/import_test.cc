@@ -166,13 +166,18 @@ TEST(CabspottingImport, NeedsAGeoreferencedNet) {
   EXPECT_THROW(import_cabspotting(g, NetProjection(g.location()), o, nullptr), InputError);
 }
 
-TEST(MapImport, BoxOfTheMissionGivesAStronglyConnectedGraph) {
-  REQUIRE_SHARED_DATA();
-  const std::string dir = testing::temp_dir("import_map");
+// The sf-mission-small cut (tools/build_sf_scenarios.sh) into `dir`.
+MapImportOptions mission_cut(const std::string& dir) {
   MapImportOptions o;
   o.osm_path = osm_dir() + "/sf_south_2014.osm";
   o.out_path = dir + "/small.net.xml";
   o.box = parse_geo_box("-122.4228,37.7572,-122.4152,37.7632");
+  return o;
+}
+
+TEST(MapImport, BoxOfTheMissionGivesAStronglyConnectedGraph) {
+  REQUIRE_SHARED_DATA();
+  const MapImportOptions o = mission_cut(testing::temp_dir("import_map"));
   const MapImportReport r = import_map(o);
   EXPECT_GE(r.nodes, 30);
   EXPECT_LE(r.nodes, 80);
@@ -215,11 +220,7 @@ TEST(MapImport, ClearErrors) {
 
 TEST(HourlyDemand, MissionRatesArePlausibleAndVaryOverTheDay) {
   REQUIRE_SHARED_DATA();
-  const std::string dir = testing::temp_dir("hourly_demand");
-  MapImportOptions mo;
-  mo.osm_path = osm_dir() + "/sf_south_2014.osm";
-  mo.out_path = dir + "/small.net.xml";
-  mo.box = parse_geo_box("-122.4228,37.7572,-122.4152,37.7632");
+  const MapImportOptions mo = mission_cut(testing::temp_dir("hourly_demand"));
   import_map(mo);
   const StreetGraph g = load_street_graph(mo.out_path);
   TripImportOptions o;
