@@ -41,8 +41,11 @@ add_library(fleetplay_core STATIC
   src/demand/cabspotting.cc
   src/demand/hourly_demand.cc
   src/model/planning_model.cc
-  src/policy/greedy.cc
+  src/policy/policy_params.cc
   src/policy/registry.cc
+  src/policy/base_policy.cc
+  src/policy/core_policies.cc
+  src/policy/greedy.cc
   src/policy/auction.cc
   src/policy/lookahead_scenarios.cc
   src/policy/rollout.cc
@@ -52,6 +55,8 @@ add_library(fleetplay_core STATIC
   src/util/thread_pool.cc
   src/run/scenario.cc
   src/run/episode.cc
+  src/run/model_world.cc
+  src/run/run_episode.cc
   src/run/evaluation.cc
   src/run/results_writer.cc
   src/run/chart.cc
@@ -77,7 +82,12 @@ target_include_directories(fleetplay_sumo PUBLIC src)
 target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO::libtracicpp)
 
 # The co-simulation controller: the planning core driven by SUMO through the bridge.
-add_library(fleetplay_cosim STATIC src/run/sumo_world.cc)
+add_library(fleetplay_cosim STATIC
+  src/run/sumo_world.cc
+  src/run/sumo_launch.cc
+  src/run/sumo_request.cc
+  src/run/sumo_dispatchers.cc
+)
 target_include_directories(fleetplay_cosim PUBLIC src)
 target_link_libraries(fleetplay_cosim PUBLIC fleetplay_core fleetplay_sumo)
 
@@ -85,6 +95,11 @@ target_link_libraries(fleetplay_cosim PUBLIC fleetplay_core fleetplay_sumo)
 add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc)
 target_include_directories(fleetplay_learn PUBLIC src)
 target_link_libraries(fleetplay_learn PUBLIC torch)
+
+# Every policy of the program and its worlds, assembled by explicit registration calls.
+add_library(fleetplay_registry STATIC src/app/policies.cc)
+target_include_directories(fleetplay_registry PUBLIC src)
+target_link_libraries(fleetplay_registry PUBLIC fleetplay_cosim)
 
 add_executable(fleetplay
   src/app/main.cc
@@ -94,7 +109,7 @@ add_executable(fleetplay
   src/app/cmd_graph.cc
   src/app/cmd_import.cc
 )
-target_link_libraries(fleetplay PRIVATE fleetplay_cosim fleetplay_learn CLI11::CLI11)
+target_link_libraries(fleetplay PRIVATE fleetplay_registry fleetplay_learn CLI11::CLI11)
 
 if(FLEETPLAY_BUILD_TESTS)
   enable_testing()

@@ -10,6 +10,7 @@
 
 #include "config/scenario_config.h"
 #include "policy/auction.h"
+#include "policy/greedy.h"
 #include "policy/rollout.h"
 #include "run/episode.h"
 
@@ -22,26 +23,26 @@ std::vector<State> decision_states(const Scenario& s, const DemandModel& d, uint
   State x = initial_state(draw.taxi_nodes);
   std::vector<State> out;
   Controls u(s.taxis);
-  GreedyHeuristic greedy(*s.graph);
+
   for (int k = 0; k < s.horizon; ++k) {
     bool free = false;
     for (const Agent& a : x.agents) free = free || a.available();
     if (free && !x.outstanding.empty()) out.push_back(x);
-    greedy.controls(x, u.data());
+    GreedyPolicy::decide_all(*s.graph, x, u.data());
     s.model->step(x, u, draw.arrivals[k]);
   }
   return out;
 }
 
 void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel& d, RolloutOptions o,
-                   std::unique_ptr<BaseHeuristic> base) {
+                   const BasePolicy& base) {
   const std::vector<State> states = decision_states(s, d, 7);
   PolicyEnv env;
   env.model = s.model.get();
   env.demand = &d;
   env.horizon = s.horizon;
   o.threads = static_cast<int>(bench.range(0));
-  RolloutPolicy rollout(env, o, std::move(base));
+  RolloutPolicy rollout(env, o, base);
   Rng rng(1);
   Controls u;
   size_t i = 0;
@@ -57,7 +58,7 @@ void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel
 void BM_RolloutDefaultMap(benchmark::State& bench) {
   static const Scenario s = build_scenario(load_scenario_config(default_config_path()));
   RolloutOptions o;  // 5000 x 10, the paper's
-  run_decisions(bench, s, s.demand("high"), o, std::make_unique<GreedyHeuristic>(*s.graph));
+  run_decisions(bench, s, s.demand("high"), o, BasePolicy(std::make_unique<GreedyPolicy>(*s.model), "greedy"));
 }
 BENCHMARK(BM_RolloutDefaultMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -72,7 +73,7 @@ void BM_RolloutCeLargeMap(benchmark::State& bench) {
   RolloutOptions o;
   o.samples = 2000;
   o.certainty_equivalent = true;
-  run_decisions(bench, s, s.demand("high"), o, std::make_unique<AuctionHeuristic>(*s.graph));
+  run_decisions(bench, s, s.demand("high"), o, BasePolicy(std::make_unique<AuctionPolicy>(*s.graph), "auction"));
 }
 BENCHMARK(BM_RolloutCeLargeMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

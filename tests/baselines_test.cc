@@ -52,7 +52,7 @@ TEST(Auction, MatchesTaxisToRequestsAndBoards) {
   arrivals[0].pickup = 6, arrivals[0].dropoff = 0;
   arrivals[1].pickup = 4, arrivals[1].dropoff = 0;
   model.step(s, Controls(3), arrivals);
-  InstantAssignment assign(g);
+  AuctionPolicy assign(g);
   Controls u(3);
   assign.controls(s, u.data());
   // Taxi 2 stands on request 1 and boards it; taxi 0 (2 away) beats taxi 8 (2 away) by order.
@@ -71,7 +71,7 @@ TEST(Tss, WithoutSamplesIsTheInstantaneousAssignment) {
   env.model = sc.model.get();
   env.demand = &sc.demand("high");
   TssPolicy tss(env, 0);
-  InstantAssignment assign(*sc.graph);
+  AuctionPolicy assign(*sc.graph);
   Rng rng(5);
   for (int trial = 0; trial < 40; ++trial) {
     std::vector<int32_t> taxis;
@@ -118,7 +118,7 @@ TEST(Tss, KeepsTheTaxiNearLikelyDemandFree) {
   Rng rng(3);
   Controls tss_u, auction_u(2);
   TssPolicy(env, 200).decide(s, rng, tss_u);
-  InstantAssignment(g).controls(s, auction_u.data());
+  AuctionPolicy(g).controls(s, auction_u.data());
   EXPECT_EQ(auction_u[0], Control::move(4));
   EXPECT_EQ(auction_u[1], Control::stay());
   EXPECT_EQ(tss_u[0], Control::stay());
@@ -127,21 +127,23 @@ TEST(Tss, KeepsTheTaxiNearLikelyDemandFree) {
 
 TEST(Oracle, IsALowerBoundAndItsPlanIsExecutedExactly) {
   Scenario sc = default_scenario();
-  sc.params.values["rollout.samples"] = 300;
-  sc.params.values["tss.samples"] = 50;
+  sc.params.set("rollout.samples", 300);
+  sc.params.set("tss.samples", 50);
   for (int episode = 0; episode < 2; ++episode) {
     const uint64_t seed = 1000 + episode;
     const DemandModel& d = sc.demand(episode == 0 ? "medium" : "high");
-    const EpisodeResult oracle = run_model_episode(sc, d, "oracle", seed);
+    int64_t oracle_epochs = 0;
+    const EpisodeResult oracle = testing::model_episode(sc, d, "oracle", seed, &oracle_epochs);
     // The executed plan costs what the MILP says.
     const EpisodeDraw draw = draw_episode(sc, d, seed);
     const OraclePlan plan = plan_oracle(*sc.graph, draw.taxi_nodes, draw.arrivals, sc.horizon, 60);
     ASSERT_TRUE(plan.optimal);
-    EXPECT_EQ(oracle.total_wait_epochs, std::lround(plan.objective));
+    EXPECT_EQ(oracle_epochs, std::lround(plan.objective));
     for (const std::string policy : {"greedy", "auction", "rollout", "tss"}) {
-      const EpisodeResult r = run_model_episode(sc, d, policy, seed);
+      int64_t epochs = 0;
+      const EpisodeResult r = testing::model_episode(sc, d, policy, seed, &epochs);
       EXPECT_EQ(r.requests, oracle.requests);
-      EXPECT_LE(oracle.total_wait_epochs, r.total_wait_epochs) << policy << " episode " << episode;
+      EXPECT_LE(oracle_epochs, epochs) << policy << " episode " << episode;
     }
   }
 }

@@ -15,21 +15,23 @@ Scenario default_scenario() {
 
 TEST(Episode, WaitsAddUpToTheTotalCost) {
   const Scenario s = default_scenario();
-  const EpisodeResult r = run_model_episode(s, s.demand("high"), "greedy", 123);
+  int64_t epochs = 0;
+  const EpisodeResult r = testing::model_episode(s, s.demand("high"), "greedy", 123, &epochs);
   EXPECT_GT(r.requests, 0);
-  EXPECT_EQ(static_cast<int>(r.waits.size()), r.requests);
-  int64_t sum = 0;
-  for (int w : r.waits) sum += w;
-  EXPECT_EQ(sum, r.total_wait_epochs);
+  EXPECT_EQ(static_cast<int>(r.waits_min.size()), r.requests);
+  double sum = 0;
+  for (double w : r.waits_min) sum += w;  // one-minute epochs: whole minutes, exact
+  EXPECT_EQ(sum, static_cast<double>(epochs));
+  EXPECT_EQ(r.total_wait_min, static_cast<double>(epochs));
   EXPECT_LE(r.served, r.requests);
 }
 
 TEST(Episode, SameSeedSameResultDifferentSeedDifferentDraw) {
   const Scenario s = default_scenario();
-  const EpisodeResult a = run_model_episode(s, s.demand("high"), "greedy", 5);
-  const EpisodeResult b = run_model_episode(s, s.demand("high"), "greedy", 5);
-  EXPECT_EQ(a.total_wait_epochs, b.total_wait_epochs);
-  EXPECT_EQ(a.waits, b.waits);
+  const EpisodeResult a = testing::model_episode(s, s.demand("high"), "greedy", 5);
+  const EpisodeResult b = testing::model_episode(s, s.demand("high"), "greedy", 5);
+  EXPECT_EQ(a.total_wait_min, b.total_wait_min);
+  EXPECT_EQ(a.waits_min, b.waits_min);
   const EpisodeDraw d5 = draw_episode(s, s.demand("high"), 5), d6 = draw_episode(s, s.demand("high"), 6);
   bool same_arrivals = true;
   for (int k = 0; k < s.horizon; ++k) same_arrivals = same_arrivals && d5.arrivals[k].size() == d6.arrivals[k].size();
@@ -46,9 +48,9 @@ TEST(Evaluation, IdenticalResultsForAnyNumberOfJobs) {
   spec.episodes = 12;
   spec.seed = 9;
   spec.jobs = 1;
-  const auto one = run_evaluation(s, spec);
+  const auto one = run_model_evaluation(s, spec);
   spec.jobs = 3;
-  const auto three = run_evaluation(s, spec);
+  const auto three = run_model_evaluation(s, spec);
   ASSERT_EQ(one.size(), 24u);
   ASSERT_EQ(one.size(), three.size());
   for (size_t i = 0; i < one.size(); ++i) {
@@ -69,7 +71,7 @@ TEST(Evaluation, DemandLevelsHaveTheirRates) {
   spec.demands = {"low", "medium", "high"};
   spec.episodes = 200;
   spec.jobs = 2;
-  const auto rows = run_evaluation(s, spec);
+  const auto rows = run_model_evaluation(s, spec);
   const auto sums = summarise(rows);
   ASSERT_EQ(sums.size(), 3u);
   EXPECT_NEAR(sums[0].mean_requests, 3, 0.6);

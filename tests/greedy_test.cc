@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "policy/greedy.h"
-#include "policy/registry.h"
+#include "policy/core_policies.h"
 #include "test_support.h"
 #include "util/input_error.h"
 
@@ -80,9 +80,9 @@ TEST_F(GreedyTest, ServesAFarRequestInTheExpectedEpoch) {
 }
 
 TEST(Registry, KnowsGreedyAndRejectsUnknownNames) {
-  EXPECT_TRUE(is_registered_policy("greedy"));
+  EXPECT_NE(core_policies().find("greedy"), nullptr);
   try {
-    check_policy_names({"greedy", "telepathy"});
+    core_policies().check({"greedy", "telepathy"});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("telepathy"), std::string::npos);

@@ -30,6 +30,7 @@ struct Tiny {
     demand.pickup = Categorical(pickup);
     demand.dropoff = Categorical(dropoff);
   }
+  BasePolicy greedy() const { return BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"); }
   PolicyEnv env(int horizon = 60) const {
     PolicyEnv e;
     e.model = &model;
@@ -84,7 +85,7 @@ TEST(Rollout, QFactorsEqualBruteForceEnumeration) {
   RolloutOptions o;
   o.samples = 200000;
   o.lookahead = 1;
-  RolloutPolicy rollout(tiny.env(), o, std::make_unique<GreedyHeuristic>(tiny.g));
+  RolloutPolicy rollout(tiny.env(), o, tiny.greedy());
   Rng rng(3);
   Controls decided;
   rollout.decide(x, rng, decided);
@@ -109,7 +110,7 @@ TEST(Rollout, DecisionEqualsBruteForceOneStepLookahead) {
   RolloutOptions o;
   o.samples = 200000;
   o.lookahead = 1;
-  RolloutPolicy rollout(tiny.env(), o, std::make_unique<GreedyHeuristic>(tiny.g));
+  RolloutPolicy rollout(tiny.env(), o, tiny.greedy());
   Rng rng(3);
   Controls decided;
   rollout.decide(x, rng, decided);
@@ -144,7 +145,7 @@ TEST(Rollout, SameDecisionForAnyThreadCount) {
     RolloutOptions o;
     o.samples = 3001;
     o.threads = threads;
-    RolloutPolicy rollout(tiny.env(), o, std::make_unique<GreedyHeuristic>(tiny.g));
+    RolloutPolicy rollout(tiny.env(), o, tiny.greedy());
     Rng rng(11);
     Controls u;
     rollout.decide(x, rng, u);
@@ -159,7 +160,7 @@ TEST(Rollout, KnowsTheHorizon) {
   const State x = tiny.state({4}, {{2, 0}});
   RolloutOptions o;
   o.samples = 100;
-  RolloutPolicy rollout(tiny.env(2), o, std::make_unique<GreedyHeuristic>(tiny.g));
+  RolloutPolicy rollout(tiny.env(2), o, tiny.greedy());
   Rng rng(1);
   Controls u;
   rollout.decide(x, rng, u);
@@ -169,14 +170,14 @@ TEST(Rollout, KnowsTheHorizon) {
 TEST(Rollout, ImprovesOnGreedyOverTwentyEpisodes) {
   const Scenario s = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
   Scenario fast = s;
-  fast.params.values["rollout.samples"] = 500;
+  fast.params.set("rollout.samples", 500);
   EvalSpec spec;
   spec.policies = {"greedy", "rollout"};
   spec.demands = {"high"};
   spec.episodes = 20;
   spec.jobs = 2;
   spec.seed = 2024;
-  const auto rows = run_evaluation(fast, spec);
+  const auto rows = run_model_evaluation(fast, spec);
   double greedy = 0, rollout = 0;
   for (const auto& r : rows) (r.policy == "greedy" ? greedy : rollout) += r.total_wait_min / 20;
   EXPECT_LT(rollout, greedy * 0.95) << "rollout " << rollout << " greedy " << greedy;

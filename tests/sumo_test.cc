@@ -1,5 +1,4 @@
-// The co-simulation against real SUMO (no mocks): every policy serves requests, a single
-// request on a 3x3 net is boarded when it should be, TraCI against a separately started
+// The co-simulation against real SUMO (no mocks): a single request on a 3x3 net is boarded when it should be, TraCI against a separately started
 // sumo, both bridges agree, and SUMO's failures become clear errors.
 #include <gtest/gtest.h>
 
@@ -12,7 +11,8 @@
 #include <thread>
 
 #include "config/scenario_config.h"
-#include "policy/registry.h"
+#include "app/policies.h"
+#include "run/run_episode.h"
 #include "run/sumo_world.h"
 #include "sumo/sumo_bridge.h"
 #include "test_support.h"
@@ -25,9 +25,9 @@ namespace {
 ScenarioConfig default_sumo_config(int minutes) {
   ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/default.toml");
   c.horizon = minutes;  // in the config's one-minute epochs; for_world keeps the duration
-  c.params.values["rollout.samples"] = 200;
-  c.params.values["rollout-ce.samples"] = 100;
-  c.params.values["tss.samples"] = 30;
+  c.params.set("rollout.samples", 200);
+  c.params.set("rollout-ce.samples", 100);
+  c.params.set("tss.samples", 30);
   return for_world(c, "sumo");
 }
 
@@ -37,36 +37,15 @@ SumoWorldOptions options_for(const ScenarioConfig& c, const std::string& bridge 
   return o;
 }
 
-class EveryPolicyInSumo : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(EveryPolicyInSumo, ServesRequestsInFifteenMinutes) {
-  const ScenarioConfig c = default_sumo_config(15);
-  const Scenario s = build_scenario(c);
-  ASSERT_EQ(s.horizon, std::lround(15 * 60 / 8.0));
-  const EpisodeResult r = run_sumo_episode(s, s.demand("high"), GetParam(), 11, options_for(c));
-  EXPECT_GT(r.requests, 0);
-  EXPECT_GT(r.served, 0) << GetParam();
-  EXPECT_EQ(static_cast<int>(r.waits_min.size()), r.requests);
-  for (double w : r.waits_min) {
-    EXPECT_GE(w, 0);
-    EXPECT_LE(w, 15.0);
-  }
+// One co-simulated episode of `policy` on the draw of `seed` (or on `draw`).
+EpisodeResult sumo_episode(const Scenario& s, const DemandModel& d, const std::string& policy, uint64_t seed,
+                           const SumoWorldOptions& o, const EpisodeDraw* draw = nullptr, EpisodeResult* partial = nullptr) {
+  SumoWorld world(s, o);
+  const std::unique_ptr<Policy> p = fleetplay_policies().make(policy, policy_env(s, world, d, 1));
+  EpisodeOptions options;
+  options.seed = seed;
+  return run_episode(world, *p, draw ? *draw : draw_episode(s, d, seed), options, partial);
 }
-
-std::vector<std::string> all_policies() {
-  std::vector<std::string> names;
-  for (const auto& p : registered_policies()) names.push_back(p.name);
-  names.push_back("sumo:greedyClosest");
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(AllRegistered, EveryPolicyInSumo, ::testing::ValuesIn(all_policies()),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& ch : n)
-                             if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
 
 // One taxi, ten one-minute epochs, one epoch per street on `net` (the paper's setting).
 Scenario one_taxi_scenario(const std::string& net) {
@@ -106,7 +85,7 @@ TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
   SumoWorldOptions o;
   o.vtype_file = testing::source_dir() + "/sumo_scenarios/taxi.vtype.xml";
   o.out_dir = dir + "/out";
-  const EpisodeResult res = run_sumo_episode(s, s.demands[0], draw, "greedy", 1, o);
+  const EpisodeResult res = sumo_episode(s, s.demands[0], "greedy", 1, o, &draw);
   ASSERT_EQ(res.requests, 1);
   ASSERT_EQ(res.served, 1);
   // Boarded in minute 5: the taxi parks at C2 within epoch 4 and is dispatched at the start
@@ -141,7 +120,7 @@ TEST(SumoWorld, UnroutableRequestIsRejectedAndCounted) {
   draw.arrivals[0] = {bad, good};
   SumoWorldOptions o;
   o.vtype_file = testing::source_dir() + "/sumo_scenarios/taxi.vtype.xml";
-  const EpisodeResult r = run_sumo_episode(s, s.demands[0], draw, "greedy", 1, o);
+  const EpisodeResult r = sumo_episode(s, s.demands[0], "greedy", 1, o, &draw);
   EXPECT_EQ(r.rejected, 1);
   EXPECT_EQ(r.requests, 1);
   EXPECT_EQ(r.served, 1);
@@ -150,8 +129,8 @@ TEST(SumoWorld, UnroutableRequestIsRejectedAndCounted) {
 TEST(SumoWorld, BothBridgesGiveTheSameResult) {
   const ScenarioConfig c = default_sumo_config(20);
   const Scenario s = build_scenario(c);
-  const EpisodeResult lib = run_sumo_episode(s, s.demand("high"), "greedy", 5, options_for(c, "libsumo"));
-  const EpisodeResult traci = run_sumo_episode(s, s.demand("high"), "greedy", 5, options_for(c, "traci"));
+  const EpisodeResult lib = sumo_episode(s, s.demand("high"), "greedy", 5, options_for(c, "libsumo"));
+  const EpisodeResult traci = sumo_episode(s, s.demand("high"), "greedy", 5, options_for(c, "traci"));
   EXPECT_GT(lib.served, 0);
   EXPECT_EQ(lib.requests, traci.requests);
   EXPECT_EQ(lib.served, traci.served);
@@ -164,7 +143,7 @@ TEST(SumoWorld, EdgeTimesRefreshedFromSumo) {
   const Scenario s = build_scenario(c);
   SumoWorldOptions o = options_for(c);
   o.refresh_edge_times_s = 60;
-  const EpisodeResult r = run_sumo_episode(s, s.demand("high"), "rollout", 11, o);
+  const EpisodeResult r = sumo_episode(s, s.demand("high"), "rollout", 11, o);
   EXPECT_GT(r.served, 0);
 }
 
@@ -195,7 +174,7 @@ TEST(SumoWorld, TraciAgainstASeparatelyStartedServer) {
   SumoWorldOptions o = options_for(c, "traci");
   o.connect = "127.0.0.1:" + std::to_string(port);
   o.out_dir = dir;
-  const EpisodeResult r = run_sumo_episode(s, s.demand("high"), "greedy", 11, o);
+  const EpisodeResult r = sumo_episode(s, s.demand("high"), "greedy", 11, o);
   EXPECT_EQ(wait_subprocess(pid), 0);
   EXPECT_GT(r.requests, 0);
   EXPECT_GT(r.served, 0);
@@ -207,7 +186,7 @@ TEST(SumoFaults, MissingNetAndBadOptionAreInputErrors) {
   SumoWorldOptions o = options_for(c);
   o.sumocfg = "/nonexistent/city.sumocfg";
   try {
-    run_sumo_episode(s, s.demand("low"), "greedy", 1, o);
+    sumo_episode(s, s.demand("low"), "greedy", 1, o);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/city.sumocfg"), std::string::npos) << e.what();
@@ -215,7 +194,7 @@ TEST(SumoFaults, MissingNetAndBadOptionAreInputErrors) {
   o = options_for(c, "traci");
   o.extra_args = {"--no-such-option", "1"};
   try {
-    run_sumo_episode(s, s.demand("low"), "greedy", 1, o);
+    sumo_episode(s, s.demand("low"), "greedy", 1, o);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("SUMO failed to start"), std::string::npos) << e.what();
@@ -230,7 +209,7 @@ TEST(SumoFaults, SumoDyingMidRunIsReportedWithTheResultsSoFar) {
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_for_server(port));
   ScenarioConfig c = default_sumo_config(60);
-  c.params.values["rollout.samples"] = 50000;  // ~10 s of decisions: killed long before the end
+  c.params.set("rollout.samples", 50000);  // ~10 s of decisions: killed long before the end
   const Scenario s = build_scenario(c);
   SumoWorldOptions o = options_for(c, "traci");
   o.connect = "127.0.0.1:" + std::to_string(port);
@@ -242,7 +221,7 @@ TEST(SumoFaults, SumoDyingMidRunIsReportedWithTheResultsSoFar) {
   EpisodeResult partial;
   bool failed = false;
   try {
-    run_sumo_episode(s, s.demand("high"), "rollout", 11, o, 1, &partial);
+    sumo_episode(s, s.demand("high"), "rollout", 11, o, nullptr, &partial);
     ADD_FAILURE() << "the episode should not complete";
   } catch (const SumoError& e) {
     failed = true;

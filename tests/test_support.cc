@@ -10,8 +10,23 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "policy/core_policies.h"
+#include "run/model_world.h"
+#include "run/run_episode.h"
+
 namespace fleetplay::testing {
 namespace fs = std::filesystem;
+
+EpisodeResult model_episode(const Scenario& scenario, const DemandModel& demand, const std::string& policy,
+                            uint64_t seed, int64_t* wait_epochs) {
+  ModelWorld world(scenario);
+  const std::unique_ptr<Policy> p = core_policies().make(policy, policy_env(scenario, world, demand, 1));
+  EpisodeOptions options;
+  options.seed = seed;
+  const EpisodeResult r = run_episode(world, *p, draw_episode(scenario, demand, seed), options);
+  if (wait_epochs) *wait_epochs = world.total_wait_epochs();
+  return r;
+}
 
 StreetGraph grid_graph(int rows, int cols, const GraphOptions& options) {
   std::vector<GraphNode> nodes;

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "graph/street_graph.h"
+#include "run/episode.h"
 
 namespace fleetplay::testing {
 
@@ -16,6 +17,11 @@ std::string shared_dir();  // ../shared beside it
 std::string temp_dir(const std::string& name);
 void write_file(const std::string& path, const std::string& text);
 std::string read_file(const std::string& path);
+
+// One model-world episode of a core policy on the episode draw of `seed`; the exact total
+// wait in epochs (the sum of the stage costs) in `wait_epochs` when given.
+EpisodeResult model_episode(const Scenario& scenario, const DemandModel& demand, const std::string& policy,
+                            uint64_t seed, int64_t* wait_epochs = nullptr);
 
 struct CommandResult {
   int exit_code = -1;

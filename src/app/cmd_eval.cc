@@ -4,12 +4,10 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "policy/registry.h"
+#include "app/policies.h"
 #include "run/chart.h"
-#include "run/episode.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
-#include "run/sumo_world.h"
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
 #include "util/progress.h"
@@ -75,8 +73,8 @@ Command add_eval_command(CLI::App& app) {
   auto shard_out = std::make_shared<std::string>();
   opts->add_to(*cmd);
   cmd->add_option("--policies", *policies,
-                  "comma-separated policies (default: the scenario's eval.policies); world sumo also takes "
-                  "sumo:greedyClosest and SUMO's other dispatchers:" + policy_help());
+                  "comma-separated policies (default: the scenario's eval.policies); the sumo:* policies are "
+                  "SUMO's own dispatchers (world sumo):" + policy_help());
   cmd->add_option("--demands", *demands, "comma-separated demand levels (default: all of the scenario's)");
   cmd->add_option("--episodes", *episodes, "episodes per (demand, policy) (default: eval.episodes)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--jobs", *jobs, "episodes run at once (threads; processes in world sumo); results do not depend on it")
@@ -91,9 +89,8 @@ Command add_eval_command(CLI::App& app) {
     const ScenarioConfig config = for_world(opts->load(), *world);
     EvalSpec spec;
     spec.policies = policies->empty() ? config.eval_policies : split_list(*policies);
-    const bool sumo = *world == "sumo";
-    for (const auto& p : spec.policies)
-      if (!(sumo && is_sumo_dispatcher(p))) check_policy_names({p});
+    const PolicyRegistry& registry = fleetplay_policies();
+    registry.check(spec.policies, *world);
     const Scenario scenario = build_scenario(config);
     spec.demands = demands->empty() ? (config.eval_demands.empty() ? scenario.demand_names() : config.eval_demands)
                                     : split_list(*demands);
@@ -103,24 +100,25 @@ Command add_eval_command(CLI::App& app) {
     spec.seed = config.seed;
     spec.progress = (*progress || Progress::stderr_is_terminal()) && shard->empty();
     std::filesystem::create_directories(*out);
+    SumoWorldOptions so = sumo_world_options(config);
+    if (!bridge->empty()) so.bridge = *bridge;
+    const EpisodeRunner runner =
+        episode_runner(scenario, registry, [&] { return make_world(*world, scenario, so); });
+    EvalExecution execution;
     std::vector<ResultRow> rows;
-    if (!sumo) {
-      rows = run_evaluation(scenario, spec);
+    if (*world == "model") {
+      execution.threads = spec.jobs;  // the model world is thread-safe
+      rows = run_evaluation(scenario.name, *world, spec, runner, execution);
+    } else if (!shard->empty()) {
+      if (std::sscanf(shard->c_str(), "%d/%d", &execution.shard, &execution.shards) != 2 || execution.shard < 0 ||
+          execution.shard >= execution.shards)
+        throw InputError("--shard expects i/I with 0 <= i < I, got '" + *shard + "'");
+      spec.jobs = execution.shards;  // thread budget per worker
+      write_results_csv(*shard_out, run_evaluation(scenario.name, *world, spec, runner, execution));
+      return 0;
     } else {
-      SumoWorldOptions so = sumo_world_options(config);
-      if (!bridge->empty()) so.bridge = *bridge;
-      const EpisodeRunner runner = [&](const std::string& d, const std::string& p, uint64_t seed, int threads) {
-        return run_sumo_episode(scenario, scenario.demand(d), p, seed, so, threads);
-      };
-      if (!shard->empty()) {
-        int i = 0, n = 1;
-        if (std::sscanf(shard->c_str(), "%d/%d", &i, &n) != 2 || i < 0 || i >= n)
-          throw InputError("--shard expects i/I with 0 <= i < I, got '" + *shard + "'");
-        spec.jobs = n;  // thread budget per worker
-        write_results_csv(*shard_out, run_evaluation_serial(scenario.name, "sumo", spec, runner, i, n));
-        return 0;
-      }
-      rows = spec.jobs > 1 ? run_sumo_workers(spec, *out) : run_evaluation_serial(scenario.name, "sumo", spec, runner);
+      // libsumo holds one simulation per process: more jobs are more processes.
+      rows = spec.jobs > 1 ? run_sumo_workers(spec, *out) : run_evaluation(scenario.name, *world, spec, runner, execution);
     }
     write_results_csv(*out + "/results.csv", rows);
     const std::string title = scenario.name + " — " + std::to_string(scenario.taxis) + " taxis, " +

@@ -4,14 +4,13 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "policy/registry.h"
-#include "run/episode.h"
-#include "run/evaluation.h"
+#include "app/policies.h"
 #include "demand/cabspotting.h"
 #include "demand/hourly_demand.h"
+#include "run/evaluation.h"
 #include "run/replay.h"
 #include "run/results_writer.h"
-#include "run/sumo_world.h"
+#include "run/run_episode.h"
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
 
@@ -39,8 +38,8 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--write-routes", *routes,
                   "also write the episode's taxis and requests as a SUMO route file, for SUMO alone to serve");
   cmd->add_option("--policy", *policy,
-                  "dispatch policy (default: the scenario's run.policy); in world sumo also sumo:greedyClosest, "
-                  "sumo:greedy, ... for SUMO's own dispatcher:" + policy_help());
+                  "dispatch policy (default: the scenario's run.policy); the sumo:* policies are SUMO's own "
+                  "dispatchers (world sumo):" + policy_help());
   cmd->add_option("--demand", *demand, "demand level (default: medium if the scenario has it, else its first)");
   cmd->add_option("--world", *world, "what moves the taxis: sumo (SUMO) or model (the paper's DP); default: run.world")
       ->check(CLI::IsMember({"model", "sumo"}));
@@ -56,7 +55,8 @@ Command add_run_command(CLI::App& app) {
     const ScenarioConfig config = for_world(loaded, world_name);
     const std::string policy_name = policy->empty() ? config.policy : *policy;
     const bool sumo_world = world_name == "sumo";
-    if (!(sumo_world && is_sumo_dispatcher(policy_name))) check_policy_names({policy_name});
+    const PolicyRegistry& registry = fleetplay_policies();
+    registry.check({policy_name}, world_name);
     const Scenario scenario = build_scenario(config);
     std::string level = *demand;
     if (level.empty()) {
@@ -78,26 +78,25 @@ Command add_run_command(CLI::App& app) {
     if (!routes->empty()) write_sumo_routes(*routes, scenario, draw, config.sumo.vtype);
     const int threads = std::max(1u, std::thread::hardware_concurrency());
     if (!out->empty()) std::filesystem::create_directories(*out);
+    SumoWorldOptions so = sumo_world_options(config);
+    if (!bridge->empty()) so.bridge = *bridge;
+    if (*gui || !connect->empty()) so.bridge = "traci";
+    so.gui = *gui;
+    so.connect = *connect;
+    so.out_dir = *out;
+    so.verbose = *verbose;
+    const std::string bridge_name = so.bridge;
+    const std::unique_ptr<World> world_impl = make_world(world_name, scenario, so);
+    const std::unique_ptr<Policy> p = registry.make(policy_name, policy_env(scenario, *world_impl, d, threads));
+    EpisodeOptions episode;
+    episode.seed = seed;
     EpisodeResult r;
-    std::string bridge_name;
     int exit_code = 0;
-    if (sumo_world) {
-      SumoWorldOptions so = sumo_world_options(config);
-      if (!bridge->empty()) so.bridge = *bridge;
-      if (*gui || !connect->empty()) so.bridge = "traci";
-      so.gui = *gui;
-      so.connect = *connect;
-      so.out_dir = *out;
-      so.verbose = *verbose;
-      bridge_name = so.bridge;
-      try {
-        r = run_sumo_episode(scenario, d, draw, policy_name, seed, so, threads, &r);
-      } catch (const SumoError& e) {
-        std::fprintf(stderr, "fleetplay: SUMO failed during the run: %s\n", e.what());
-        exit_code = 1;  // what was measured so far is still reported and written
-      }
-    } else {
-      r = run_model_episode(scenario, d, draw, policy_name, seed, threads);
+    try {
+      r = run_episode(*world_impl, *p, draw, episode, &r);
+    } catch (const SumoError& e) {
+      std::fprintf(stderr, "fleetplay: SUMO failed during the run: %s\n", e.what());
+      exit_code = 1;  // what was measured so far is still reported and written
     }
     const ResultRow row = make_row(scenario.name, world_name, level, policy_name, 0, seed, r);
     std::printf("scenario   %s (%d nodes, %d edges), world %s%s\n", scenario.name.c_str(), scenario.graph->num_nodes(),

@@ -1,6 +1,6 @@
 #include "app/commands.h"
 
-#include "policy/registry.h"
+#include "app/policies.h"
 
 namespace fleetplay {
 namespace {
@@ -14,9 +14,7 @@ const std::vector<std::string>& command_line() { return arguments(); }
 void set_command_line(int argc, char** argv) { arguments().assign(argv, argv + argc); }
 
 std::string policy_help() {
-  std::string text;
-  for (const auto& p : registered_policies()) text += "\n  " + p.name + ": " + p.summary;
-  return text;
+  return fleetplay_policies().help();
 }
 
 void ScenarioOptions::add_to(CLI::App& cmd) {
@@ -25,15 +23,16 @@ void ScenarioOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--taxis", taxis, "fleet size (overrides scenario.taxis)")->check(CLI::Range(1, 1000));
   cmd.add_option("--horizon", horizon, "decision epochs per episode (overrides scenario.horizon)")
       ->check(CLI::Range(1, 100000));
-  cmd.add_option("--param", params, "policy parameter POLICY.KEY=VALUE, e.g. rollout.samples=500 (repeatable)");
+  cmd.add_option("--param", params, "policy parameter POLICY.KEY=VALUE, e.g. rollout.samples=500 or rollout.base=auction "
+                 "(repeatable; each policy's keys are listed with --policy)");
 }
 
 ScenarioConfig ScenarioOptions::load() const {
-  ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config);
+  ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config, fleetplay_policies());
   if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
   if (taxis > 0) c.taxis = taxis;
   if (horizon > 0) c.horizon = horizon;
-  for (const auto& p : params) apply_param_override(c, p);
+  for (const auto& p : params) apply_param_override(c, p, fleetplay_policies());
   return c;
 }
 

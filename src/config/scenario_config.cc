@@ -97,12 +97,6 @@ class TableReader {
   std::set<std::string> seen_;
 };
 
-const PolicyInfo* find_policy_info(const std::string& name) {
-  for (const auto& p : registered_policies())
-    if (p.name == name) return &p;
-  return nullptr;
-}
-
 std::string resolve(const std::string& base_dir, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
   return (fs::path(base_dir) / path).lexically_normal().string();
@@ -115,7 +109,7 @@ std::string default_config_path() {
   return (fs::path(FLEETPLAY_DATA_DIR) / "configs" / "default.toml").string();
 }
 
-ScenarioConfig load_scenario_config(const std::string& path) {
+ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistry& registry) {
   if (!fs::exists(path)) throw InputError(path, 0, "cannot open the scenario file");
   toml::table root;
   try {
@@ -201,14 +195,14 @@ ScenarioConfig load_scenario_config(const std::string& path) {
     if (c.world != "model" && c.world != "sumo")
       r.fail(*t->get("world"), "world", "expected \"model\" or \"sumo\", got \"" + c.world + "\"");
     r.string("policy", c.policy);
-    if (!find_policy_info(c.policy)) r.fail(*t->get("policy"), "policy", "unknown policy '" + c.policy + "'");
+    if (!registry.find(c.policy)) r.fail(*t->get("policy"), "policy", "unknown policy '" + c.policy + "'");
     r.finish("world, policy");
   }
   if (const toml::table* t = top.table("eval")) {
     TableReader r(*t, path, "eval");
     r.strings("policies", c.eval_policies);
     for (const auto& p : c.eval_policies)
-      if (!find_policy_info(p)) r.fail(*t->get("policies"), "policies", "unknown policy '" + p + "'");
+      if (!registry.find(p)) r.fail(*t->get("policies"), "policies", "unknown policy '" + p + "'");
     r.strings("demands", c.eval_demands);
     r.integer("episodes", c.eval_episodes, 1, 1000000);
     r.finish("policies, demands, episodes");
@@ -217,16 +211,29 @@ ScenarioConfig load_scenario_config(const std::string& path) {
     TableReader r(*t, path, "policies");
     for (const auto& [key, node] : *t) {
       const std::string name(key.str());
-      const PolicyInfo* info = find_policy_info(name);
+      const PolicyInfo* info = registry.find(name);
       if (!info) r.fail(node, name, "not a registered policy");
       const toml::table* pt = r.table(name);
       TableReader pr(*pt, path, "policies." + name);
       std::string expected;
       for (const auto& p : info->params) {
-        double v = p.default_value;
-        pr.number(p.key, v, p.min_value, p.max_value);
-        if (pt->get(p.key)) c.params.values[name + "." + p.key] = v;
         expected += (expected.empty() ? "" : ", ") + p.key;
+        const toml::node* n = pt->get(p.key);
+        if (!n) continue;
+        if (p.kind == ParamKind::kNumber) {
+          double v = 0;
+          pr.number(p.key, v, p.min_value, p.max_value);
+          c.params.set(name + "." + p.key, v);
+        } else {
+          std::string v;
+          pr.string(p.key, v);
+          try {
+            registry.check_param(name, p.key, v, "");
+          } catch (const InputError& e) {
+            pr.fail(*n, p.key, e.what());
+          }
+          c.params.set(name + "." + p.key, v);
+        }
       }
       pr.finish(expected.empty() ? "no parameters" : expected);
     }
@@ -246,7 +253,7 @@ ScenarioConfig for_world(const ScenarioConfig& config, const std::string& world)
   return c;
 }
 
-void apply_param_override(ScenarioConfig& config, const std::string& assignment) {
+void apply_param_override(ScenarioConfig& config, const std::string& assignment, const PolicyRegistry& registry) {
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
@@ -254,22 +261,8 @@ void apply_param_override(ScenarioConfig& config, const std::string& assignment)
   const std::string policy = assignment.substr(0, dot);
   const std::string key = assignment.substr(dot + 1, eq - dot - 1);
   const std::string value = assignment.substr(eq + 1);
-  const PolicyInfo* info = find_policy_info(policy);
-  if (!info) throw InputError("--param: unknown policy '" + policy + "'");
-  for (const auto& p : info->params) {
-    if (p.key != key) continue;
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (end == value.c_str() || *end != '\0' || !(v >= p.min_value && v <= p.max_value))
-      throw InputError("--param " + policy + "." + key + ": expected a number in [" +
-                       std::to_string(p.min_value) + ", " + std::to_string(p.max_value) + "], got '" + value + "'");
-    config.params.values[policy + "." + key] = v;
-    return;
-  }
-  std::string known;
-  for (const auto& p : info->params) known += (known.empty() ? "" : ", ") + p.key;
-  throw InputError("--param: policy '" + policy + "' has no parameter '" + key + "' (known: " +
-                   (known.empty() ? "none" : known) + ")");
+  registry.check_param(policy, key, value, "--param");
+  config.params.set(policy + "." + key, value);
 }
 
 Scenario build_scenario(const ScenarioConfig& c) {

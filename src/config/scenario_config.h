@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "graph/street_graph.h"
+#include "policy/core_policies.h"
 #include "run/scenario.h"
 
 namespace fleetplay {
@@ -49,8 +50,9 @@ struct ScenarioConfig {
   PolicyParams params;
 };
 
-// Parses and validates a scenario file; throws InputError.
-ScenarioConfig load_scenario_config(const std::string& path);
+// Parses and validates a scenario file, policy names and parameters against `registry`;
+// throws InputError.
+ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistry& registry = core_policies());
 // The embedded default scenario (configs/default.toml of the installed data folder).
 std::string default_config_path();
 // Builds graph, planning model and demand levels; throws InputError.
@@ -58,7 +60,9 @@ Scenario build_scenario(const ScenarioConfig& config);
 // The config as world `world` ("model" or "sumo") runs it: for "sumo" the epoch, the
 // horizon (same duration) and the edge times of the [sumo] table. Throws InputError.
 ScenarioConfig for_world(const ScenarioConfig& config, const std::string& world);
-// Applies "name.key=value" (e.g. "rollout.samples=200"); throws InputError.
-void apply_param_override(ScenarioConfig& config, const std::string& assignment);
+// Applies "name.key=value" (e.g. "rollout.samples=200", "rollout.base=auction") checked
+// against `registry`; throws InputError.
+void apply_param_override(ScenarioConfig& config, const std::string& assignment,
+                          const PolicyRegistry& registry = core_policies());
 
 }  // namespace fleetplay

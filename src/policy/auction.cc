@@ -44,7 +44,7 @@ int64_t AuctionSolver::solve(int persons, int objects, const int64_t* benefit, i
   return total;
 }
 
-void InstantAssignment::controls(const State& state, Control* out) {
+void AuctionPolicy::controls(const State& state, Control* out) {
   const int m = static_cast<int>(state.agents.size());
   const int r = static_cast<int>(state.outstanding.size());
   matched_.assign(m, -1);
@@ -80,7 +80,14 @@ void InstantAssignment::controls(const State& state, Control* out) {
 
 void AuctionPolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
   out.resize(state.agents.size());
-  assign_.controls(state, out.data());
+  controls(state, out.data());
+}
+
+void AuctionPolicy::decide_batch(const State* const* states, int n, Rng& /*rng*/, Control* out) {
+  for (int i = 0; i < n; ++i) {
+    controls(*states[i], out);
+    out += states[i]->agents.size();
+  }
 }
 
 }  // namespace fleetplay

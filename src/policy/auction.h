@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "policy/base_heuristic.h"
 #include "policy/policy.h"
 
 namespace fleetplay {
@@ -26,10 +25,16 @@ class AuctionSolver {
   std::vector<int32_t> owner_, queue_;
 };
 
-// The assignment of available taxis to outstanding requests, as controls.
-class InstantAssignment {
+// The assignment of available taxis to outstanding requests, as a policy (and as a rollout
+// base policy: deterministic, clonable).
+class AuctionPolicy : public Policy {
  public:
-  explicit InstantAssignment(const StreetGraph& g) : g_(&g) {}
+  explicit AuctionPolicy(const StreetGraph& g) : g_(&g) {}
+  void decide(const State& state, Rng& rng, Controls& out) override;
+  std::unique_ptr<Policy> clone() const override { return std::make_unique<AuctionPolicy>(*this); }
+  void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
+
+  // The assignment's controls for every agent of `state`.
   void controls(const State& state, Control* out);
   // Request index (into state.outstanding) matched to each agent, -1 if none, from the
   // last call.
@@ -40,26 +45,6 @@ class InstantAssignment {
   AuctionSolver solver_;
   std::vector<int32_t> taxis_, assignment_, matched_;
   std::vector<int64_t> benefit_;
-};
-
-class AuctionPolicy : public Policy {
- public:
-  explicit AuctionPolicy(const PlanningModel& model) : assign_(model.graph()) {}
-  void decide(const State& state, Rng& rng, Controls& out) override;
-
- private:
-  InstantAssignment assign_;
-};
-
-// The assignment as a rollout base policy (rollout-ce).
-class AuctionHeuristic : public BaseHeuristic {
- public:
-  explicit AuctionHeuristic(const StreetGraph& g) : assign_(g) {}
-  void controls(const State& state, Control* out) override { assign_.controls(state, out); }
-  std::unique_ptr<BaseHeuristic> clone() const override { return std::make_unique<AuctionHeuristic>(*this); }
-
- private:
-  InstantAssignment assign_;
 };
 
 }  // namespace fleetplay

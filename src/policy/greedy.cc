@@ -36,13 +36,14 @@ void GreedyPolicy::decide_all(const StreetGraph& g, const State& state, Control*
 
 void GreedyPolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
   out.resize(state.agents.size());
-  decide_all(model_->graph(), state, out.data());
+  decide_all(*g_, state, out.data());
 }
 
-}  // namespace fleetplay
+void GreedyPolicy::decide_batch(const State* const* states, int n, Rng& /*rng*/, Control* out) {
+  for (int i = 0; i < n; ++i) {
+    decide_all(*g_, *states[i], out);
+    out += states[i]->agents.size();
+  }
+}
 
-#include "policy/base_heuristic.h"
-
-namespace fleetplay {
-void GreedyHeuristic::controls(const State& state, Control* out) { GreedyPolicy::decide_all(*g_, state, out); }
 }  // namespace fleetplay

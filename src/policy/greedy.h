@@ -11,16 +11,19 @@ namespace fleetplay {
 
 class GreedyPolicy : public Policy {
  public:
-  explicit GreedyPolicy(const PlanningModel& model) : model_(&model) {}
+  explicit GreedyPolicy(const PlanningModel& model) : g_(&model.graph()) {}
   void decide(const State& state, Rng& rng, Controls& out) override;
+  std::unique_ptr<Policy> clone() const override { return std::make_unique<GreedyPolicy>(*this); }
+  void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
+
   // The greedy control of one agent, given how many requests at its node are already
   // being boarded by earlier agents.
   static Control control_for(const StreetGraph& g, const State& state, int l, int boarded_here);
-  // decide() without the virtual call, for the rollout hot path.
+  // Every agent's control without a virtual call (tests, benchmarks).
   static void decide_all(const StreetGraph& g, const State& state, Control* out);
 
  private:
-  const PlanningModel* model_;
+  const StreetGraph* g_;
 };
 
 }  // namespace fleetplay

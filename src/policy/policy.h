@@ -1,32 +1,24 @@
 #pragma once
 // The policy interface every dispatcher implements (greedy, rollout, the OR baselines, the
-// GNN policies). A policy plans on the PlanningModel only, never on SUMO, so the same
+// learned policies). A policy plans on the PlanningModel only, never on SUMO, so the same
 // policy runs in the "model" world and in the SUMO co-simulation.
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "model/planning_model.h"
+#include "policy/policy_params.h"
 #include "util/rng.h"
 
 namespace fleetplay {
 
 struct DemandModel;
-
-// Named numeric parameters of policies ("rollout.samples" = 5000, ...), from the config file
-// and the command line. Policies read what they know and ignore the rest.
-struct PolicyParams {
-  std::map<std::string, double> values;
-  double get(const std::string& key, double fallback) const {
-    const auto it = values.find(key);
-    return it == values.end() ? fallback : it->second;
-  }
-};
+class PolicyRegistry;
 
 // What a policy may know when it is built: the planning model, the demand model it plans
-// with, the horizon, and its parameters.
+// with, the horizon, its parameters, and the registry (to build the policies it is made of,
+// e.g. rollout's base policy).
 struct PolicyEnv {
   const PlanningModel* model = nullptr;
   const DemandModel* demand = nullptr;
@@ -34,6 +26,7 @@ struct PolicyEnv {
   double epoch_s = 60.0;  // for reporting only
   int threads = 1;        // threads a parallel policy may use for one decision
   PolicyParams params;
+  const PolicyRegistry* registry = nullptr;
 };
 
 // Requests of a whole episode, known in advance only to clairvoyant policies (the oracle).
@@ -52,6 +45,21 @@ class Policy {
   virtual void set_foresight(const EpisodeForesight& /*future*/) {}
   // Chooses one control per agent for `state`. `rng` is the policy's own stream.
   virtual void decide(const State& state, Rng& rng, Controls& out) = 0;
+
+  // As a base policy of the rollout lookahead: an independent copy for another thread, or
+  // nullptr when this policy cannot be one (clairvoyant, or solving a program per step).
+  virtual std::unique_ptr<Policy> clone() const { return nullptr; }
+  // Controls for n states at once, states[i]'s m agents in out[i*m .. i*m+m). The lookahead
+  // steps its samples in lock-step and calls this once per step, so a learned policy can
+  // evaluate them as one batch. The default decides them one by one.
+  virtual void decide_batch(const State* const* states, int n, Rng& rng, Control* out);
+
+  // Non-empty for a policy that hands dispatching to the simulator's own dispatcher (SUMO's
+  // "greedyClosest", ...): the world then runs that and never asks decide().
+  virtual std::string delegated_dispatcher() const { return {}; }
+
+ private:
+  Controls batch_controls_;
 };
 
 }  // namespace fleetplay

@@ -1,5 +1,9 @@
 #pragma once
-// Policies by name: the one place that lists them all.
+// Policies by name. The registry is open: the core registers its policies
+// (register_core_policies), the SUMO world its dispatchers, src/learn/ the learned ones, and
+// src/app/ assembles them by explicit calls (a static library link would drop static
+// initialisers). Parameters are checked here against each policy's declared keys.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,23 +12,38 @@
 
 namespace fleetplay {
 
-struct PolicyParamInfo {
-  std::string key;  // read by the policy as "<policy>.<key>"
-  double default_value, min_value, max_value;
-  std::string help;
-};
-
 struct PolicyInfo {
   std::string name;
   std::string summary;
   std::vector<PolicyParamInfo> params;
+  bool base_capable = false;  // deterministic and clonable: usable as rollout.base
+  std::string world;          // "" = every world; else the only world it runs in
 };
 
-const std::vector<PolicyInfo>& registered_policies();
-bool is_registered_policy(const std::string& name);
-// Throws InputError naming the known policies for an unknown name.
-std::unique_ptr<Policy> make_policy(const std::string& name, const PolicyEnv& env);
-// Checks each name; throws InputError for the first unknown one.
-void check_policy_names(const std::vector<std::string>& names);
+class PolicyRegistry {
+ public:
+  using Factory = std::function<std::unique_ptr<Policy>(const PolicyEnv&)>;
+
+  // Throws std::logic_error for a name registered twice.
+  void add(PolicyInfo info, Factory make);
+  const std::vector<PolicyInfo>& policies() const { return infos_; }
+  const PolicyInfo* find(const std::string& name) const;
+  // Throws InputError naming the known policies for an unknown name, or the world a
+  // policy needs when `world` is given and it does not run there.
+  void check(const std::vector<std::string>& names, const std::string& world = "") const;
+  // Builds `name` with `env`; the declared parameters the caller did not set get their
+  // defaults, and every set value is checked (InputError). env.registry is set to this.
+  std::unique_ptr<Policy> make(const std::string& name, const PolicyEnv& env) const;
+  // Checks "policy.key" = value against the declaration; throws InputError with `where`
+  // ("FILE:LINE" or "--param") in front.
+  void check_param(const std::string& policy, const std::string& key, const std::string& value,
+                   const std::string& where) const;
+  // "name: summary" lines with their parameters, for --help.
+  std::string help() const;
+
+ private:
+  std::vector<PolicyInfo> infos_;
+  std::vector<Factory> factories_;
+};
 
 }  // namespace fleetplay

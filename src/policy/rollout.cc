@@ -7,12 +7,13 @@
 namespace fleetplay {
 
 RolloutPolicy::RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options,
-                             std::unique_ptr<BaseHeuristic> base)
-    : model_(env.model), demand_(env.demand), horizon_(env.horizon), options_(options), base_(std::move(base)) {
+                             const BasePolicy& base)
+    : model_(env.model), demand_(env.demand), horizon_(env.horizon), options_(options),
+      base_(std::make_unique<BasePolicy>(base.copy())) {
   options_.threads = std::max(1, options_.threads);
   pool_ = std::make_unique<ThreadPool>(options_.threads);
   workers_.resize(pool_->size());
-  for (auto& w : workers_) w.base = base_->clone();
+  for (auto& w : workers_) w.base = std::make_unique<BasePolicy>(base.copy());
 }
 
 void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
@@ -60,6 +61,10 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
   std::copy(chosen_.begin(), chosen_.end(), out.begin());
 }
 
+// Samples a worker advances in lock-step: enough for a batched base policy to pay, few
+// enough that the block's states stay in the first cache levels.
+constexpr int kBlockSamples = 16;
+
 // Total cost over all samples of each candidate control of `agent`, others as in chosen_.
 void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) {
   const int num_candidates = static_cast<int>(candidates_.size());
@@ -68,34 +73,23 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
   const bool no_requests = x.outstanding.empty();
   pool_->run_on_all([&](int w) {
     Worker& wk = workers_[w];
-    wk.controls.resize(x.agents.size());
     // Sums in locals, written back once: workers' counters share cache lines otherwise.
     int64_t q[64] = {0};
     std::vector<int64_t> q_heap(num_candidates > 64 ? num_candidates : 0, 0);
     int64_t* sums = num_candidates > 64 ? q_heap.data() : q;
-    int64_t steps_done = 0;
-    Controls first = chosen_;
+    wk.steps = 0;
     const int begin = static_cast<int>(static_cast<int64_t>(samples) * w / threads);
     const int end = static_cast<int>(static_cast<int64_t>(samples) * (w + 1) / threads);
+    int block[kBlockSamples];
+    int n = 0;
     for (int s = begin; s < end; ++s) {
       // Without any request now or in this future the cost is 0 whatever the control.
       if (no_requests && futures_.empty(s)) continue;
-      for (int c = 0; c < num_candidates; ++c) {
-        first[agent] = candidates_[c];
-        State& st = wk.scratch;
-        st = x;
-        int64_t cost = model_->step(st, first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
-        for (int i = 1; i < steps; ++i) {
-          wk.base->controls(st, wk.controls.data());
-          cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
-        }
-        if (truncated) cost += static_cast<int64_t>(st.outstanding.size());
-        sums[c] += cost;
-        steps_done += steps;
-      }
+      block[n++] = s;
+      if (n == kBlockSamples) score_block(wk, x, agent, steps, truncated, block, n, sums), n = 0;
     }
+    if (n > 0) score_block(wk, x, agent, steps, truncated, block, n, sums);
     wk.q.assign(sums, sums + num_candidates);
-    wk.steps = steps_done;
   });
   last_q_.assign(num_candidates, 0);
   for (const Worker& wk : workers_) {
@@ -103,6 +97,42 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
     stats_.steps += wk.steps;
   }
   stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;
+}
+
+// The trajectories of `n` samples x every candidate, advanced together: the first step
+// under the candidate's controls, then `steps - 1` batched base-policy steps.
+void RolloutPolicy::score_block(Worker& wk, const State& x, int agent, int steps, bool truncated,
+                                const int* samples, int n, int64_t* sums) {
+  const int num_candidates = static_cast<int>(candidates_.size());
+  const int trajectories = n * num_candidates;
+  const size_t m = x.agents.size();
+  if (static_cast<int>(wk.states.size()) < trajectories) {
+    wk.states.resize(trajectories);
+    wk.views.resize(trajectories);
+    wk.cost.resize(trajectories);
+  }
+  wk.controls.resize(static_cast<size_t>(trajectories) * m);
+  wk.first = chosen_;
+  for (int j = 0; j < trajectories; ++j) {
+    const int s = samples[j / num_candidates];
+    wk.first[agent] = candidates_[j % num_candidates];
+    State& st = wk.states[j];
+    st = x;
+    wk.cost[j] = model_->step(st, wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
+    wk.views[j] = &st;
+  }
+  for (int i = 1; i < steps; ++i) {
+    wk.base->controls(wk.views.data(), trajectories, wk.controls.data());
+    for (int j = 0; j < trajectories; ++j) {
+      const int s = samples[j / num_candidates];
+      wk.cost[j] += model_->step(wk.states[j], wk.controls.data() + j * m, futures_.arrivals(s, i), futures_.count(s, i));
+    }
+  }
+  for (int j = 0; j < trajectories; ++j) {
+    if (truncated) wk.cost[j] += static_cast<int64_t>(wk.states[j].outstanding.size());
+    sums[j % num_candidates] += wk.cost[j];
+  }
+  wk.steps += static_cast<int64_t>(trajectories) * steps;
 }
 
 }  // namespace fleetplay

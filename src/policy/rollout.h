@@ -5,17 +5,19 @@
 // with u_bar = (chosen u^1..u^{l-1}, u, base mu^{l+1..m}(x_k)), and the minimiser is kept.
 // The lookahead stops at the horizon N (then without terminal cost).
 //
-//  - `rollout`: greedy base policy, independent demand draws, 5000 samples, t = 10;
-//  - `rollout-ce`: instantaneous assignment (auction) as base policy and certainty-
-//    equivalent futures (Sec. IV-H, scalability), 2000 samples.
+// The base policy is any policy that can serve as one (rollout.base); the futures are
+// independent demand draws or certainty-equivalent ones (rollout.futures, Sec. IV-H).
+// `rollout-ce` is the preset auction base + certainty-equivalent futures + 2000 samples.
 // All candidates are scored on the same sampled futures (common random numbers). Samples
 // are split over threads in fixed blocks and costs are integers, so the decision is the
-// same for any thread count.
+// same for any thread count. Within a thread the trajectories of a block of samples (every
+// candidate of each) advance in lock-step, one batched base-policy call per step, so a
+// learned base policy evaluates them together.
 #include <cstdint>
 #include <memory>
 #include <vector>
 
-#include "policy/base_heuristic.h"
+#include "policy/base_policy.h"
 #include "policy/lookahead_scenarios.h"
 #include "policy/policy.h"
 #include "util/thread_pool.h"
@@ -36,7 +38,7 @@ struct RolloutStats {
 
 class RolloutPolicy : public Policy {
  public:
-  RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options, std::unique_ptr<BaseHeuristic> base);
+  RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options, const BasePolicy& base);
   void decide(const State& state, Rng& rng, Controls& out) override;
   const RolloutStats& stats() const { return stats_; }
   // Q-factor estimates (total over samples) of the last agent optimised, for tests.
@@ -45,19 +47,23 @@ class RolloutPolicy : public Policy {
 
  private:
   struct alignas(64) Worker {
-    std::unique_ptr<BaseHeuristic> base;
-    State scratch;
-    Controls controls;
+    std::unique_ptr<BasePolicy> base;
+    std::vector<State> states;  // one trajectory per (sample, candidate) of a block
+    std::vector<const State*> views;
+    std::vector<int64_t> cost;
+    Controls first, controls;
     std::vector<int64_t> q;
     int64_t steps = 0;
   };
   void score(const State& x, int agent, int steps, bool truncated);
+  void score_block(Worker& wk, const State& x, int agent, int steps, bool truncated, const int* samples, int n,
+                   int64_t* sums);
 
   const PlanningModel* model_;
   const DemandModel* demand_;
   int horizon_;
   RolloutOptions options_;
-  std::unique_ptr<BaseHeuristic> base_;
+  std::unique_ptr<BasePolicy> base_;
   std::unique_ptr<ThreadPool> pool_;
   std::vector<Worker> workers_;
   LookaheadScenarios futures_;

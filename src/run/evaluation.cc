@@ -6,10 +6,16 @@
 #include <exception>
 #include <thread>
 
-#include "run/episode.h"
+#include <mutex>
 #include <stdexcept>
+
+#include "policy/core_policies.h"
+#include "run/episode.h"
+#include "run/model_world.h"
+#include "run/run_episode.h"
 #include "util/progress.h"
 #include "util/rng.h"
+#include "util/thread_pool.h"
 
 namespace fleetplay {
 
@@ -57,24 +63,65 @@ std::vector<EvalTask> eval_tasks(const EvalSpec& spec) {
   return tasks;
 }
 
-std::vector<ResultRow> run_evaluation_serial(const std::string& scenario_name, const std::string& world,
-                                             const EvalSpec& spec, const EpisodeRunner& runner, int shard, int shards) {
-  const std::vector<EvalTask> tasks = eval_tasks(spec);
-  int mine = 0;
-  for (size_t i = 0; i < tasks.size(); ++i) mine += static_cast<int>(i % shards) == shard;
-  Progress progress("eval", mine, spec.progress);
-  std::vector<ResultRow> rows;
-  for (size_t i = 0; i < tasks.size(); ++i) {
-    if (static_cast<int>(i % shards) != shard) continue;
-    const EvalTask& t = tasks[i];
-    const uint64_t seed = episode_seed(spec.seed, t.episode);
-    const int threads = std::max(1u, std::thread::hardware_concurrency()) / std::max(1, spec.jobs);
-    rows.push_back(make_row(scenario_name, world, t.demand, t.policy, t.episode, seed,
-                            runner(t.demand, t.policy, seed, std::max(1, threads))));
-    progress.tick();
-  }
+EpisodeRunner episode_runner(const Scenario& scenario, const PolicyRegistry& registry, WorldFactory make_world) {
+  return [&scenario, &registry, make_world](const std::string& demand, const std::string& policy, uint64_t seed,
+                                            int threads) {
+    const DemandModel& d = scenario.demand(demand);
+    const std::unique_ptr<World> world = make_world();
+    const std::unique_ptr<Policy> p = registry.make(policy, policy_env(scenario, *world, d, threads));
+    EpisodeOptions options;
+    options.seed = seed;
+    return run_episode(*world, *p, draw_episode(scenario, d, seed), options);
+  };
+}
+
+std::vector<ResultRow> run_evaluation(const std::string& scenario_name, const std::string& world,
+                                      const EvalSpec& spec, const EpisodeRunner& runner,
+                                      const EvalExecution& execution) {
+  const std::vector<EvalTask> all = eval_tasks(spec);
+  std::vector<size_t> mine;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (static_cast<int>(i % execution.shards) == execution.shard) mine.push_back(i);
+  std::vector<ResultRow> rows(mine.size());
+  const int threads = std::max(1, std::min<int>(execution.threads, static_cast<int>(mine.size())));
+  // The cores not running episodes go to the policies' own threads.
+  const int policy_threads =
+      std::max(1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) / std::max(1, spec.jobs));
+  Progress progress("eval", static_cast<int>(mine.size()), spec.progress);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  ThreadPool pool(threads);
+  pool.run_on_all([&](int) {
+    for (size_t i; !failed && (i = next.fetch_add(1)) < mine.size();) {
+      try {
+        const EvalTask& t = all[mine[i]];
+        const uint64_t seed = episode_seed(spec.seed, t.episode);
+        rows[i] = make_row(scenario_name, world, t.demand, t.policy, t.episode, seed,
+                           runner(t.demand, t.policy, seed, policy_threads));
+        progress.tick();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  });
   progress.finish();
+  if (error) std::rethrow_exception(error);
   return rows;
+}
+
+std::vector<ResultRow> run_model_evaluation(const Scenario& scenario, const EvalSpec& spec,
+                                            const PolicyRegistry* registry) {
+  const PolicyRegistry& r = registry ? *registry : core_policies();
+  r.check(spec.policies, "model");
+  for (const auto& d : spec.demands) scenario.demand(d);  // unknown level: fail before work
+  EvalExecution execution;
+  execution.threads = spec.jobs;
+  const EpisodeRunner runner = episode_runner(scenario, r, [&scenario] { return std::make_unique<ModelWorld>(scenario); });
+  return run_evaluation(scenario.name, "model", spec, runner, execution);
 }
 
 std::vector<ResultRow> merge_shards(const EvalSpec& spec, const std::vector<ResultRow>& rows) {
@@ -88,43 +135,6 @@ std::vector<ResultRow> merge_shards(const EvalSpec& spec, const std::vector<Resu
     out.push_back(*it);
   }
   return out;
-}
-
-std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec) {
-  const std::vector<EvalTask> tasks = eval_tasks(spec);
-  for (const auto& d : spec.demands) scenario.demand(d);  // unknown level: fail before work
-
-  std::vector<ResultRow> rows(tasks.size());
-  const int jobs = std::max(1, std::min<int>(spec.jobs, static_cast<int>(tasks.size())));
-  const int hw = std::max(1u, std::thread::hardware_concurrency());
-  const int policy_threads = std::max(1, hw / jobs);
-  Progress progress("eval", static_cast<int>(tasks.size()), spec.progress);
-  std::atomic<size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (size_t i; !failed && (i = next.fetch_add(1)) < tasks.size();) {
-      try {
-        const EvalTask& t = tasks[i];
-        const uint64_t seed = episode_seed(spec.seed, t.episode);
-        const EpisodeResult r = run_model_episode(scenario, scenario.demand(t.demand), t.policy, seed, policy_threads);
-        rows[i] = make_row(scenario.name, "model", t.demand, t.policy, t.episode, seed, r);
-        progress.tick();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  progress.finish();
-  if (error) std::rethrow_exception(error);
-  return rows;
 }
 
 }  // namespace fleetplay

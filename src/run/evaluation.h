@@ -1,10 +1,11 @@
 #pragma once
-// Batch evaluation (the paper's tables): every (demand, policy, episode) in the model
-// world, spread over a pool of threads. Each task's randomness comes from its episode seed
+// Batch evaluation (the paper's tables): every (demand, policy, episode) in one world,
+// spread over threads (world model) or worker processes (world sumo, see cmd_eval). Each task's randomness comes from its episode seed
 // alone and results are stored by task index, so the output is identical for any number
 // of jobs.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,29 +34,42 @@ struct EvalSpec {
 // The seed of episode e: the same for every policy and demand level.
 uint64_t episode_seed(uint64_t seed, int episode);
 
-std::vector<ResultRow> run_evaluation(const Scenario& scenario, const EvalSpec& spec);
-
 struct EpisodeResult;
+class PolicyRegistry;
+class World;
 // One episode of some world: (demand level, policy, seed, thread budget) -> result.
 using EpisodeRunner = std::function<EpisodeResult(const std::string& demand, const std::string& policy,
                                                   uint64_t seed, int threads)>;
+// A fresh world for one episode.
+using WorldFactory = std::function<std::unique_ptr<World>()>;
+// Episodes of `scenario` in the worlds `make_world` builds, policies from `registry`.
+EpisodeRunner episode_runner(const Scenario& scenario, const PolicyRegistry& registry, WorldFactory make_world);
+
 struct EvalTask {
   std::string demand, policy;
   int episode;
 };
 // The tasks of an evaluation in their fixed order (demand, policy, episode).
 std::vector<EvalTask> eval_tasks(const EvalSpec& spec);
-// Runs the tasks with index % shards == shard, one at a time (worlds that are not
-// thread-safe: libsumo holds one simulation per process), in task order.
-std::vector<ResultRow> run_evaluation_serial(const std::string& scenario_name, const std::string& world,
-                                             const EvalSpec& spec, const EpisodeRunner& runner, int shard = 0,
-                                             int shards = 1);
+
+// Which tasks this process runs and how: the tasks with index % shards == shard, on
+// `threads` threads (1 for worlds that are not thread-safe: libsumo holds one simulation
+// per process). Rows come back in task order.
+struct EvalExecution {
+  int shard = 0, shards = 1;
+  int threads = 1;
+};
+std::vector<ResultRow> run_evaluation(const std::string& scenario_name, const std::string& world,
+                                      const EvalSpec& spec, const EpisodeRunner& runner,
+                                      const EvalExecution& execution);
+// The model world over threads (spec.jobs), policies of the core registry unless given.
+std::vector<ResultRow> run_model_evaluation(const Scenario& scenario, const EvalSpec& spec,
+                                            const PolicyRegistry* registry = nullptr);
 // Orders rows from shards into task order; throws when one is missing.
 std::vector<ResultRow> merge_shards(const EvalSpec& spec, const std::vector<ResultRow>& rows);
 
 // Per-request wait statistics (minutes) into a row.
 void fill_wait_stats(const std::vector<double>& waits_min, ResultRow& row);
-struct EpisodeResult;
 // The results.csv row of one episode.
 ResultRow make_row(const std::string& scenario, const std::string& world, const std::string& demand,
                    const std::string& policy, int episode, uint64_t seed, const EpisodeResult& result);

@@ -2,23 +2,28 @@
 // World "sumo": SUMO moves the taxis; every decision epoch the controller
 //  (a) reads each taxi's state back from SUMO and maps it onto the planning state
 //      (position -> graph node, empty or busy, remaining trip time from SUMO's route),
-//  (b) asks the policy, which plans on the planning model only,
+//  (b) lets the policy decide (it plans on the planning model only),
 //  (c) applies the controls: pickup -> dispatch that taxi to that reservation (SUMO drives
 //      the pickup and the dropoff), move -> drive to the neighbouring junction and park
 //      there, stay -> stay parked,
-//  (d) injects the epoch's new requests as SUMO persons with a taxi ride.
+//  (d) injects the epoch's new requests as SUMO persons with a taxi ride and steps SUMO.
 // Requests and taxi starts come from the same episode draw as in the model world. A
-// request waits from its injection until SUMO reports it boarded (tripinfo), or until
-// the horizon. With a "sumo:ALGORITHM" policy SUMO's own dispatcher serves the same
-// requests and the controller only injects them: the baseline a SUMO user already has.
+// request waits from its injection until SUMO reports it boarded (tripinfo), or until the
+// horizon. With SUMO's own dispatcher (the "sumo:NAME" policies, delegate_dispatch) the
+// controller only injects the requests: the baseline a SUMO user already has.
+#include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "config/scenario_config.h"
-#include "run/episode.h"
-#include "run/scenario.h"
+#include "policy/registry.h"
+#include "run/sumo_request.h"
+#include "run/world.h"
 
 namespace fleetplay {
+
+class SumoBridge;
 
 struct SumoWorldOptions {
   std::string bridge = "libsumo";  // or "traci"
@@ -38,17 +43,51 @@ struct SumoWorldOptions {
 // The options a scenario's [sumo] table sets (bridge, configuration, taxi type).
 SumoWorldOptions sumo_world_options(const ScenarioConfig& config);
 
-// SUMO's own dispatch algorithms usable as "sumo:NAME" policies.
-bool is_sumo_dispatcher(const std::string& policy);
+// SUMO's own dispatch algorithms as policies "sumo:greedyClosest", ... (world sumo only).
+void register_sumo_dispatchers(PolicyRegistry& registry);
 
-// Runs one co-simulated episode. Throws SumoError when SUMO fails (the result so far is in
-// `partial` when given) and InputError on bad input.
-EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& demand, const std::string& policy,
-                               uint64_t seed, const SumoWorldOptions& options, int policy_threads = 1,
-                               EpisodeResult* partial = nullptr);
-// The same with given taxi starts and requests (tests, replayed trips).
-EpisodeResult run_sumo_episode(const Scenario& scenario, const DemandModel& demand, const EpisodeDraw& draw,
-                               const std::string& policy, uint64_t seed, const SumoWorldOptions& options,
-                               int policy_threads = 1, EpisodeResult* partial = nullptr);
+class SumoWorld : public World {
+ public:
+  // Throws InputError when a file SUMO needs is missing.
+  SumoWorld(const Scenario& scenario, const SumoWorldOptions& options);
+  ~SumoWorld() override;
+  std::string name() const override { return "sumo"; }
+  const PlanningModel& planning_model() const override { return live_model_ ? *live_model_ : *scenario_->model; }
+  void delegate_dispatch(const std::string& algorithm) override { dispatcher_ = algorithm; }
+  void reset(const EpisodeDraw& draw, uint64_t seed) override;
+  const State& observe() override;
+  void apply(const Controls& controls) override;
+  const std::vector<Request>& advance() override;
+  EpisodeResult finish() override;
+
+ private:
+  const StreetGraph& graph() const { return planning_model().graph(); }
+  bool delegated() const { return dispatcher_ != "traci"; }
+  void sync_epoch();       // edge times, reservations and teleports, once per epoch
+  void read_taxis();       // (a)
+  void inject(const std::vector<Request>& arrivals);  // (d)
+  void close_simulation();
+
+  const Scenario* scenario_;
+  SumoWorldOptions options_;
+  std::string dispatcher_ = "traci";  // SUMO's dispatch algorithm; "traci" = ours
+  std::unique_ptr<StreetGraph> live_graph_;
+  std::unique_ptr<PlanningModel> live_model_;
+  std::unique_ptr<SumoBridge> sumo_;
+  std::string out_dir_;
+  bool temporary_out_ = false;
+  double simulator_s_ = 0;
+
+  const EpisodeDraw* draw_ = nullptr;
+  std::vector<int> in_edge_;  // per node the edge taxis park on
+  std::unordered_map<std::string, int> edge_index_;
+  double mean_speed_ = 0, dropoff_s_ = 0, next_refresh_s_ = 0;
+  std::vector<std::string> taxi_id_;
+  std::vector<int> last_node_, carrying_;  // carrying: request dispatched to each taxi, -1
+  SumoRequests requests_;
+  int k_ = 0, synced_epoch_ = -1, teleports_ = 0;
+  State state_;
+  std::vector<Request> entered_;
+};
 
 }  // namespace fleetplay

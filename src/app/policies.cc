@@ -1,0 +1,25 @@
+#include "app/policies.h"
+
+#include "policy/core_policies.h"
+#include "run/model_world.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+
+const PolicyRegistry& fleetplay_policies() {
+  static const PolicyRegistry registry = [] {
+    PolicyRegistry r;
+    register_core_policies(r);
+    register_sumo_dispatchers(r);
+    return r;
+  }();
+  return registry;
+}
+
+std::unique_ptr<World> make_world(const std::string& name, const Scenario& scenario, const SumoWorldOptions& sumo) {
+  if (name == "model") return std::make_unique<ModelWorld>(scenario);
+  if (name == "sumo") return std::make_unique<SumoWorld>(scenario, sumo);
+  throw InputError("unknown world '" + name + "' (expected model or sumo)");
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,18 @@
+#pragma once
+// Every policy the fleetplay program offers, assembled by explicit registration calls: the
+// planning core's, SUMO's own dispatchers (world sumo), and the learned ones as they come.
+#include <memory>
+#include <string>
+
+#include "policy/registry.h"
+#include "run/scenario.h"
+#include "run/sumo_world.h"
+
+namespace fleetplay {
+
+const PolicyRegistry& fleetplay_policies();
+
+// The world `name` ("model" or "sumo") of `scenario`; throws InputError for another name.
+std::unique_ptr<World> make_world(const std::string& name, const Scenario& scenario, const SumoWorldOptions& sumo);
+
+}  // namespace fleetplay

@@ -1,0 +1,33 @@
+#pragma once
+// A policy as the rollout's lookahead uses it (the base policy mu of Sec. III-A): one
+// independent copy per lookahead thread, and batched calls, one per lock-step of the
+// samples. Any registered policy whose clone() gives a copy can be one (rollout.base=NAME);
+// such policies are deterministic, so the fixed stream handed to them changes nothing.
+#include <memory>
+#include <string>
+
+#include "policy/policy.h"
+
+namespace fleetplay {
+
+class BasePolicy {
+ public:
+  // Throws InputError when `policy` cannot serve as a base policy (its clone() is null).
+  BasePolicy(std::unique_ptr<Policy> policy, const std::string& name);
+  BasePolicy copy() const;
+  const std::string& name() const { return name_; }
+
+  void controls(const State& state, Control* out) {
+    const State* one = &state;
+    policy_->decide_batch(&one, 1, rng_, out);
+  }
+  // states[i]'s controls in out[i*m .. i*m+m).
+  void controls(const State* const* states, int n, Control* out) { policy_->decide_batch(states, n, rng_, out); }
+
+ private:
+  std::unique_ptr<Policy> policy_;
+  std::string name_;
+  Rng rng_{0};
+};
+
+}  // namespace fleetplay

@@ -1,0 +1,68 @@
+#include "policy/core_policies.h"
+
+#include "policy/auction.h"
+#include "policy/greedy.h"
+#include "policy/oracle.h"
+#include "policy/rollout.h"
+#include "policy/tss.h"
+
+namespace fleetplay {
+namespace {
+
+// Rollout's parameters; `rollout-ce` is the same policy with other defaults.
+std::vector<PolicyParamInfo> rollout_params(double samples, const std::string& base, const std::string& futures) {
+  return {PolicyParamInfo::number("samples", samples, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
+          PolicyParamInfo::number("lookahead", 10, 0, 1000, "base-policy steps t before truncation"),
+          PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
+          PolicyParamInfo::base_policy("base", base, "the base policy of the lookahead and of the agents not yet decided"),
+          PolicyParamInfo::choice("futures", futures, {"stochastic", "certainty-equivalent"},
+                                  "sampled futures: independent demand draws, or certainty-equivalent (Sec. IV-H)")};
+}
+
+PolicyRegistry::Factory rollout_factory(const std::string& name) {
+  return [name](const PolicyEnv& env) -> std::unique_ptr<Policy> {
+    RolloutOptions o;
+    o.samples = env.params.integer(name + ".samples");
+    o.lookahead = env.params.integer(name + ".lookahead");
+    const int threads = env.params.integer(name + ".threads");
+    o.threads = threads > 0 ? threads : env.threads;
+    o.certainty_equivalent = env.params.text(name + ".futures") == "certainty-equivalent";
+    const std::string& base = env.params.text(name + ".base");
+    return std::make_unique<RolloutPolicy>(env, o, BasePolicy(env.registry->make(base, env), base));
+  };
+}
+
+}  // namespace
+
+void register_core_policies(PolicyRegistry& r) {
+  r.add({"greedy", "each free taxi heads for its nearest request, no coordination (the paper's base policy)", {}, true},
+        [](const PolicyEnv& env) { return std::make_unique<GreedyPolicy>(*env.model); });
+  r.add({"rollout", "one-agent-at-a-time rollout, Monte-Carlo lookahead over a base policy (Sec. III-A)",
+         rollout_params(5000, "greedy", "stochastic")},
+        rollout_factory("rollout"));
+  r.add({"rollout-ce", "rollout preset for large maps: auction base, certainty-equivalent futures (Sec. IV-H)",
+         rollout_params(2000, "auction", "certainty-equivalent")},
+        rollout_factory("rollout-ce"));
+  r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)", {}, true},
+        [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });
+  r.add({"tss", "two-step stochastic assignment over sampled next-epoch requests (Lowalekar et al. 2018)",
+         {PolicyParamInfo::number("samples", 1000, 0, 1e6, "sampled next-epoch request sets")}},
+        [](const PolicyEnv& env) { return std::make_unique<TssPolicy>(env, env.params.integer("tss.samples")); });
+  r.add({"oracle", "the minimum total wait knowing every future request (MILP, a lower bound)",
+         {PolicyParamInfo::number("time_limit_s", 120, 0.1, 1e6,
+                                  "CBC time limit per episode; past it the gap is reported")}},
+        [](const PolicyEnv& env) {
+          return std::make_unique<OraclePolicy>(env, env.params.number("oracle.time_limit_s"));
+        });
+}
+
+const PolicyRegistry& core_policies() {
+  static const PolicyRegistry registry = [] {
+    PolicyRegistry r;
+    register_core_policies(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace fleetplay

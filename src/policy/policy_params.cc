@@ -1,0 +1,96 @@
+#include "policy/policy_params.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace fleetplay {
+namespace {
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  // The shortest text that reads back to the same double, for messages and --help.
+  for (int precision = 1; precision < 17; ++precision) {
+    char shorter[32];
+    std::snprintf(shorter, sizeof shorter, "%.*g", precision, v);
+    if (std::strtod(shorter, nullptr) == v) return shorter;
+  }
+  return buf;
+}
+}  // namespace
+
+PolicyParamInfo PolicyParamInfo::number(std::string key, double default_value, double min_value, double max_value,
+                                        std::string help) {
+  PolicyParamInfo p;
+  p.key = std::move(key);
+  p.kind = ParamKind::kNumber;
+  p.default_value = format_number(default_value);
+  p.min_value = min_value;
+  p.max_value = max_value;
+  p.help = std::move(help);
+  return p;
+}
+
+PolicyParamInfo PolicyParamInfo::choice(std::string key, std::string default_value, std::vector<std::string> choices,
+                                        std::string help) {
+  PolicyParamInfo p;
+  p.key = std::move(key);
+  p.kind = ParamKind::kChoice;
+  p.default_value = std::move(default_value);
+  p.choices = std::move(choices);
+  p.help = std::move(help);
+  return p;
+}
+
+PolicyParamInfo PolicyParamInfo::base_policy(std::string key, std::string default_value, std::string help) {
+  PolicyParamInfo p;
+  p.key = std::move(key);
+  p.kind = ParamKind::kBasePolicy;
+  p.default_value = std::move(default_value);
+  p.help = std::move(help);
+  return p;
+}
+
+PolicyParamInfo PolicyParamInfo::text(std::string key, std::string default_value, std::string help) {
+  PolicyParamInfo p;
+  p.key = std::move(key);
+  p.kind = ParamKind::kText;
+  p.default_value = std::move(default_value);
+  p.help = std::move(help);
+  return p;
+}
+
+std::string PolicyParamInfo::expected() const {
+  switch (kind) {
+    case ParamKind::kNumber:
+      return "a number in [" + format_number(min_value) + ", " + format_number(max_value) + "]";
+    case ParamKind::kChoice: {
+      std::string s = "one of ";
+      for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
+      return s;
+    }
+    case ParamKind::kBasePolicy:
+      return "a policy that can serve as a base policy";
+    case ParamKind::kText:
+      return "text";
+  }
+  return "";
+}
+
+void PolicyParams::set(const std::string& key, double value) { values[key] = format_number(value); }
+
+const std::string& PolicyParams::text(const std::string& key) const {
+  const auto it = values.find(key);
+  if (it == values.end()) throw std::logic_error("policy parameter '" + key + "' read but not declared");
+  return it->second;
+}
+
+double PolicyParams::number(const std::string& key) const {
+  const std::string& v = text(key);
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (end == v.c_str() || *end != '\0') throw std::logic_error("policy parameter '" + key + "' is not a number: " + v);
+  return x;
+}
+
+}  // namespace fleetplay

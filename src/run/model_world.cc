@@ -1,0 +1,56 @@
+#include "run/model_world.h"
+
+#include <algorithm>
+
+#include "util/input_error.h"
+
+namespace fleetplay {
+
+void World::delegate_dispatch(const std::string& algorithm) {
+  throw InputError("world " + name() + " has no dispatcher of its own ('" + algorithm + "' needs world sumo)");
+}
+
+void ModelWorld::reset(const EpisodeDraw& draw, uint64_t /*seed*/) {
+  draw_ = &draw;
+  state_ = initial_state(draw.taxi_nodes);
+  controls_.assign(draw.taxi_nodes.size(), Control::stay());
+  waits_.clear();
+  requests_ = 0;
+  total_wait_epochs_ = 0;
+}
+
+void ModelWorld::apply(const Controls& controls) {
+  controls_ = controls;
+  controls_.resize(state_.agents.size());
+}
+
+const std::vector<Request>& ModelWorld::advance() {
+  const std::vector<Request>& arrivals = draw_->arrivals[state_.time];
+  pickups_.clear();
+  const int32_t first_id = state_.next_request_id;
+  total_wait_epochs_ += scenario_->model->step(state_, controls_, arrivals, &pickups_);
+  controls_.assign(controls_.size(), Control::stay());
+  requests_ += static_cast<int>(arrivals.size());
+  for (const auto& p : pickups_) waits_.push_back(state_.time - 1 - p.request.arrival);
+  // The entered requests as the step numbered them: the last ones of the outstanding list.
+  entered_.assign(arrivals.begin(), arrivals.end());
+  for (size_t i = 0; i < entered_.size(); ++i) {
+    entered_[i].id = first_id + static_cast<int32_t>(i);
+    entered_[i].arrival = state_.time - 1;
+  }
+  return entered_;
+}
+
+EpisodeResult ModelWorld::finish() {
+  EpisodeResult r;
+  r.requests = requests_;
+  r.served = static_cast<int>(waits_.size());
+  std::vector<int> waits = waits_;
+  for (const auto& q : state_.outstanding) waits.push_back(state_.time - q.arrival);
+  const double minutes = scenario_->epoch_s / 60.0;
+  r.total_wait_min = total_wait_epochs_ * minutes;
+  for (int w : waits) r.waits_min.push_back(w * minutes);
+  return r;
+}
+
+}  // namespace fleetplay

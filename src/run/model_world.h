@@ -1,0 +1,33 @@
+#pragma once
+// World "model": the paper's DP is the world (Sec. II-D). Waits are counted in epochs by the
+// stage cost, exactly.
+#include "run/world.h"
+
+namespace fleetplay {
+
+class ModelWorld : public World {
+ public:
+  explicit ModelWorld(const Scenario& scenario) : scenario_(&scenario) {}
+  std::string name() const override { return "model"; }
+  const PlanningModel& planning_model() const override { return *scenario_->model; }
+  void reset(const EpisodeDraw& draw, uint64_t seed) override;
+  const State& observe() override { return state_; }
+  void apply(const Controls& controls) override;
+  const std::vector<Request>& advance() override;
+  EpisodeResult finish() override;
+  // The exact total wait in epochs, sum_k |r_k|, of the episode so far.
+  int64_t total_wait_epochs() const { return total_wait_epochs_; }
+
+ private:
+  const Scenario* scenario_;
+  const EpisodeDraw* draw_ = nullptr;
+  State state_;
+  Controls controls_;
+  std::vector<PickupEvent> pickups_;
+  std::vector<Request> entered_;
+  std::vector<int> waits_;  // epochs, per request picked up
+  int requests_ = 0;
+  int64_t total_wait_epochs_ = 0;
+};
+
+}  // namespace fleetplay

@@ -1,0 +1,71 @@
+#include "run/run_episode.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "util/progress.h"
+
+namespace fleetplay {
+
+PolicyEnv policy_env(const Scenario& scenario, const World& world, const DemandModel& demand, int threads) {
+  PolicyEnv env;
+  env.model = &world.planning_model();
+  env.demand = &demand;
+  env.horizon = scenario.horizon;
+  env.epoch_s = scenario.epoch_s;
+  env.params = scenario.params;
+  env.threads = threads;
+  return env;
+}
+
+EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw, const EpisodeOptions& options,
+                          EpisodeResult* partial) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  const int horizon = static_cast<int>(draw.arrivals.size());
+  const std::string delegated = policy.delegated_dispatcher();
+  if (!delegated.empty()) world.delegate_dispatch(delegated);
+  Rng policy_rng(mix_seed(options.seed, 0x706f6c696379ull));  // "policy"
+  double decision_ms_total = 0, decision_ms_max = 0;
+  int decisions = 0;
+  auto measured = [&](EpisodeResult r) {
+    r.decision_ms_mean = decisions ? decision_ms_total / decisions : 0;
+    r.decision_ms_max = decision_ms_max;
+    r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    return r;
+  };
+  Progress progress("episode", horizon, options.progress);
+  try {
+    world.reset(draw, options.seed);
+    if (delegated.empty()) {
+      policy.begin_episode(initial_state(draw.taxi_nodes));
+      if (policy.wants_foresight()) policy.set_foresight({draw.arrivals});
+    }
+    Controls controls;
+    for (int k = 0; k < horizon; ++k) {
+      if (delegated.empty()) {
+        const State& state = world.observe();
+        const auto t0 = Clock::now();
+        policy.decide(state, policy_rng, controls);
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        decision_ms_total += ms;
+        decision_ms_max = std::max(decision_ms_max, ms);
+        ++decisions;
+        controls.resize(state.agents.size());
+        for (EpisodeObserver* o : options.observers) o->on_decision(state, controls, ms);
+        world.apply(controls);
+      }
+      const std::vector<Request>& entered = world.advance();
+      for (EpisodeObserver* o : options.observers) o->on_arrivals(k, entered);
+      progress.tick();
+    }
+  } catch (...) {
+    progress.finish();
+    if (partial) *partial = measured(world.finish());
+    throw;
+  }
+  progress.finish();
+  return measured(world.finish());
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,20 @@
+#pragma once
+// How the co-simulation starts SUMO: the files it loads, the taxi device under our
+// dispatcher ("traci") or SUMO's own, the outputs the metrics are read from.
+#include <cstdint>
+#include <string>
+
+#include "run/scenario.h"
+#include "run/sumo_world.h"
+#include "sumo/sumo_bridge.h"
+
+namespace fleetplay {
+
+// Throws InputError naming the configuration, net or taxi type file that is missing.
+void check_sumo_inputs(const Scenario& scenario, const SumoWorldOptions& options);
+
+// SUMO's command line for one episode writing its tripinfo to `tripinfo_path`.
+SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options, const std::string& dispatcher,
+                       uint64_t seed, const std::string& tripinfo_path);
+
+}  // namespace fleetplay

@@ -1,0 +1,36 @@
+#pragma once
+// The requests of one co-simulated episode as SUMO sees them, and their waits from SUMO's
+// tripinfo output.
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "model/state.h"
+#include "run/episode.h"
+
+namespace fleetplay {
+
+// One injected request and what SUMO made of it.
+struct LiveRequest {
+  Request request;
+  std::string person;
+  double injected_s = 0;
+  bool rejected = false;
+  std::string reservation;  // SUMO's reservation id once seen
+  int state = 0;            // last reservation state seen (bits: 1 new, 2 retrieved, 4 assigned, 8 picked up)
+  double boarded_s = -1;    // from polling (epoch resolution) or tripinfo (exact)
+};
+
+struct SumoRequests {
+  std::vector<LiveRequest> live;  // index = request id
+  std::unordered_map<std::string, size_t> by_person;
+  int rejected = 0;
+};
+
+// Fills the result's request counts and waits: boarding times from SUMO's tripinfo at
+// `tripinfo_path` (personinfo/ride@depart), else as polled; a request not boarded by the
+// horizon waits until it.
+void measure_waits(const SumoRequests& requests, const std::string& tripinfo_path, double horizon_s,
+                   EpisodeResult& result);
+
+}  // namespace fleetplay

@@ -1,0 +1,37 @@
+#pragma once
+// What moves the taxis: the planning model itself ("model", ModelWorld) or SUMO ("sumo",
+// SumoWorld). run_episode drives either the same way, one epoch at a time:
+//   reset(draw) -> [ observe() -> policy decides -> apply(controls) -> advance() ] x N -> finish()
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/planning_model.h"
+#include "run/episode.h"
+
+namespace fleetplay {
+
+class World {
+ public:
+  virtual ~World() = default;
+  virtual std::string name() const = 0;
+  // The planning model policies plan on (SUMO's may follow its current travel times).
+  virtual const PlanningModel& planning_model() const = 0;
+  // Hands dispatching to the simulator's own dispatcher `algorithm` for the next episode;
+  // a world without one throws InputError.
+  virtual void delegate_dispatch(const std::string& algorithm);
+  // Starts an episode at time 0 with the draw's taxis; its requests enter epoch by epoch.
+  // `seed` seeds the world's own randomness (SUMO's).
+  virtual void reset(const EpisodeDraw& draw, uint64_t seed) = 0;
+  // The planning state x_k of the current epoch.
+  virtual const State& observe() = 0;
+  // Applies the controls of the taxis available in the state last observed.
+  virtual void apply(const Controls& controls) = 0;
+  // Advances one epoch: the epoch's new requests enter (the ones returned, ids as the world
+  // numbers them) and the taxis move.
+  virtual const std::vector<Request>& advance() = 0;
+  // Ends the episode and measures it; also after a failure part-way (the episode so far).
+  virtual EpisodeResult finish() = 0;
+};
+
+}  // namespace fleetplay

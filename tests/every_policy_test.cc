@@ -1,0 +1,124 @@
+// Every registered policy (the whole registry, as the program assembles it) in every world
+// it runs in, on a small uncongested scenario: every request is served, the reported waits
+// agree with the world's own account (the model's stage costs; SUMO's tripinfo), and the
+// same seed gives the same result.
+#include <gtest/gtest.h>
+
+#include <pugixml.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "app/policies.h"
+#include "config/scenario_config.h"
+#include "run/model_world.h"
+#include "run/run_episode.h"
+#include "test_support.h"
+
+namespace fleetplay {
+namespace {
+
+struct Case {
+  std::string policy, world;
+};
+void PrintTo(const Case& c, std::ostream* os) { *os << c.policy << " in world " << c.world; }
+
+std::vector<Case> every_policy_in_every_world() {
+  std::vector<Case> cases;
+  for (const PolicyInfo& p : fleetplay_policies().policies())
+    for (const std::string world : {"model", "sumo"})
+      if (p.world.empty() || p.world == world) cases.push_back({p.name, world});
+  return cases;
+}
+
+// The default grid for 30 minutes, requests only in the first 10: time enough to serve all.
+struct Uncongested {
+  ScenarioConfig config;
+  Scenario scenario;
+  EpisodeDraw draw;
+  explicit Uncongested(const std::string& world) {
+    config = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_policies());
+    config.horizon = 30;
+    config.params.set("rollout.samples", 200);
+    config.params.set("rollout-ce.samples", 100);
+    config.params.set("tss.samples", 30);
+    config = for_world(config, world);
+    scenario = build_scenario(config);
+    draw = draw_episode(scenario, scenario.demand("high"), 77);
+    const int last = scenario.horizon / 3;
+    for (int k = last; k < scenario.horizon; ++k) draw.arrivals[k].clear();
+  }
+  int requests() const {
+    int n = 0;
+    for (const auto& a : draw.arrivals) n += static_cast<int>(a.size());
+    return n;
+  }
+};
+
+// Boarding minus injection per person of SUMO's tripinfo, in minutes.
+std::map<std::string, double> tripinfo_waits(const std::string& path, double epoch_s) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_file(path.c_str())) << path;
+  std::map<std::string, double> waits;
+  for (const pugi::xml_node p : doc.child("tripinfos").children("personinfo")) {
+    const double depart = p.child("ride").attribute("depart").as_double(-1);
+    const double injected = p.attribute("depart").as_double(-1);
+    if (depart >= 0) waits[p.attribute("id").value()] = (depart - std::floor(injected / epoch_s) * epoch_s) / 60.0;
+  }
+  return waits;
+}
+
+class EveryPolicy : public ::testing::TestWithParam<Case> {};
+
+TEST_P(EveryPolicy, ServesEveryRequestConsistentlyAndReproducibly) {
+  const Case c = GetParam();
+  const Uncongested u(c.world);
+  ASSERT_GT(u.requests(), 1);
+  std::string name = c.policy + "_" + c.world;
+  for (char& ch : name)
+    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  const std::string dir = testing::temp_dir("every_policy_" + name);
+  SumoWorldOptions so = sumo_world_options(u.config);
+  so.out_dir = dir;
+  std::vector<EpisodeResult> runs;
+  int64_t model_epochs = 0;
+  for (int run = 0; run < 2; ++run) {
+    const std::unique_ptr<World> world = make_world(c.world, u.scenario, so);
+    const DemandModel& d = u.scenario.demand("high");
+    const std::unique_ptr<Policy> policy = fleetplay_policies().make(c.policy, policy_env(u.scenario, *world, d, 1));
+    EpisodeOptions options;
+    options.seed = 77;
+    runs.push_back(run_episode(*world, *policy, u.draw, options));
+    if (auto* model = dynamic_cast<ModelWorld*>(world.get())) model_epochs = model->total_wait_epochs();
+  }
+  const EpisodeResult& r = runs[0];
+  EXPECT_EQ(r.requests, u.requests());
+  EXPECT_EQ(r.served, r.requests) << c.policy << " in world " << c.world;
+  ASSERT_EQ(static_cast<int>(r.waits_min.size()), r.requests);
+  double sum = 0;
+  for (double w : r.waits_min) sum += w;
+  EXPECT_NEAR(sum, r.total_wait_min, 1e-9);
+  if (c.world == "model") {
+    EXPECT_EQ(r.total_wait_min, model_epochs * u.scenario.epoch_s / 60.0);  // the stage costs, exactly
+  } else {
+    const auto waits = tripinfo_waits(dir + "/tripinfo.xml", u.scenario.epoch_s);
+    EXPECT_EQ(static_cast<int>(waits.size()), r.served);
+    double tripinfo_sum = 0;
+    for (const auto& [person, w] : waits) tripinfo_sum += w;
+    EXPECT_NEAR(tripinfo_sum, r.total_wait_min, 1e-6);
+  }
+  EXPECT_EQ(runs[1].waits_min, r.waits_min) << "same seed, different result";
+  EXPECT_EQ(runs[1].served, r.served);
+}
+
+INSTANTIATE_TEST_SUITE_P(WholeRegistry, EveryPolicy, ::testing::ValuesIn(every_policy_in_every_world()),
+                         [](const auto& info) {
+                           std::string n = info.param.policy + "_in_" + info.param.world;
+                           for (char& ch : n)
+                             if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace fleetplay
