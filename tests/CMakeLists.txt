@@ -21,6 +21,7 @@ add_executable(core_tests
   config_test.cc
   rollout_test.cc
   baselines_test.cc
+  registry_test.cc
   import_test.cc
 )
 target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main ZLIB::ZLIB)

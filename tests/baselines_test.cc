@@ -9,6 +9,7 @@
 #include "policy/oracle.h"
 #include "policy/tss.h"
 #include "run/episode.h"
+#include "run/evaluation.h"
 #include "test_support.h"
 
 namespace fleetplay {
@@ -162,6 +163,47 @@ TEST(Oracle, HandChecked) {
   ASSERT_EQ(plan.services[0].size(), 1u);
   EXPECT_EQ(plan.services[0][0].request_id, 0);
   EXPECT_EQ(plan.services[0][0].epoch, 4);
+}
+
+// Two taxis start at a pickup: one boards now, the other serves a later request there.
+// Each taxi's plan holds only its own boardings.
+TEST(Oracle, TaxisMeetingAtAPickupKeepTheirOwnBoardings) {
+  const StreetGraph g = testing::grid_graph(3, 3);
+  std::vector<std::vector<Request>> arrivals(10);
+  Request a, b;
+  a.id = 0, a.pickup = 4, a.dropoff = 0, a.arrival = 0;
+  b.id = 1, b.pickup = 4, b.dropoff = 8, b.arrival = 2;
+  arrivals[0].push_back(a);
+  arrivals[2].push_back(b);
+  const OraclePlan plan = plan_oracle(g, {4, 4}, arrivals, 10, 10);
+  EXPECT_TRUE(plan.optimal);
+  EXPECT_DOUBLE_EQ(plan.objective, 2);  // each boarded one epoch after it arrives
+  int services = 0;
+  double cost = 0;
+  for (const auto& taxi : plan.services)
+    for (const OracleService& s : taxi) {
+      ++services;
+      cost += s.epoch - (s.request_id == 0 ? 0 : 2);
+    }
+  EXPECT_EQ(services, 2);
+  EXPECT_DOUBLE_EQ(cost, plan.objective);
+}
+
+// On the default map the executed plan of every episode costs what the program says. A
+// regression: two taxis' flows can meet at a pickup node (one waits on, one serves); both
+// once followed the first arc out of it, a boarding was lost, and the executed "oracle"
+// served fewer requests than its objective said (episode 0 here: 62 min instead of 4).
+TEST(Oracle, PlansOfManyEpisodesCostTheirObjective) {
+  const Scenario sc = default_scenario();
+  for (int episode = 0; episode < 30; ++episode) {
+    const uint64_t seed = episode_seed(1, episode);
+    int64_t epochs = 0;
+    testing::model_episode(sc, sc.demand("low"), "oracle", seed, &epochs);
+    const EpisodeDraw draw = draw_episode(sc, sc.demand("low"), seed);
+    const OraclePlan plan = plan_oracle(*sc.graph, draw.taxi_nodes, draw.arrivals, sc.horizon, 60);
+    ASSERT_TRUE(plan.optimal);
+    EXPECT_EQ(epochs, std::lround(plan.objective)) << "episode " << episode;
+  }
 }
 
 }  // namespace

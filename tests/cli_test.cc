@@ -202,3 +202,25 @@ TEST(CliSumo, GuiRunsInSumoGui) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+TEST(CliPolicies, TextParametersAndWorldsAreCheckedAndListed) {
+  const std::string bin = testing::fleetplay_bin();
+  const auto help = testing::run_command(bin + " run --help");
+  EXPECT_NE(help.output.find("rollout.base"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("sumo:greedyClosest"), std::string::npos) << help.output;
+  const auto ok = testing::run_command(bin + " run --world model --policy rollout --param rollout.base=auction "
+                                       "--param rollout.samples=50 --horizon 10");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  const auto bad = testing::run_command(bin + " run --world model --policy rollout --param rollout.base=tss");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("cannot serve as a base policy"), std::string::npos) << bad.output;
+  const auto model = testing::run_command(bin + " run --world model --policy sumo:greedyClosest");
+  EXPECT_EQ(model.exit_code, 2) << model.output;
+  EXPECT_NE(model.output.find("runs only in world sumo"), std::string::npos) << model.output;
+}
+
+}  // namespace
+}  // namespace fleetplay

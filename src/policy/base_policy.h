@@ -16,6 +16,7 @@ class BasePolicy {
   BasePolicy(std::unique_ptr<Policy> policy, const std::string& name);
   BasePolicy copy() const;
   const std::string& name() const { return name_; }
+  int preferred_batch() const { return policy_->preferred_batch(); }
 
   void controls(const State& state, Control* out) {
     const State* one = &state;

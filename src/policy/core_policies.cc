@@ -35,22 +35,23 @@ PolicyRegistry::Factory rollout_factory(const std::string& name) {
 }  // namespace
 
 void register_core_policies(PolicyRegistry& r) {
-  r.add({"greedy", "each free taxi heads for its nearest request, no coordination (the paper's base policy)", {}, true},
+  r.add({"greedy", "each free taxi heads for its nearest request, no coordination (the paper's base policy)", {}, true, ""},
         [](const PolicyEnv& env) { return std::make_unique<GreedyPolicy>(*env.model); });
   r.add({"rollout", "one-agent-at-a-time rollout, Monte-Carlo lookahead over a base policy (Sec. III-A)",
-         rollout_params(5000, "greedy", "stochastic")},
+         rollout_params(5000, "greedy", "stochastic"), false, ""},
         rollout_factory("rollout"));
   r.add({"rollout-ce", "rollout preset for large maps: auction base, certainty-equivalent futures (Sec. IV-H)",
-         rollout_params(2000, "auction", "certainty-equivalent")},
+         rollout_params(2000, "auction", "certainty-equivalent"), false, ""},
         rollout_factory("rollout-ce"));
-  r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)", {}, true},
+  r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)", {}, true, ""},
         [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });
   r.add({"tss", "two-step stochastic assignment over sampled next-epoch requests (Lowalekar et al. 2018)",
-         {PolicyParamInfo::number("samples", 1000, 0, 1e6, "sampled next-epoch request sets")}},
+         {PolicyParamInfo::number("samples", 1000, 0, 1e6, "sampled next-epoch request sets")}, false, ""},
         [](const PolicyEnv& env) { return std::make_unique<TssPolicy>(env, env.params.integer("tss.samples")); });
   r.add({"oracle", "the minimum total wait knowing every future request (MILP, a lower bound)",
          {PolicyParamInfo::number("time_limit_s", 120, 0.1, 1e6,
-                                  "CBC time limit per episode; past it the gap is reported")}},
+                                  "CBC time limit per episode; past it the gap is reported")},
+         false, ""},
         [](const PolicyEnv& env) {
           return std::make_unique<OraclePolicy>(env, env.params.number("oracle.time_limit_s"));
         });

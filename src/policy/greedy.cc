@@ -40,6 +40,7 @@ void GreedyPolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
 }
 
 void GreedyPolicy::decide_batch(const State* const* states, int n, Rng& /*rng*/, Control* out) {
+  if (n == 1) return decide_all(*g_, *states[0], out);  // the lookahead's case: no loop set-up
   for (int i = 0; i < n; ++i) {
     decide_all(*g_, *states[i], out);
     out += states[i]->agents.size();

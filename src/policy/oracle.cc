@@ -79,15 +79,19 @@ OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
   plan.bound = unserved_total + result.bound;
   plan.objective = unserved_total + (result.feasible ? result.objective : 0);
   if (!result.feasible) return plan;
-  // Follow each taxi's unit of flow and record its boardings.
-  auto used = [&](int c) { return result.values[c] > 0.5; };
+  // Follow each taxi's unit of flow and record its boardings. Two taxis can meet at a
+  // pickup (one waits on, one serves), so each arc's flow is used up as a taxi takes it:
+  // otherwise both would follow the same arc and a boarding would be lost.
+  std::vector<int> flow(columns.size());
+  for (size_t c = 0; c < columns.size(); ++c) flow[c] = static_cast<int>(std::lround(result.values[c]));
   for (int l = 0; l < m; ++l) {
     int v = source0 + l;
     for (;;) {
       int next_col = -1;
       for (int c : out[v])
-        if (used(c)) {
+        if (flow[c] > 0) {
           next_col = c;
+          --flow[c];
           break;
         }
       if (next_col < 0) break;

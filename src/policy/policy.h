@@ -53,6 +53,8 @@ class Policy {
   // steps its samples in lock-step and calls this once per step, so a learned policy can
   // evaluate them as one batch. The default decides them one by one.
   virtual void decide_batch(const State* const* states, int n, Rng& rng, Control* out);
+  // How many states decide_batch serves best at once (1: no gain from batching).
+  virtual int preferred_batch() const { return 1; }
 
   // Non-empty for a policy that hands dispatching to the simulator's own dispatcher (SUMO's
   // "greedyClosest", ...): the world then runs that and never asks decide().

@@ -17,47 +17,40 @@ std::string format_number(double v) {
   }
   return buf;
 }
+
+
+PolicyParamInfo declared(std::string key, ParamKind kind, std::string default_value, std::string help) {
+  PolicyParamInfo p;
+  p.key = std::move(key);
+  p.kind = kind;
+  p.default_value = std::move(default_value);
+  p.help = std::move(help);
+  return p;
+}
+
 }  // namespace
 
 PolicyParamInfo PolicyParamInfo::number(std::string key, double default_value, double min_value, double max_value,
                                         std::string help) {
-  PolicyParamInfo p;
-  p.key = std::move(key);
-  p.kind = ParamKind::kNumber;
-  p.default_value = format_number(default_value);
+  PolicyParamInfo p = declared(std::move(key), ParamKind::kNumber, format_number(default_value), std::move(help));
   p.min_value = min_value;
   p.max_value = max_value;
-  p.help = std::move(help);
   return p;
 }
 
 PolicyParamInfo PolicyParamInfo::choice(std::string key, std::string default_value, std::vector<std::string> choices,
                                         std::string help) {
-  PolicyParamInfo p;
-  p.key = std::move(key);
-  p.kind = ParamKind::kChoice;
-  p.default_value = std::move(default_value);
+  PolicyParamInfo p = declared(std::move(key), ParamKind::kChoice, std::move(default_value), std::move(help));
   p.choices = std::move(choices);
-  p.help = std::move(help);
   return p;
 }
 
 PolicyParamInfo PolicyParamInfo::base_policy(std::string key, std::string default_value, std::string help) {
-  PolicyParamInfo p;
-  p.key = std::move(key);
-  p.kind = ParamKind::kBasePolicy;
-  p.default_value = std::move(default_value);
-  p.help = std::move(help);
-  return p;
+  return declared(std::move(key), ParamKind::kBasePolicy, std::move(default_value), std::move(help));
 }
 
 PolicyParamInfo PolicyParamInfo::text(std::string key, std::string default_value, std::string help) {
-  PolicyParamInfo p;
-  p.key = std::move(key);
-  p.kind = ParamKind::kText;
-  p.default_value = std::move(default_value);
-  p.help = std::move(help);
-  return p;
+  return declared(std::move(key), ParamKind::kText, std::move(default_value), std::move(help));
 }
 
 std::string PolicyParamInfo::expected() const {

@@ -61,10 +61,6 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
   std::copy(chosen_.begin(), chosen_.end(), out.begin());
 }
 
-// Samples a worker advances in lock-step: enough for a batched base policy to pay, few
-// enough that the block's states stay in the first cache levels.
-constexpr int kBlockSamples = 16;
-
 // Total cost over all samples of each candidate control of `agent`, others as in chosen_.
 void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) {
   const int num_candidates = static_cast<int>(candidates_.size());
@@ -80,15 +76,16 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
     wk.steps = 0;
     const int begin = static_cast<int>(static_cast<int64_t>(samples) * w / threads);
     const int end = static_cast<int>(static_cast<int64_t>(samples) * (w + 1) / threads);
-    int block[kBlockSamples];
-    int n = 0;
-    for (int s = begin; s < end; ++s) {
+    wk.active.clear();
+    for (int s = begin; s < end; ++s)
       // Without any request now or in this future the cost is 0 whatever the control.
-      if (no_requests && futures_.empty(s)) continue;
-      block[n++] = s;
-      if (n == kBlockSamples) score_block(wk, x, agent, steps, truncated, block, n, sums), n = 0;
-    }
-    if (n > 0) score_block(wk, x, agent, steps, truncated, block, n, sums);
+      if (!(no_requests && futures_.empty(s))) wk.active.push_back(s);
+    // Trajectory j is (sample active[j / candidates], candidate j % candidates).
+    const int trajectories = static_cast<int>(wk.active.size()) * num_candidates;
+    const int batch = std::max(1, wk.base->preferred_batch());
+    wk.first = chosen_;
+    for (int first = 0; first < trajectories; first += batch)
+      score_block(wk, x, agent, steps, truncated, first, std::min(batch, trajectories - first), sums);
     wk.q.assign(sums, sums + num_candidates);
   });
   last_q_.assign(num_candidates, 0);
@@ -99,40 +96,45 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
   stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;
 }
 
-// The trajectories of `n` samples x every candidate, advanced together: the first step
-// under the candidate's controls, then `steps - 1` batched base-policy steps.
-void RolloutPolicy::score_block(Worker& wk, const State& x, int agent, int steps, bool truncated,
-                                const int* samples, int n, int64_t* sums) {
+// Trajectories first .. first+n-1 advanced together: the first step under the candidate's
+// controls, then `steps - 1` base-policy steps, one batched call for all n per step.
+void RolloutPolicy::score_block(Worker& wk, const State& x, int agent, int steps, bool truncated, int first, int n,
+                                int64_t* sums) {
   const int num_candidates = static_cast<int>(candidates_.size());
-  const int trajectories = n * num_candidates;
   const size_t m = x.agents.size();
-  if (static_cast<int>(wk.states.size()) < trajectories) {
-    wk.states.resize(trajectories);
-    wk.views.resize(trajectories);
-    wk.cost.resize(trajectories);
+  if (static_cast<int>(wk.states.size()) < n) {
+    wk.states.resize(n);
+    wk.views.resize(n);
+    wk.cost.resize(n);
+    wk.sample.resize(n);
   }
-  wk.controls.resize(static_cast<size_t>(trajectories) * m);
-  wk.first = chosen_;
-  for (int j = 0; j < trajectories; ++j) {
-    const int s = samples[j / num_candidates];
-    wk.first[agent] = candidates_[j % num_candidates];
-    State& st = wk.states[j];
-    st = x;
-    wk.cost[j] = model_->step(st, wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
-    wk.views[j] = &st;
+  wk.controls.resize(static_cast<size_t>(n) * m);
+  // Locals: the steps write through State pointers, so members of wk would be reloaded.
+  State* states = wk.states.data();
+  const State** views = wk.views.data();
+  int64_t* cost = wk.cost.data();
+  int32_t* sample = wk.sample.data();
+  Control* controls = wk.controls.data();
+  BasePolicy& base = *wk.base;
+  const PlanningModel& model = *model_;
+  for (int j = 0; j < n; ++j) {
+    const int s = wk.active[(first + j) / num_candidates];
+    sample[j] = s;
+    wk.first[agent] = candidates_[(first + j) % num_candidates];
+    states[j] = x;
+    cost[j] = model.step(states[j], wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
+    views[j] = &states[j];
   }
   for (int i = 1; i < steps; ++i) {
-    wk.base->controls(wk.views.data(), trajectories, wk.controls.data());
-    for (int j = 0; j < trajectories; ++j) {
-      const int s = samples[j / num_candidates];
-      wk.cost[j] += model_->step(wk.states[j], wk.controls.data() + j * m, futures_.arrivals(s, i), futures_.count(s, i));
-    }
+    base.controls(views, n, controls);
+    for (int j = 0; j < n; ++j)
+      cost[j] += model.step(states[j], controls + j * m, futures_.arrivals(sample[j], i), futures_.count(sample[j], i));
   }
-  for (int j = 0; j < trajectories; ++j) {
-    if (truncated) wk.cost[j] += static_cast<int64_t>(wk.states[j].outstanding.size());
-    sums[j % num_candidates] += wk.cost[j];
+  for (int j = 0; j < n; ++j) {
+    if (truncated) cost[j] += static_cast<int64_t>(states[j].outstanding.size());
+    sums[(first + j) % num_candidates] += cost[j];
   }
-  wk.steps += static_cast<int64_t>(trajectories) * steps;
+  wk.steps += static_cast<int64_t>(n) * steps;
 }
 
 }  // namespace fleetplay

@@ -10,9 +10,10 @@
 // `rollout-ce` is the preset auction base + certainty-equivalent futures + 2000 samples.
 // All candidates are scored on the same sampled futures (common random numbers). Samples
 // are split over threads in fixed blocks and costs are integers, so the decision is the
-// same for any thread count. Within a thread the trajectories of a block of samples (every
-// candidate of each) advance in lock-step, one batched base-policy call per step, so a
-// learned base policy evaluates them together.
+// same for any thread count. Within a thread, blocks of the base policy's preferred batch
+// size of trajectories advance in lock-step, one batched base-policy call per step, so a
+// learned base policy evaluates them together (greedy prefers 1: a trajectory's state then
+// stays in the first cache level for all its steps).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -51,13 +52,13 @@ class RolloutPolicy : public Policy {
     std::vector<State> states;  // one trajectory per (sample, candidate) of a block
     std::vector<const State*> views;
     std::vector<int64_t> cost;
+    std::vector<int32_t> active, sample;  // samples with something to score; sample per trajectory
     Controls first, controls;
     std::vector<int64_t> q;
     int64_t steps = 0;
   };
   void score(const State& x, int agent, int steps, bool truncated);
-  void score_block(Worker& wk, const State& x, int agent, int steps, bool truncated, const int* samples, int n,
-                   int64_t* sums);
+  void score_block(Worker& wk, const State& x, int agent, int steps, bool truncated, int first, int n, int64_t* sums);
 
   const PlanningModel* model_;
   const DemandModel* demand_;
