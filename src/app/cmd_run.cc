@@ -13,6 +13,7 @@
 #include "run/run_episode.h"
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
+#include "util/progress.h"
 
 namespace fleetplay {
 
@@ -90,6 +91,7 @@ Command add_run_command(CLI::App& app) {
     const std::unique_ptr<Policy> p = registry.make(policy_name, policy_env(scenario, *world_impl, d, threads));
     EpisodeOptions episode;
     episode.seed = seed;
+    episode.progress = Progress::stderr_is_terminal();  // an epoch counter for long runs
     EpisodeResult r;
     int exit_code = 0;
     try {
