@@ -114,6 +114,9 @@ Command add_run_command(CLI::App& app) {
                 row.mean_wait_min, row.p90_wait_min);
     std::printf("decisions  %.3f ms mean, %.3f ms max\n", r.decision_ms_mean, r.decision_ms_max);
     if (r.teleports) std::printf("teleports  %d (SUMO moved a stuck taxi)\n", r.teleports);
+    if (r.unhonoured_controls)
+      std::printf("controls   %d not carried out as given (a street too short to park on, a refused dispatch; "
+                  "--verbose lists them)\n", r.unhonoured_controls);
     if (sumo_world)
       std::printf("timing     %.3f s wall for the episode, %.3f s inside SUMO, controller %.2f ms per simulated minute\n",
                   r.wall_s, r.simulator_s, 1000.0 * (r.wall_s - r.simulator_s) / (scenario.horizon * scenario.epoch_s / 60.0));

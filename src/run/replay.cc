@@ -59,7 +59,7 @@ void write_sumo_routes(const std::string& path, const Scenario& scenario, const 
       const GraphEdge& from = g.edge(edges.pickup_edge);
       const GraphEdge& to = g.edge(edges.dropoff_edge);
       out << "    <person id=\"req" << r.id << "\" depart=\"" << k * scenario.epoch_s << "\" departPos=\""
-          << pickup_position(from) << "\">\n"
+          << edges.pickup_pos << "\">\n"
           << "        <ride from=\"" << from.id << "\" to=\"" << to.id << "\" lines=\"taxi\"/>\n"
           << "    </person>\n";
     }

@@ -1,22 +1,36 @@
 #include "run/ride_edges.h"
 
+#include <algorithm>
+
 namespace fleetplay {
 
 std::vector<int> parking_edges(const StreetGraph& g) {
   std::vector<int> in_edge(g.num_nodes(), -1);
-  for (int e = 0; e < g.num_edges(); ++e)
-    if (in_edge[g.edge(e).to] < 0) in_edge[g.edge(e).to] = e;
+  for (int e = 0; e < g.num_edges(); ++e) {
+    int& best = in_edge[g.edge(e).to];
+    if (best < 0 || (g.edge(best).length_m < kMinHoldLength_m && g.edge(e).length_m > g.edge(best).length_m)) best = e;
+  }
   return in_edge;
 }
 
 RideEdges ride_edges(const StreetGraph& g, int pickup, int dropoff, const std::vector<int>& parking) {
-  if (pickup == dropoff) return {g.neighbour_edge(pickup, 0), parking[dropoff]};
-  RideEdges r{g.edge_between(pickup, g.next_hop(pickup, dropoff)), -1};
-  for (int v = pickup; v != dropoff;) {
-    const int h = g.next_hop(v, dropoff);
-    r.dropoff_edge = g.edge_between(v, h);
-    v = h;
+  RideEdges r{-1, parking[dropoff], 0};
+  if (pickup == dropoff) {
+    r.pickup_edge = g.neighbour_edge(pickup, 0);
+  } else {
+    r.pickup_edge = g.edge_between(pickup, g.next_hop(pickup, dropoff));
+    for (int v = pickup; v != dropoff;) {
+      const int h = g.next_hop(v, dropoff);
+      r.dropoff_edge = g.edge_between(v, h);
+      v = h;
+    }
   }
+  r.pickup_pos = pickup_position(g.edge(r.pickup_edge));
+  if (g.edge(r.pickup_edge).length_m < kMinHoldLength_m && g.edge(parking[pickup]).length_m >= kMinHoldLength_m) {
+    r.pickup_edge = parking[pickup];
+    r.pickup_pos = std::max(0.0, g.edge(r.pickup_edge).length_m - 5.0);
+  }
+  if (g.edge(r.dropoff_edge).length_m < kMinHoldLength_m) r.dropoff_edge = parking[dropoff];
   return r;
 }
 

@@ -7,13 +7,21 @@
 
 namespace fleetplay {
 
-// Per node an edge entering it: taxis standing "at" a junction park at its end.
+// Streets shorter than this are no place to park a taxi or to wait for one: a taxi cannot
+// brake on them (OSM nets have pieces of 0.2 m) and SUMO refuses stops there.
+constexpr double kMinHoldLength_m = 10.0;
+
+// Per node an edge entering it: taxis standing "at" a junction park at its end. The first
+// edge long enough to park on, else the longest.
 std::vector<int> parking_edges(const StreetGraph& g);
 
 // A person at the pickup junction stands near the start of the first street of the
-// shortest path to the dropoff and rides to the end of its last street.
+// shortest path to the dropoff and rides to the end of its last street. Where one of those
+// streets is too short to stop on, the junction's parking edge serves instead (the person
+// then waits near its end).
 struct RideEdges {
   int pickup_edge, dropoff_edge;
+  double pickup_pos;  // metres along the pickup edge
 };
 RideEdges ride_edges(const StreetGraph& g, int pickup, int dropoff, const std::vector<int>& parking);
 

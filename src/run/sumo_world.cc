@@ -105,6 +105,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   k_ = 0;
   synced_epoch_ = -1;
   teleports_ = 0;
+  unhonoured_ = 0;
   next_refresh_s_ = options_.refresh_edge_times_s;
   state_ = State();
 }
@@ -121,15 +122,26 @@ void SumoWorld::sync_epoch() {
     next_refresh_s_ += options_.refresh_edge_times_s;
   }
   // SUMO's reservation list exists only under dispatch-algorithm traci.
-  if (!delegated())
+  if (!delegated()) {
     for (const ReservationInfo& r : sumo_->reservations()) {
       const auto it = requests_.by_person.find(r.person);
       if (it == requests_.by_person.end()) continue;
       LiveRequest& q = requests_.live[it->second];
       q.reservation = r.id;
       q.state = r.state;
-      if ((r.state & 8) && q.boarded_s < 0) q.boarded_s = now;
     }
+    // Boardings at epoch resolution, for when SUMO's tripinfo is not there to read (a
+    // server of the user's writes it only when it ends).
+    std::vector<std::string> dispatched;
+    for (const LiveRequest& q : requests_.live)
+      if ((q.state & 4) && !(q.state & 8)) dispatched.push_back(q.person);
+    if (!dispatched.empty())
+      for (const std::string& p : sumo_->boarded(dispatched)) {
+        LiveRequest& q = requests_.live[requests_.by_person.at(p)];
+        q.state |= 8;
+        q.boarded_s = now;
+      }
+  }
   for (const std::string& v : sumo_->teleporting()) {
     ++teleports_;
     if (options_.verbose) std::fprintf(stderr, "sumo: %s teleported at %.0f s\n", v.c_str(), now);
@@ -191,7 +203,13 @@ void SumoWorld::apply(const Controls& controls) {
       const int32_t id = state_.outstanding[i].id;
       LiveRequest& q = requests_.live[id];
       if (q.reservation.empty()) continue;  // SUMO has not registered it yet
-      sumo_->dispatch(taxi_id_[l], q.reservation);
+      if (!sumo_->dispatch(taxi_id_[l], q.reservation)) {
+        ++unhonoured_;
+        if (options_.verbose)
+          std::fprintf(stderr, "sumo: %s refused to serve %s at %.0f s\n", taxi_id_[l].c_str(), q.person.c_str(),
+                       k_ * scenario_->epoch_s);
+        continue;
+      }
       q.state |= 4;
       // Later agents must not board the same request this epoch.
       state_.outstanding.erase(state_.outstanding.begin() + i);
@@ -199,7 +217,12 @@ void SumoWorld::apply(const Controls& controls) {
     } else if (c.type == ControlType::kMove) {
       const int e = g.edge_between(a.node, c.target);
       if (e < 0) continue;
-      sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)));
+      if (!sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)))) {
+        ++unhonoured_;
+        if (options_.verbose)
+          std::fprintf(stderr, "sumo: %s cannot park on %s at %.0f s: parked at the nearest place ahead\n",
+                       taxi_id_[l].c_str(), g.edge(e).id.c_str(), k_ * scenario_->epoch_s);
+      }
     }
   }
 }
@@ -223,7 +246,7 @@ void SumoWorld::inject(const std::vector<Request>& arrivals) {
       std::fprintf(stderr, "fleetplay: warning: request %s from %s to %s has no route in SUMO: rejected\n",
                    q.person.c_str(), g.node(r.pickup).id.c_str(), g.node(r.dropoff).id.c_str());
     } else {
-      sumo_->add_request(q.person, from.id, pickup_position(from), to.id);
+      sumo_->add_request(q.person, from.id, edges.pickup_pos, to.id);
       entered_.push_back(q.request);
     }
     requests_.by_person[q.person] = requests_.live.size();
@@ -244,6 +267,7 @@ EpisodeResult SumoWorld::finish() {
   EpisodeResult r;
   if (!out_dir_.empty()) measure_waits(requests_, out_dir_ + "/tripinfo.xml", scenario_->horizon * scenario_->epoch_s, r);
   r.teleports = teleports_;
+  r.unhonoured_controls = unhonoured_;
   r.simulator_s = simulator_s_;
   if (temporary_out_ && !out_dir_.empty()) fs::remove_all(out_dir_);
   out_dir_.clear();

@@ -85,7 +85,7 @@ class SumoWorld : public World {
   std::vector<std::string> taxi_id_;
   std::vector<int> last_node_, carrying_;  // carrying: request dispatched to each taxi, -1
   SumoRequests requests_;
-  int k_ = 0, synced_epoch_ = -1, teleports_ = 0;
+  int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0;
   State state_;
   std::vector<Request> entered_;
 };

@@ -1,6 +1,9 @@
 // The bridge over SUMO's C++ API, compiled twice: once with API = libsumo (libsumo_bridge.cc)
 // and once with API = libtraci (traci_bridge.cc). Both APIs share one header set and signature.
 // Include after defining namespace API and BRIDGE_CLASS.
+#include <algorithm>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace fleetplay {
 namespace {
@@ -47,10 +50,13 @@ class BRIDGE_CLASS : public SumoBridge {
   }
   void add_taxi(const std::string& id, const std::string& vtype, const std::string& edge, double stop_pos) override {
     guarded(("adding taxi " + id).c_str(), [&] {
+      if (vehicle_class_.empty()) vehicle_class_ = API::VehicleType::getVehicleClass(vtype);
       const std::string route = "route_" + id;
       API::Route::add(route, std::vector<std::string>{edge});
-      API::Vehicle::add(id, route, vtype, "now", "first", "base", "0");
-      API::Vehicle::setStop(id, edge, stop_pos, 0, 1e9, libsumo::STOP_PARKING);
+      const int lane = taxi_lane(edge);
+      API::Vehicle::add(id, route, vtype, "now", lane >= 0 ? std::to_string(lane) : "first", "base", "0");
+      if (!try_hold(id, edge, stop_pos) && !hold_ahead(id, edge))
+        throw libsumo::TraCIException("no street near " + edge + " where a taxi can park");
     });
   }
   void add_request(const std::string& person, const std::string& from_edge, double pos,
@@ -69,8 +75,22 @@ class BRIDGE_CLASS : public SumoBridge {
   std::vector<ReservationInfo> reservations() override {
     return guarded("reading taxi reservations", [] {
       std::vector<ReservationInfo> out;
-      for (const auto& r : API::Person::getTaxiReservations(0))
+      // Only new and retrieved ones: SUMO 1.15 can keep a running (assigned / on board)
+      // reservation whose person it has deleted, and reading that one crashes it (seen on
+      // the SF cut). Which requests are assigned the controller knows (it dispatched them);
+      // which are on board, boarded() tells.
+      for (const auto& r : API::Person::getTaxiReservations(1 | 2))
         out.push_back({r.id, r.persons.empty() ? std::string() : r.persons[0], r.state});
+      return out;
+    });
+  }
+  std::vector<std::string> boarded(const std::vector<std::string>& persons) override {
+    return guarded("reading persons", [&] {
+      const std::vector<std::string> present = API::Person::getIDList();
+      const std::unordered_set<std::string> in_simulation(present.begin(), present.end());
+      std::vector<std::string> out;
+      for (const std::string& p : persons)
+        if (!in_simulation.count(p) || !API::Person::getVehicle(p).empty()) out.push_back(p);
       return out;
     });
   }
@@ -95,29 +115,39 @@ class BRIDGE_CLASS : public SumoBridge {
       return s;
     });
   }
-  void dispatch(const std::string& taxi, const std::string& reservation) override {
-    guarded(("dispatching " + taxi).c_str(), [&] {
+  bool dispatch(const std::string& taxi, const std::string& reservation) override {
+    return guarded(("dispatching " + taxi).c_str(), [&] {
       release_hold(taxi);
-      API::Vehicle::dispatchTaxi(taxi, {reservation});
+      try {
+        API::Vehicle::dispatchTaxi(taxi, {reservation});
+        return true;
+      } catch (const libsumo::TraCIException&) {
+        // SUMO refused (e.g. no route to the person): park the taxi again where it is.
+        const std::string road = API::Vehicle::getRoadID(taxi);
+        if (!road.empty() && road[0] != ':' && !try_hold(taxi, road, API::Lane::getLength(road + "_0") - 1.0))
+          hold_ahead(taxi, road);
+        return false;
+      }
     });
   }
-  void move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos) override {
-    guarded(("moving " + taxi + " to " + edge).c_str(), [&] {
+  bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos) override {
+    return guarded(("moving " + taxi + " to " + edge).c_str(), [&] {
       release_hold(taxi);
-      API::Vehicle::changeTarget(taxi, edge);
-      if (try_hold(taxi, edge, stop_pos)) return;
-      // Already too close to brake there, or the target is not ahead any more (a U-turn
-      // the taxi has passed): hold it at the end of whatever route SUMO found, or of the
-      // edge after that, so that it never leaves the simulation.
+      try {
+        API::Vehicle::changeTarget(taxi, edge);
+        if (try_hold(taxi, edge, stop_pos)) return true;
+      } catch (const libsumo::TraCIException&) {
+        // No route to it from where the taxi is: hold it ahead instead.
+      }
+      // Too close to brake there, a street too short or without a lane for taxis, or the
+      // target is behind: hold the taxi at the nearest place ahead where it can stop, so
+      // that it never leaves the simulation.
       const std::vector<std::string> route = API::Vehicle::getRoute(taxi);
       const std::string last = route.empty() ? edge : route.back();
-      if (try_hold(taxi, last, API::Lane::getLength(last + "_0") - 1.0)) return;
-      for (const auto& link : API::Lane::getLinks(last + "_0")) {
-        const std::string next = API::Lane::getEdgeID(link.approachedLane);
-        API::Vehicle::changeTarget(taxi, next);
-        if (try_hold(taxi, next, API::Lane::getLength(next + "_0") - 1.0)) return;
-      }
-      throw libsumo::TraCIException("no place ahead to park the taxi");
+      if (try_hold(taxi, last, API::Lane::getLength(last + "_0") - 1.0)) return false;
+      if (hold_ahead(taxi, last)) return false;
+      // Nowhere within reach: SUMO's idle algorithm ("stop") parks it at its route's end.
+      return false;
     });
   }
   std::vector<std::string> teleporting() override {
@@ -137,14 +167,59 @@ class BRIDGE_CLASS : public SumoBridge {
     if (API::Vehicle::getStopState(taxi) & 1) API::Vehicle::resume(taxi);
     else if (!API::Vehicle::getStops(taxi, 1).empty()) API::Vehicle::replaceStop(taxi, 0, "");
   }
-  static bool try_hold(const std::string& taxi, const std::string& edge, double pos) {
+  // Parks `taxi` at `pos` on `edge` (clamped to the street) on the rightmost lane it may use.
+  bool try_hold(const std::string& taxi, const std::string& edge, double pos) {
+    const int lane = taxi_lane(edge);
+    if (lane < 0) return false;
     try {
-      API::Vehicle::setStop(taxi, edge, std::max(1.0, pos), 0, 1e9, libsumo::STOP_PARKING);
+      const double length = API::Lane::getLength(edge + "_" + std::to_string(lane));
+      API::Vehicle::setStop(taxi, edge, std::min(length, std::max(std::min(1.0, length), pos)), lane, 1e9,
+                            libsumo::STOP_PARKING);
       return true;
     } catch (const libsumo::TraCIException&) {
       return false;
     }
   }
+  // Breadth-first over the streets after `edge` (a few junctions deep) for one where the
+  // taxi can be routed to and parked at the end.
+  bool hold_ahead(const std::string& taxi, const std::string& edge) {
+    std::vector<std::string> queue = {edge};
+    std::unordered_set<std::string> seen = {edge};
+    for (size_t i = 0; i < queue.size() && i < 64; ++i) {
+      const int lane = taxi_lane(queue[i]);
+      for (int l = 0; lane >= 0 && l < API::Edge::getLaneNumber(queue[i]); ++l)
+        for (const auto& link : API::Lane::getLinks(queue[i] + "_" + std::to_string(l))) {
+          const std::string next = API::Lane::getEdgeID(link.approachedLane);
+          if (next.empty() || next[0] == ':' || !seen.insert(next).second) continue;
+          queue.push_back(next);
+          try {
+            API::Vehicle::changeTarget(taxi, next);
+          } catch (const libsumo::TraCIException&) {
+            continue;
+          }
+          if (try_hold(taxi, next, API::Lane::getLength(next + "_0") - 1.0)) return true;
+        }
+    }
+    return false;
+  }
+  // The rightmost lane of `edge` that the taxis' vehicle class may use, -1 if none (a lane 0
+  // can be a bus lane or a sidewalk).
+  int taxi_lane(const std::string& edge) {
+    const auto it = lane_of_.find(edge);
+    if (it != lane_of_.end()) return it->second;
+    int lane = -1;
+    for (int l = 0; lane < 0 && l < API::Edge::getLaneNumber(edge); ++l) {
+      const std::string id = edge + "_" + std::to_string(l);
+      const std::vector<std::string> allowed = API::Lane::getAllowed(id);  // empty: every class
+      const std::vector<std::string> disallowed = API::Lane::getDisallowed(id);
+      const bool permitted = (allowed.empty() || std::find(allowed.begin(), allowed.end(), vehicle_class_) != allowed.end()) &&
+                             std::find(disallowed.begin(), disallowed.end(), vehicle_class_) == disallowed.end();
+      if (permitted) lane = l;
+    }
+    return lane_of_[edge] = lane;
+  }
+  std::string vehicle_class_;
+  std::unordered_map<std::string, int> lane_of_;
   void after_close();
   bool running_ = false;
   int server_pid_ = -1;  // TraCI: the sumo process we started

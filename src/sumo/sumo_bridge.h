@@ -53,11 +53,17 @@ class SumoBridge {
   virtual void add_request(const std::string& person, const std::string& from_edge, double pos,
                            const std::string& to_edge) = 0;
   virtual bool route_exists(const std::string& from_edge, const std::string& to_edge, const std::string& vtype) = 0;
+  // Reservations not yet assigned to a taxi (new or retrieved).
   virtual std::vector<ReservationInfo> reservations() = 0;
+  // Of `persons` (dispatched ones), those now riding or already delivered.
+  virtual std::vector<std::string> boarded(const std::vector<std::string>& persons) = 0;
   virtual TaxiSnapshot taxi(const std::string& id) = 0;
-  virtual void dispatch(const std::string& taxi, const std::string& reservation) = 0;
-  // Drive an idle taxi to `edge` and park it at `stop_pos` there.
-  virtual void move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos) = 0;
+  // Sends `taxi` to serve `reservation`; false when SUMO refuses (the taxi stays held).
+  virtual bool dispatch(const std::string& taxi, const std::string& reservation) = 0;
+  // Drives an idle taxi to `edge` and parks it at `stop_pos` there. Where that cannot be
+  // done (a street too short to brake on, no lane for taxis, not reachable any more) the
+  // taxi is parked at the nearest place ahead where it can be, and the call returns false.
+  virtual bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos) = 0;
   // Vehicles that began a teleport in the last step.
   virtual std::vector<std::string> teleporting() = 0;
   virtual std::string vtype_parameter(const std::string& vtype, const std::string& key) = 0;
