@@ -39,7 +39,8 @@ void GreedyPolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
   decide_all(*g_, state, out.data());
 }
 
-void GreedyPolicy::decide_batch(const State* const* states, int n, Rng& /*rng*/, Control* out) {
+// The lookahead's hot call: flattened, so that greedy's scan is inlined into it.
+[[gnu::flatten]] void GreedyPolicy::decide_batch(const State* const* states, int n, Rng& /*rng*/, Control* out) {
   if (n == 1) return decide_all(*g_, *states[0], out);  // the lookahead's case: no loop set-up
   for (int i = 0; i < n; ++i) {
     decide_all(*g_, *states[i], out);

@@ -84,8 +84,12 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
     const int trajectories = static_cast<int>(wk.active.size()) * num_candidates;
     const int batch = std::max(1, wk.base->preferred_batch());
     wk.first = chosen_;
-    for (int first = 0; first < trajectories; first += batch)
-      score_block(wk, x, agent, steps, truncated, first, std::min(batch, trajectories - first), sums);
+    if (batch == 1) {
+      score_sequential(wk, x, agent, steps, truncated, sums);
+    } else {
+      for (int first = 0; first < trajectories; first += batch)
+        score_block(wk, x, agent, steps, truncated, first, std::min(batch, trajectories - first), sums);
+    }
     wk.q.assign(sums, sums + num_candidates);
   });
   last_q_.assign(num_candidates, 0);
@@ -94,6 +98,29 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
     stats_.steps += wk.steps;
   }
   stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;
+}
+
+// A base policy without gain from batches: one trajectory at a time, its state in the first
+// cache level for all its steps (lock-step costs greedy ~10% more instructions, callgrind).
+void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated,
+                                     int64_t* sums) {
+  const int num_candidates = static_cast<int>(candidates_.size());
+  if (wk.states.empty()) wk.states.resize(1);
+  State& st = wk.states[0];
+  wk.controls.resize(x.agents.size());
+  for (const int s : wk.active)
+    for (int c = 0; c < num_candidates; ++c) {
+      wk.first[agent] = candidates_[c];
+      st = x;
+      int64_t cost = model_->step(st, wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
+      for (int i = 1; i < steps; ++i) {
+        wk.base->controls(st, wk.controls.data());
+        cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
+      }
+      if (truncated) cost += static_cast<int64_t>(st.outstanding.size());
+      sums[c] += cost;
+    }
+  wk.steps += static_cast<int64_t>(wk.active.size()) * num_candidates * steps;
 }
 
 // Trajectories first .. first+n-1 advanced together: the first step under the candidate's

@@ -12,8 +12,9 @@
 // are split over threads in fixed blocks and costs are integers, so the decision is the
 // same for any thread count. Within a thread, blocks of the base policy's preferred batch
 // size of trajectories advance in lock-step, one batched base-policy call per step, so a
-// learned base policy evaluates them together (greedy prefers 1: a trajectory's state then
-// stays in the first cache level for all its steps).
+// learned base policy evaluates them together. A base policy that prefers batches of 1
+// (greedy, auction) has its trajectories run one after another instead: lock-step would
+// cost it ~10% more instructions for nothing.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -58,6 +59,7 @@ class RolloutPolicy : public Policy {
     int64_t steps = 0;
   };
   void score(const State& x, int agent, int steps, bool truncated);
+  void score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums);
   void score_block(Worker& wk, const State& x, int agent, int steps, bool truncated, int first, int n, int64_t* sums);
 
   const PlanningModel* model_;
