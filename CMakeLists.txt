@@ -59,6 +59,8 @@ add_library(fleetplay_core STATIC
   src/run/run_episode.cc
   src/run/evaluation.cc
   src/run/results_writer.cc
+  src/run/eval_failures.cc
+  src/run/eval_store.cc
   src/run/chart.cc
   src/run/ride_edges.cc
   src/run/replay.cc
@@ -106,6 +108,7 @@ add_executable(fleetplay
   src/app/scenario_options.cc
   src/app/cmd_run.cc
   src/app/cmd_eval.cc
+  src/app/eval_workers.cc
   src/app/cmd_graph.cc
   src/app/cmd_import.cc
 )

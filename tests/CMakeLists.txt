@@ -22,6 +22,7 @@ add_executable(core_tests
   rollout_test.cc
   baselines_test.cc
   registry_test.cc
+  eval_store_test.cc
   import_test.cc
 )
 target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main ZLIB::ZLIB)
@@ -43,7 +44,7 @@ gtest_discover_tests(cli_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DI
 
 # Real SUMO: a libsumo-linked binary (starts fast; libsumo allows one simulation per
 # process, and gtest_discover_tests runs every test in a process of its own).
-add_executable(sumo_tests test_support.cc sumo_test.cc every_policy_test.cc)
+add_executable(sumo_tests test_support.cc sumo_test.cc every_policy_test.cc sumo_hazards_test.cc)
 target_link_libraries(sumo_tests PRIVATE fleetplay_registry GTest::gtest_main)
 target_compile_definitions(sumo_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 gtest_discover_tests(sumo_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)

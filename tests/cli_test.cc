@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "test_support.h"
 
@@ -220,6 +222,49 @@ TEST(CliPolicies, TextParametersAndWorldsAreCheckedAndListed) {
   const auto model = testing::run_command(bin + " run --world model --policy sumo:greedyClosest");
   EXPECT_EQ(model.exit_code, 2) << model.output;
   EXPECT_NE(model.output.find("runs only in world sumo"), std::string::npos) << model.output;
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// A worker process killed mid-evaluation: the others' rows are kept, the episode it ran is
+// a failure (exit code 1), and --resume runs just that one, ending with the rows of a
+// fresh evaluation.
+TEST(CliSumo, KilledWorkerKeepsTheRestAndResumeCompletes) {
+  const std::string bin = testing::fleetplay_bin();
+  const std::string dir = testing::temp_dir("cli_killed_worker");
+  const std::string common = bin + " eval --world sumo --policies greedy,rollout --param rollout.samples=300 "
+                                   "--demands high --episodes 6 --horizon 20 --jobs 2 --out ";
+  const std::string out = dir + "/killed";
+  std::thread killer([&] {
+    // Once a few rows are on disk, kill worker 1 (one of this test's own processes).
+    for (int i = 0; i < 600; ++i) {
+      const std::string csv = std::filesystem::exists(out + "/results.csv") ? testing::read_file(out + "/results.csv") : "";
+      if (std::count(csv.begin(), csv.end(), '\n') >= 4) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    testing::run_command("pkill -9 -f -- '--out " + out + " --shard 1/2'");
+  });
+  auto r = testing::run_command(common + out);
+  killer.join();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("failures.csv"), std::string::npos) << r.output;
+  const std::string failures = testing::read_file(out + "/failures.csv");
+  EXPECT_EQ(std::count(failures.begin(), failures.end(), '\n'), 2) << failures;
+  EXPECT_NE(failures.find("worker process"), std::string::npos) << failures;
+  std::string csv = testing::read_file(out + "/results.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 12) << csv;  // header + 11 rows
+
+  r = testing::run_command(common + out + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/failures.csv"));
+  r = testing::run_command(common + dir + "/fresh");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(without_timings(testing::read_file(out + "/results.csv")),
+            without_timings(testing::read_file(dir + "/fresh/results.csv")));
 }
 
 }  // namespace

@@ -4,8 +4,10 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/eval_workers.h"
 #include "app/policies.h"
 #include "run/chart.h"
+#include "run/eval_store.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
 #include "sumo/sumo_bridge.h"
@@ -24,38 +26,6 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-// World sumo with --jobs J > 1: libsumo holds one simulation per process, so J worker
-// processes (this program, re-executed with --shard i/J) each run every J-th episode.
-std::vector<ResultRow> run_sumo_workers(const EvalSpec& spec, const std::string& out_dir) {
-  std::vector<int> pids;
-  std::vector<std::string> shard_files;
-  const std::string self = self_executable();
-  for (int i = 0; i < spec.jobs; ++i) {
-    shard_files.push_back(out_dir + "/shard-" + std::to_string(i) + ".csv");
-    std::vector<std::string> argv = {self};
-    argv.insert(argv.end(), command_line().begin() + 1, command_line().end());
-    argv.insert(argv.end(), {"--shard", std::to_string(i) + "/" + std::to_string(spec.jobs), "--shard-out", shard_files.back()});
-    const int pid = spawn_subprocess(argv);
-    if (pid < 0) throw std::runtime_error("cannot start a worker process (" + self + ")");
-    pids.push_back(pid);
-  }
-  Progress progress("eval workers", spec.jobs, spec.progress);
-  int failed = 0;
-  for (int pid : pids) {
-    failed += wait_subprocess(pid) != 0;
-    progress.tick();
-  }
-  progress.finish();
-  if (failed) throw std::runtime_error(std::to_string(failed) + " worker process(es) failed; see their messages above");
-  std::vector<ResultRow> rows;
-  for (const auto& f : shard_files) {
-    const auto part = read_results_csv(f);
-    rows.insert(rows.end(), part.begin(), part.end());
-    std::filesystem::remove(f);
-  }
-  return merge_shards(spec, rows);
-}
-
 }  // namespace
 
 Command add_eval_command(CLI::App& app) {
@@ -69,22 +39,24 @@ Command add_eval_command(CLI::App& app) {
   auto bridge = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto progress = std::make_shared<bool>(false);
+  auto resume = std::make_shared<bool>(false);
   auto shard = std::make_shared<std::string>();
-  auto shard_out = std::make_shared<std::string>();
   opts->add_to(*cmd);
   cmd->add_option("--policies", *policies,
                   "comma-separated policies (default: the scenario's eval.policies); the sumo:* policies are "
                   "SUMO's own dispatchers (world sumo):" + policy_help());
   cmd->add_option("--demands", *demands, "comma-separated demand levels (default: all of the scenario's)");
   cmd->add_option("--episodes", *episodes, "episodes per (demand, policy) (default: eval.episodes)")->check(CLI::Range(1, 1000000));
-  cmd->add_option("--jobs", *jobs, "episodes run at once (threads; processes in world sumo); results do not depend on it")
+  cmd->add_option("--jobs", *jobs, "episodes run at once (threads; worker processes in world sumo); results do not depend on it")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--world", *world, "model (the paper's DP) or sumo (SUMO moves the taxis)")->check(CLI::IsMember({"model", "sumo"}));
   cmd->add_option("--bridge", *bridge, "world sumo: libsumo or traci (default: sumo.bridge)")->check(CLI::IsMember({"libsumo", "traci"}));
   cmd->add_option("--out", *out, "output folder for results.csv, table.md and chart.png")->required();
   cmd->add_flag("--progress", *progress, "report progress even when stderr is not a terminal");
+  cmd->add_flag("--resume", *resume,
+                "keep the episodes already in OUT/results.csv (same options) and run only the rest; "
+                "failed episodes run again");
   cmd->add_option("--shard", *shard, "(internal) run only the episodes i of I as a worker")->group("");
-  cmd->add_option("--shard-out", *shard_out, "(internal) the worker's results file")->group("");
   return [=] {
     const ScenarioConfig config = for_world(opts->load(), *world);
     EvalSpec spec;
@@ -105,22 +77,35 @@ Command add_eval_command(CLI::App& app) {
     const EpisodeRunner runner =
         episode_runner(scenario, registry, [&] { return make_world(*world, scenario, so); });
     EvalExecution execution;
-    std::vector<ResultRow> rows;
+    const bool worker = !shard->empty();
+    if (worker && (std::sscanf(shard->c_str(), "%d/%d", &execution.shard, &execution.shards) != 2 ||
+                   execution.shard < 0 || execution.shard >= execution.shards))
+      throw InputError("--shard expects i/I with 0 <= i < I, got '" + *shard + "'");
+    EvalStore store(*out, scenario.name, *world, spec, *resume, worker);
+    execution.skip = worker ? store.settled() : store.done();
+    execution.on_row = [&store](const ResultRow& row) { store.add(row); };
+    execution.on_failure = [&store](const EvalFailure& f) {
+      std::fprintf(stderr, "fleetplay: episode %d of %s at %s (seed %llu) failed: %s\n", f.episode, f.policy.c_str(),
+                   f.demand.c_str(), static_cast<unsigned long long>(f.seed), f.reason.c_str());
+      store.add(f);
+    };
+    if (worker) {
+      spec.jobs = execution.shards;  // thread budget per worker
+      run_evaluation(scenario.name, *world, spec, runner, execution);
+      return 0;
+    }
+    if (!execution.skip.empty())
+      std::fprintf(stderr, "fleetplay: resuming: %zu of %zu episodes are done already\n", execution.skip.size(),
+                   eval_tasks(spec).size());
     if (*world == "model") {
       execution.threads = spec.jobs;  // the model world is thread-safe
-      rows = run_evaluation(scenario.name, *world, spec, runner, execution);
-    } else if (!shard->empty()) {
-      if (std::sscanf(shard->c_str(), "%d/%d", &execution.shard, &execution.shards) != 2 || execution.shard < 0 ||
-          execution.shard >= execution.shards)
-        throw InputError("--shard expects i/I with 0 <= i < I, got '" + *shard + "'");
-      spec.jobs = execution.shards;  // thread budget per worker
-      write_results_csv(*shard_out, run_evaluation(scenario.name, *world, spec, runner, execution));
-      return 0;
+      run_evaluation(scenario.name, *world, spec, runner, execution);
     } else {
-      // libsumo holds one simulation per process: more jobs are more processes.
-      rows = spec.jobs > 1 ? run_sumo_workers(spec, *out) : run_evaluation(scenario.name, *world, spec, runner, execution);
+      // libsumo holds one simulation per process, and a crash of SUMO takes only its worker.
+      run_sumo_workers(spec, store, scenario.name);
     }
-    write_results_csv(*out + "/results.csv", rows);
+    const EvalOutcome outcome = store.finish();
+    const std::vector<ResultRow>& rows = outcome.rows;
     const std::string title = scenario.name + " — " + std::to_string(scenario.taxis) + " taxis, " +
                               std::to_string(scenario.horizon) + " epochs of " +
                               std::to_string(static_cast<int>(scenario.epoch_s)) + " s, " +
@@ -133,6 +118,11 @@ Command add_eval_command(CLI::App& app) {
     std::printf("%s\nwrote %s/results.csv, %s/table.md%s\n", table.c_str(), out->c_str(), out->c_str(),
                 chart ? (" and " + *out + "/chart.png").c_str() : "");
     if (!chart) std::fprintf(stderr, "fleetplay: %s\n", chart_message.c_str());
+    if (!outcome.failures.empty()) {
+      std::fprintf(stderr, "fleetplay: %zu episode(s) failed (listed in %s/failures.csv); the table holds the %zu that "
+                   "finished; `--resume` runs the failed ones again\n", outcome.failures.size(), out->c_str(), rows.size());
+      return 1;
+    }
     return 0;
   };
 }

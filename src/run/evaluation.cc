@@ -15,6 +15,7 @@
 #include "run/run_episode.h"
 #include "util/progress.h"
 #include "util/rng.h"
+#include "util/input_error.h"
 #include "util/thread_pool.h"
 
 namespace fleetplay {
@@ -75,42 +76,65 @@ EpisodeRunner episode_runner(const Scenario& scenario, const PolicyRegistry& reg
   };
 }
 
-std::vector<ResultRow> run_evaluation(const std::string& scenario_name, const std::string& world,
-                                      const EvalSpec& spec, const EpisodeRunner& runner,
-                                      const EvalExecution& execution) {
+long task_index(const EvalSpec& spec, const std::string& demand, const std::string& policy, int episode) {
+  const auto d = std::find(spec.demands.begin(), spec.demands.end(), demand);
+  const auto p = std::find(spec.policies.begin(), spec.policies.end(), policy);
+  if (d == spec.demands.end() || p == spec.policies.end() || episode < 0 || episode >= spec.episodes) return -1;
+  return ((d - spec.demands.begin()) * static_cast<long>(spec.policies.size()) + (p - spec.policies.begin())) *
+             spec.episodes + episode;
+}
+
+EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& world, const EvalSpec& spec,
+                           const EpisodeRunner& runner, const EvalExecution& execution) {
   const std::vector<EvalTask> all = eval_tasks(spec);
   std::vector<size_t> mine;
   for (size_t i = 0; i < all.size(); ++i)
-    if (static_cast<int>(i % execution.shards) == execution.shard) mine.push_back(i);
+    if (static_cast<int>(i % execution.shards) == execution.shard && !execution.skip.count(i)) mine.push_back(i);
   std::vector<ResultRow> rows(mine.size());
+  std::vector<char> done(mine.size(), 0);
+  EvalOutcome outcome;
   const int threads = std::max(1, std::min<int>(execution.threads, static_cast<int>(mine.size())));
   // The cores not running episodes go to the policies' own threads.
   const int policy_threads =
       std::max(1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) / std::max(1, spec.jobs));
   Progress progress("eval", static_cast<int>(mine.size()), spec.progress);
   std::atomic<size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
+  std::atomic<bool> stop{false};
+  std::exception_ptr input_error;
+  std::mutex mutex;  // the outcome, the callbacks
   ThreadPool pool(threads);
   pool.run_on_all([&](int) {
-    for (size_t i; !failed && (i = next.fetch_add(1)) < mine.size();) {
+    for (size_t i; !stop && (i = next.fetch_add(1)) < mine.size();) {
+      const EvalTask& t = all[mine[i]];
+      const uint64_t seed = episode_seed(spec.seed, t.episode);
       try {
-        const EvalTask& t = all[mine[i]];
-        const uint64_t seed = episode_seed(spec.seed, t.episode);
-        rows[i] = make_row(scenario_name, world, t.demand, t.policy, t.episode, seed,
-                           runner(t.demand, t.policy, seed, policy_threads));
-        progress.tick();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
+        ResultRow row = make_row(scenario_name, world, t.demand, t.policy, t.episode, seed,
+                                 runner(t.demand, t.policy, seed, policy_threads));
+        std::lock_guard<std::mutex> lock(mutex);
+        rows[i] = row;
+        done[i] = 1;
+        if (execution.on_row) execution.on_row(row);
+      } catch (const InputError&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!input_error) input_error = std::current_exception();
+        stop = true;
+      } catch (const std::exception& e) {
+        const EvalFailure f{scenario_name, world, t.demand, t.policy, t.episode, seed, e.what()};
+        std::lock_guard<std::mutex> lock(mutex);
+        outcome.failures.push_back(f);
+        if (execution.on_failure) execution.on_failure(f);
       }
+      progress.tick();
     }
   });
   progress.finish();
-  if (error) std::rethrow_exception(error);
-  return rows;
+  if (input_error) std::rethrow_exception(input_error);
+  for (size_t i = 0; i < mine.size(); ++i)
+    if (done[i]) outcome.rows.push_back(rows[i]);
+  std::sort(outcome.failures.begin(), outcome.failures.end(), [&](const EvalFailure& a, const EvalFailure& b) {
+    return task_index(spec, a.demand, a.policy, a.episode) < task_index(spec, b.demand, b.policy, b.episode);
+  });
+  return outcome;
 }
 
 std::vector<ResultRow> run_model_evaluation(const Scenario& scenario, const EvalSpec& spec,
@@ -121,20 +145,11 @@ std::vector<ResultRow> run_model_evaluation(const Scenario& scenario, const Eval
   EvalExecution execution;
   execution.threads = spec.jobs;
   const EpisodeRunner runner = episode_runner(scenario, r, [&scenario] { return std::make_unique<ModelWorld>(scenario); });
-  return run_evaluation(scenario.name, "model", spec, runner, execution);
-}
-
-std::vector<ResultRow> merge_shards(const EvalSpec& spec, const std::vector<ResultRow>& rows) {
-  std::vector<ResultRow> out;
-  for (const EvalTask& t : eval_tasks(spec)) {
-    const auto it = std::find_if(rows.begin(), rows.end(), [&](const ResultRow& r) {
-      return r.demand == t.demand && r.policy == t.policy && r.episode == t.episode;
-    });
-    if (it == rows.end())
-      throw std::runtime_error("a worker lost episode " + std::to_string(t.episode) + " of " + t.policy + " at " + t.demand);
-    out.push_back(*it);
-  }
-  return out;
+  EvalOutcome outcome = run_evaluation(scenario.name, "model", spec, runner, execution);
+  if (!outcome.failures.empty())
+    throw std::runtime_error("episode " + std::to_string(outcome.failures[0].episode) + " of " +
+                             outcome.failures[0].policy + " failed: " + outcome.failures[0].reason);
+  return outcome.rows;
 }
 
 }  // namespace fleetplay

@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "run/eval_failures.h"
 #include "run/scenario.h"
 
 namespace fleetplay {
@@ -52,21 +54,31 @@ struct EvalTask {
 // The tasks of an evaluation in their fixed order (demand, policy, episode).
 std::vector<EvalTask> eval_tasks(const EvalSpec& spec);
 
-// Which tasks this process runs and how: the tasks with index % shards == shard, on
-// `threads` threads (1 for worlds that are not thread-safe: libsumo holds one simulation
-// per process). Rows come back in task order.
+// Which tasks this process runs and how: the tasks with index % shards == shard, except
+// those in `skip` (done already), on `threads` threads (1 for worlds that are not
+// thread-safe: libsumo holds one simulation per process).
 struct EvalExecution {
   int shard = 0, shards = 1;
   int threads = 1;
+  std::set<size_t> skip;  // task indices
+  // Called as each episode finishes or fails, one call at a time.
+  std::function<void(const ResultRow&)> on_row;
+  std::function<void(const EvalFailure&)> on_failure;
 };
-std::vector<ResultRow> run_evaluation(const std::string& scenario_name, const std::string& world,
-                                      const EvalSpec& spec, const EpisodeRunner& runner,
-                                      const EvalExecution& execution);
+struct EvalOutcome {
+  std::vector<ResultRow> rows;  // in task order
+  std::vector<EvalFailure> failures;
+};
+// An episode that throws is a failure with its reason and the others go on, except for bad
+// input (InputError: a missing file fails every episode alike), which stops the evaluation.
+EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& world, const EvalSpec& spec,
+                           const EpisodeRunner& runner, const EvalExecution& execution);
+// Index of each task in eval_tasks(spec) by (demand, policy, episode); -1 if not a task.
+long task_index(const EvalSpec& spec, const std::string& demand, const std::string& policy, int episode);
 // The model world over threads (spec.jobs), policies of the core registry unless given.
+// Throws the first failure's reason as an error (tests, tools that want all or nothing).
 std::vector<ResultRow> run_model_evaluation(const Scenario& scenario, const EvalSpec& spec,
                                             const PolicyRegistry* registry = nullptr);
-// Orders rows from shards into task order; throws when one is missing.
-std::vector<ResultRow> merge_shards(const EvalSpec& spec, const std::vector<ResultRow>& rows);
 
 // Per-request wait statistics (minutes) into a row.
 void fill_wait_stats(const std::vector<double>& waits_min, ResultRow& row);

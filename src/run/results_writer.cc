@@ -1,5 +1,9 @@
 #include "run/results_writer.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,16 +36,42 @@ std::string display_level(const std::string& level) {
 
 }  // namespace
 
+std::string format_results_row(const ResultRow& r) {
+  std::ostringstream out;
+  out << r.scenario << ',' << r.world << ',' << r.demand << ',' << r.policy << ',' << r.episode << ',' << r.seed
+      << ',' << r.requests << ',' << r.served << ',' << fixed(r.total_wait_min, 4) << ',' << fixed(r.mean_wait_min, 4)
+      << ',' << fixed(r.p90_wait_min, 4) << ',' << fixed(r.decision_ms_mean, 4) << ',' << fixed(r.decision_ms_max, 4)
+      << '\n';
+  return out.str();
+}
+
 void write_results_csv(const std::string& path, const std::vector<ResultRow>& rows) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "cannot write results");
-  out << kHeader << '\n';
-  for (const auto& r : rows)
-    out << r.scenario << ',' << r.world << ',' << r.demand << ',' << r.policy << ',' << r.episode << ','
-        << r.seed << ',' << r.requests << ',' << r.served << ',' << fixed(r.total_wait_min, 4) << ','
-        << fixed(r.mean_wait_min, 4) << ',' << fixed(r.p90_wait_min, 4) << ','
-        << fixed(r.decision_ms_mean, 4) << ',' << fixed(r.decision_ms_max, 4) << '\n';
-  if (!out) throw InputError(path, 0, "error while writing results");
+  // Written beside and renamed over: a reader (or a kill) never sees half a file.
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError(path, 0, "cannot write results");
+    out << kHeader << '\n';
+    for (const auto& r : rows) out << format_results_row(r);
+    if (!out) throw InputError(path, 0, "error while writing results");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path, 0, "cannot write results");
+}
+
+void append_line(const std::string& path, const std::string& line) {
+  // One write() on a descriptor opened with O_APPEND: lines of several processes appending
+  // to the same file at once never interleave.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
+  if (fd < 0) throw InputError(path, 0, "cannot append to the file");
+  const ssize_t n = ::write(fd, line.data(), line.size());
+  ::close(fd);
+  if (n != static_cast<ssize_t>(line.size())) throw InputError(path, 0, "error while appending");
+}
+
+void append_results_row(const std::string& path, const ResultRow& row) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0 || st.st_size == 0) append_line(path, std::string(kHeader) + "\n");
+  append_line(path, format_results_row(row));
 }
 
 std::vector<ResultRow> read_results_csv(const std::string& path) {

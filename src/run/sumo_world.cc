@@ -164,6 +164,17 @@ void SumoWorld::read_taxis() {
   const int m = scenario_->taxis;
   state_.time = k_;
   state_.agents.assign(m, Agent());
+  // A taxi whose route ran out without a stop (SUMO removes it) is put back where it was
+  // last seen: the fleet never shrinks.
+  for (const std::string& id : sumo_->missing(taxi_id_)) {
+    const int l = static_cast<int>(std::find(taxi_id_.begin(), taxi_id_.end(), id) - taxi_id_.begin());
+    const GraphEdge& e = g.edge(in_edge_[last_node_[l]]);
+    sumo_->add_taxi(id, options_.vtype, e.id, parking_position(e));
+    carrying_[l] = -1;
+    ++teleports_;
+    std::fprintf(stderr, "fleetplay: warning: SUMO removed %s at %.0f s (its route ended); put back at junction %s\n",
+                 id.c_str(), k_ * epoch, g.node(last_node_[l]).id.c_str());
+  }
   for (int l = 0; l < m; ++l) {
     const TaxiSnapshot s = sumo_->taxi(taxi_id_[l]);
     Agent& a = state_.agents[l];

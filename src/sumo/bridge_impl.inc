@@ -51,7 +51,7 @@ class BRIDGE_CLASS : public SumoBridge {
   void add_taxi(const std::string& id, const std::string& vtype, const std::string& edge, double stop_pos) override {
     guarded(("adding taxi " + id).c_str(), [&] {
       if (vehicle_class_.empty()) vehicle_class_ = API::VehicleType::getVehicleClass(vtype);
-      const std::string route = "route_" + id;
+      const std::string route = "route_" + id + "_" + std::to_string(routes_added_++);
       API::Route::add(route, std::vector<std::string>{edge});
       const int lane = taxi_lane(edge);
       API::Vehicle::add(id, route, vtype, "now", lane >= 0 ? std::to_string(lane) : "first", "base", "0");
@@ -91,6 +91,21 @@ class BRIDGE_CLASS : public SumoBridge {
       std::vector<std::string> out;
       for (const std::string& p : persons)
         if (!in_simulation.count(p) || !API::Person::getVehicle(p).empty()) out.push_back(p);
+      return out;
+    });
+  }
+  std::vector<std::string> missing(const std::vector<std::string>& vehicles) override {
+    return guarded("reading vehicles", [&] {
+      // SUMO knows a vehicle from its loading until it leaves (waiting to be inserted,
+      // parked off the road and teleporting included), and then no more.
+      std::vector<std::string> out;
+      for (const std::string& v : vehicles) {
+        try {
+          API::Vehicle::getTypeID(v);
+        } catch (const libsumo::TraCIException&) {
+          out.push_back(v);
+        }
+      }
       return out;
     });
   }
@@ -220,6 +235,7 @@ class BRIDGE_CLASS : public SumoBridge {
   }
   std::string vehicle_class_;
   std::unordered_map<std::string, int> lane_of_;
+  int routes_added_ = 0;
   void after_close();
   bool running_ = false;
   int server_pid_ = -1;  // TraCI: the sumo process we started

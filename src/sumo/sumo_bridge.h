@@ -58,6 +58,8 @@ class SumoBridge {
   // Of `persons` (dispatched ones), those now riding or already delivered.
   virtual std::vector<std::string> boarded(const std::vector<std::string>& persons) = 0;
   virtual TaxiSnapshot taxi(const std::string& id) = 0;
+  // Of `vehicles`, those no longer in the simulation.
+  virtual std::vector<std::string> missing(const std::vector<std::string>& vehicles) = 0;
   // Sends `taxi` to serve `reservation`; false when SUMO refuses (the taxi stays held).
   virtual bool dispatch(const std::string& taxi, const std::string& reservation) = 0;
   // Drives an idle taxi to `edge` and parks it at `stop_pos` there. Where that cannot be

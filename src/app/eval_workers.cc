@@ -1,0 +1,67 @@
+#include "app/eval_workers.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "app/commands.h"
+#include "util/input_error.h"
+#include "util/progress.h"
+#include "util/subprocess.h"
+
+namespace fleetplay {
+namespace {
+
+int start_worker(int shard, int shards) {
+  std::vector<std::string> argv = {self_executable()};
+  argv.insert(argv.end(), command_line().begin() + 1, command_line().end());
+  argv.insert(argv.end(), {"--shard", std::to_string(shard) + "/" + std::to_string(shards)});
+  const int pid = spawn_subprocess(argv);
+  if (pid < 0) throw std::runtime_error("cannot start a worker process (" + argv[0] + ")");
+  return pid;
+}
+
+// The first task of `shard` with neither a row nor a failure: the one a dead worker was on.
+long first_unsettled(const EvalSpec& spec, const EvalStore& store, int shard, int shards) {
+  const std::set<size_t> settled = store.settled();
+  const size_t tasks = eval_tasks(spec).size();
+  for (size_t i = static_cast<size_t>(shard); i < tasks; i += shards)
+    if (!settled.count(i)) return static_cast<long>(i);
+  return -1;
+}
+
+}  // namespace
+
+void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string& scenario_name) {
+  const int shards = std::max(1, spec.jobs);
+  const std::vector<EvalTask> tasks = eval_tasks(spec);
+  std::vector<int> pids(shards);
+  for (int i = 0; i < shards; ++i) pids[i] = start_worker(i, shards);
+  Progress progress("eval workers", shards, spec.progress);
+  bool bad_input = false;
+  for (int i = 0; i < shards; ++i) {
+    for (;;) {
+      const int code = wait_subprocess(pids[i]);
+      if (code == 0) break;
+      if (code == 2) {  // bad input: every episode would fail alike
+        bad_input = true;
+        break;
+      }
+      store.reload();
+      const long crashed = first_unsettled(spec, store, i, shards);
+      if (crashed < 0) break;
+      const EvalTask& t = tasks[crashed];
+      const std::string how = code < 0 ? "was killed by a signal" : "exited with code " + std::to_string(code);
+      std::fprintf(stderr, "fleetplay: worker %d/%d %s during episode %d of %s at %s; going on with the rest\n", i,
+                   shards, how.c_str(), t.episode, t.policy.c_str(), t.demand.c_str());
+      store.add(EvalFailure{scenario_name, "sumo", t.demand, t.policy, t.episode, episode_seed(spec.seed, t.episode),
+                            "the worker process running it " + how});
+      if (first_unsettled(spec, store, i, shards) < 0) break;
+      pids[i] = start_worker(i, shards);
+    }
+    progress.tick();
+  }
+  progress.finish();
+  if (bad_input) throw InputError("a worker process stopped on bad input; see its message above");
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,101 @@
+#include "run/eval_store.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "run/results_writer.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace fs = std::filesystem;
+
+EvalStore::EvalStore(std::string dir, std::string scenario, std::string world, EvalSpec spec, bool resume, bool worker)
+    : dir_(std::move(dir)), scenario_(std::move(scenario)), world_(std::move(world)), spec_(std::move(spec)) {
+  fs::create_directories(dir_);
+  results_ = dir_ + "/results.csv";
+  failures_ = dir_ + "/failures.csv";
+  if (!resume && !worker) {
+    fs::remove(results_);
+    fs::remove(failures_);
+    return;
+  }
+  if (!worker) fs::remove(failures_);  // the old failures run again
+  reload();
+  for (const ResultRow& r : rows_) {
+    const long i = index_of(r.demand, r.policy, r.episode);
+    if (i < 0) continue;
+    if (r.scenario != scenario_ || r.world != world_ || r.seed != episode_seed(spec_.seed, r.episode))
+      throw InputError(results_, 0, "holds episode " + std::to_string(r.episode) + " of " + r.policy + " at " +
+                                        r.demand + " from another evaluation (scenario " + r.scenario + ", world " +
+                                        r.world + ", seed " + std::to_string(r.seed) +
+                                        "): resume with the same options, or write to another --out");
+  }
+}
+
+void EvalStore::reload() {
+  rows_ = fs::exists(results_) && fs::file_size(results_) > 0 ? read_results_csv(results_) : std::vector<ResultRow>();
+  failed_ = read_failures_csv(failures_);
+  done_.clear();
+  failed_tasks_.clear();
+  for (const ResultRow& r : rows_) {
+    const long i = index_of(r.demand, r.policy, r.episode);
+    if (i >= 0 && r.scenario == scenario_ && r.world == world_) done_.insert(static_cast<size_t>(i));
+  }
+  for (const EvalFailure& f : failed_) {
+    const long i = index_of(f.demand, f.policy, f.episode);
+    if (i >= 0) failed_tasks_.insert(static_cast<size_t>(i));
+  }
+}
+
+std::set<size_t> EvalStore::settled() const {
+  std::set<size_t> s = done_;
+  s.insert(failed_tasks_.begin(), failed_tasks_.end());
+  return s;
+}
+
+void EvalStore::add(const ResultRow& row) {
+  append_results_row(results_, row);
+  rows_.push_back(row);
+  const long i = index_of(row.demand, row.policy, row.episode);
+  if (i >= 0) done_.insert(static_cast<size_t>(i));
+}
+
+void EvalStore::add(const EvalFailure& failure) {
+  append_failure(failures_, failure);
+  failed_.push_back(failure);
+  const long i = index_of(failure.demand, failure.policy, failure.episode);
+  if (i >= 0) failed_tasks_.insert(static_cast<size_t>(i));
+}
+
+EvalOutcome EvalStore::finish() {
+  reload();
+  const size_t tasks = eval_tasks(spec_).size();
+  std::vector<const ResultRow*> by_task(tasks, nullptr);
+  std::vector<ResultRow> others;
+  for (const ResultRow& r : rows_) {
+    const long i = index_of(r.demand, r.policy, r.episode);
+    if (i >= 0 && r.scenario == scenario_ && r.world == world_) {
+      if (!by_task[i]) by_task[i] = &r;  // a row twice (a resumed worker): the first counts
+    } else {
+      others.push_back(r);
+    }
+  }
+  EvalOutcome outcome;
+  for (const ResultRow* r : by_task)
+    if (r) outcome.rows.push_back(*r);
+  std::vector<ResultRow> all = outcome.rows;
+  all.insert(all.end(), others.begin(), others.end());
+  write_results_csv(results_, all);
+  std::set<long> reported;
+  for (const EvalFailure& f : failed_) {
+    const long i = index_of(f.demand, f.policy, f.episode);
+    if (i >= 0 && !by_task[i] && reported.insert(i).second) outcome.failures.push_back(f);
+  }
+  std::sort(outcome.failures.begin(), outcome.failures.end(), [&](const EvalFailure& a, const EvalFailure& b) {
+    return index_of(a.demand, a.policy, a.episode) < index_of(b.demand, b.policy, b.episode);
+  });
+  write_failures_csv(failures_, outcome.failures);
+  return outcome;
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,49 @@
+#pragma once
+// An evaluation's output folder as it fills: results.csv gets each episode's row as the
+// episode finishes and failures.csv each failed episode, appended by whichever process ran
+// it, so a killed evaluation leaves every finished row. With `resume` the rows already
+// there are kept and only the rest is run; at the end both files are rewritten in task
+// order.
+#include <set>
+#include <string>
+#include <vector>
+
+#include "run/evaluation.h"
+
+namespace fleetplay {
+
+class EvalStore {
+ public:
+  // Fresh: empties the folder's results.csv and failures.csv. Resume: keeps the rows that
+  // belong to this evaluation (throws InputError when results.csv holds one of its
+  // episodes with another seed, scenario or world) and drops the old failures (they run
+  // again). `worker`: a process of an evaluation already set up, which only appends and
+  // also skips the failures recorded so far.
+  EvalStore(std::string dir, std::string scenario, std::string world, EvalSpec spec, bool resume, bool worker = false);
+
+  const std::string& results_path() const { return results_; }
+  const std::string& failures_path() const { return failures_; }
+  // Task indices with a row, and with a row or a failure.
+  const std::set<size_t>& done() const { return done_; }
+  std::set<size_t> settled() const;
+
+  void add(const ResultRow& row);
+  void add(const EvalFailure& failure);
+  // Re-reads what every process has appended.
+  void reload();
+  // Rewrites results.csv (this evaluation's rows in task order, then any others that were
+  // there) and failures.csv; returns this evaluation's rows and failures.
+  EvalOutcome finish();
+
+ private:
+  long index_of(const std::string& demand, const std::string& policy, int episode) const {
+    return task_index(spec_, demand, policy, episode);
+  }
+  std::string dir_, scenario_, world_, results_, failures_;
+  EvalSpec spec_;
+  std::vector<ResultRow> rows_;  // as read
+  std::vector<EvalFailure> failed_;
+  std::set<size_t> done_, failed_tasks_;
+};
+
+}  // namespace fleetplay

@@ -1,0 +1,109 @@
+// World sumo on the geometry of real maps (issue: no aborted episodes). A small net made
+// for the hazards met on OSM imports and third-party scenarios: a 0.2 m street on the only
+// way between two parts, a street whose lane 0 is a bus lane, a dead end, edge ids with
+// [ ] + #. Every policy runs each seeded episode to the horizon and serves requests.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/policies.h"
+#include "config/scenario_config.h"
+#include "run/ride_edges.h"
+#include "run/run_episode.h"
+#include "run/sumo_world.h"
+#include "sumo/sumo_bridge.h"
+#include "test_support.h"
+
+namespace fleetplay {
+namespace {
+
+//   f ---- e ---- g (dead end)
+//   |      |
+//   a -- b-c ---- d      b-c: 0.2 m; c-d: lane 0 bus only; a->b is "ab[1][0]+2#0"
+std::string hazard_net() {
+  const std::string dir = testing::temp_dir("sumo_hazards_net");
+  testing::write_file(dir + "/h.nod.xml", R"(<nodes>
+  <node id="a" x="0" y="0"/> <node id="b" x="100" y="0"/> <node id="c" x="100.2" y="0"/>
+  <node id="d" x="200" y="0"/> <node id="e" x="200" y="100"/> <node id="f" x="0" y="100"/>
+  <node id="g" x="300" y="100"/>
+</nodes>
+)");
+  std::string edges = "<edges>\n";
+  const char* pairs[][3] = {{"ab[1][0]+2#0", "a", "b"}, {"ba", "b", "a"}, {"bc", "b", "c"}, {"cb", "c", "b"},
+                            {"de", "d", "e"},           {"ed", "e", "d"}, {"ef", "e", "f"}, {"fe", "f", "e"},
+                            {"fa", "f", "a"},           {"af", "a", "f"}, {"eg", "e", "g"}, {"ge", "g", "e"}};
+  for (const auto& p : pairs)
+    edges += std::string("  <edge id=\"") + p[0] + "\" from=\"" + p[1] + "\" to=\"" + p[2] + "\" numLanes=\"1\" speed=\"13.9\"/>\n";
+  for (const auto& p : {std::make_pair("c", "d"), std::make_pair("d", "c")})
+    edges += std::string("  <edge id=\"") + p.first + p.second + "\" from=\"" + p.first + "\" to=\"" + p.second +
+             "\" numLanes=\"2\" speed=\"13.9\"><lane index=\"0\" allow=\"bus\"/></edge>\n";
+  testing::write_file(dir + "/h.edg.xml", edges + "</edges>\n");
+  const auto r = testing::run_command("netconvert -n " + dir + "/h.nod.xml -e " + dir + "/h.edg.xml -o " + dir +
+                                      "/h.net.xml --no-warnings");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return dir + "/h.net.xml";
+}
+
+ScenarioConfig hazard_config(const std::string& net) {
+  const std::string dir = std::filesystem::path(net).parent_path().string();
+  testing::write_file(dir + "/h.toml", "[scenario]\nname = \"hazards\"\nnet = \"h.net.xml\"\ntaxis = 3\nhorizon = 20\n"
+                                       "[demand.requests_per_hour]\nhigh = 40\n");
+  ScenarioConfig c = load_scenario_config(dir + "/h.toml", fleetplay_policies());
+  c.params.set("rollout.samples", 200);
+  c.params.set("tss.samples", 30);
+  return for_world(c, "sumo");
+}
+
+TEST(SumoHazards, TheNetHasTheHazards) {
+  const Scenario s = build_scenario(hazard_config(hazard_net()));
+  const StreetGraph& g = *s.graph;
+  ASSERT_EQ(g.num_nodes(), 7);
+  const int b = g.find_node("b"), c = g.find_node("c");
+  EXPECT_LT(g.edge(g.edge_between(b, c)).length_m, 1.0);
+  // Taxis park, and persons wait, only on streets long enough to stop on.
+  const std::vector<int> parking = parking_edges(g);
+  for (int v = 0; v < g.num_nodes(); ++v) EXPECT_GE(g.edge(parking[v]).length_m, kMinHoldLength_m) << g.node(v).id;
+  for (int p = 0; p < g.num_nodes(); ++p)
+    for (int d = 0; d < g.num_nodes(); ++d) {
+      const RideEdges r = ride_edges(g, p, d, parking);
+      EXPECT_GE(g.edge(r.pickup_edge).length_m, kMinHoldLength_m) << p << "->" << d;
+      EXPECT_GE(g.edge(r.dropoff_edge).length_m, kMinHoldLength_m) << p << "->" << d;
+      // A ride along one street goes some way (one that starts at its end leaves the taxi
+      // with no route left, and SUMO removes it).
+      if (r.pickup_edge == r.dropoff_edge) {
+        EXPECT_LT(r.pickup_pos + 5.0, g.edge(r.pickup_edge).length_m) << p << "->" << d;
+      }
+    }
+}
+
+class HazardEpisodes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HazardEpisodes, RunToTheHorizonAndServe) {
+  const ScenarioConfig c = hazard_config(hazard_net());
+  const Scenario s = build_scenario(c);
+  const DemandModel& d = s.demand("high");
+  int served = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    SumoWorld world(s, sumo_world_options(c));
+    const auto policy = fleetplay_policies().make(GetParam(), policy_env(s, world, d, 1));
+    EpisodeOptions options;
+    options.seed = seed;
+    EpisodeResult r;
+    ASSERT_NO_THROW(r = run_episode(world, *policy, draw_episode(s, d, seed), options)) << "seed " << seed;
+    EXPECT_EQ(r.rejected, 0) << "seed " << seed;
+    served += r.served;
+  }
+  EXPECT_GT(served, 30);
+}
+
+INSTANTIATE_TEST_SUITE_P(Policies, HazardEpisodes,
+                         ::testing::Values("greedy", "rollout", "auction", "sumo:greedyClosest"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& ch : n)
+                             if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace fleetplay
