@@ -107,3 +107,45 @@ INSTANTIATE_TEST_SUITE_P(Policies, HazardEpisodes,
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// A third-party scenario with its own background traffic, loaded through [sumo] sumocfg:
+// fleetplay's taxis share Bologna's streets with its 11,000 vehicles and buses for 15
+// simulated minutes, serve requests, and write nothing into the scenario's folder.
+TEST(SumoScenarios, BolognaWithBackgroundTraffic) {
+  const std::string scenario_dir = testing::shared_dir() + "/data/scenarios/bologna-joined";
+  if (!std::filesystem::exists(scenario_dir + "/run.sumocfg"))
+    GTEST_SKIP() << "the Bologna scenario is not at " << scenario_dir;
+  size_t files_before = 0;
+  for (const auto& f : std::filesystem::directory_iterator(scenario_dir)) files_before += f.is_regular_file();
+  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/bologna-joined.toml", fleetplay_policies());
+  c.horizon = 15;
+  c = for_world(c, "sumo");
+  const Scenario s = build_scenario(c);
+  SumoWorldOptions o = sumo_world_options(c);
+  o.out_dir = testing::temp_dir("sumo_bologna");
+  SumoWorld world(s, o);
+  const DemandModel& d = s.demand("medium");
+  const auto policy = fleetplay_policies().make("greedy", policy_env(s, world, d, 1));
+  EpisodeOptions options;
+  options.seed = 3;
+  const EpisodeResult r = run_episode(world, *policy, draw_episode(s, d, 3), options);
+  EXPECT_GT(r.requests, 3);
+  EXPECT_GT(r.served, r.requests / 2);
+  // The background traffic ran: far more vehicles than taxis in SUMO's tripinfo.
+  const std::string tripinfo = testing::read_file(o.out_dir + "/tripinfo.xml");
+  size_t vehicles = 0;
+  for (size_t at = tripinfo.find("<tripinfo id="); at != std::string::npos; at = tripinfo.find("<tripinfo id=", at + 1))
+    ++vehicles;
+  EXPECT_GT(vehicles, 500u);
+  // The detectors' outputs went to the episode's folder, not into the scenario's.
+  EXPECT_TRUE(std::filesystem::exists(o.out_dir + "/sumo-additional/e1_output.xml"));
+  size_t files_after = 0;
+  for (const auto& f : std::filesystem::directory_iterator(scenario_dir)) files_after += f.is_regular_file();
+  EXPECT_EQ(files_after, files_before);
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -1,5 +1,7 @@
 #include "run/sumo_launch.h"
 
+#include <pugixml.hpp>
+
 #include <filesystem>
 
 #include "util/input_error.h"
@@ -16,12 +18,62 @@ void check_sumo_inputs(const Scenario& scenario, const SumoWorldOptions& options
     throw InputError(options.vtype_file, 0, "cannot open the taxi type file");
 }
 
+namespace {
+
+// The files a SUMO configuration's <input> option lists ("a.xml,b.xml"), resolved against
+// the configuration's folder.
+std::vector<std::string> config_files(const pugi::xml_node& input, const char* option, const fs::path& base) {
+  std::vector<std::string> out;
+  const std::string value = input.child(option).attribute("value").value();
+  std::string item;
+  for (size_t i = 0; i <= value.size(); ++i) {
+    if (i == value.size() || value[i] == ',' || value[i] == ' ') {
+      if (!item.empty()) out.push_back(fs::absolute(base / item).lexically_normal().string());
+      item.clear();
+    } else {
+      item += value[i];
+    }
+  }
+  return out;
+}
+
+// A user's SUMO configuration as the co-simulation loads it: its additional files from
+// copies in `out_dir` (the outputs they declare, e.g. detectors' files, are written
+// beside the file that declares them: so there, never into the scenario's folder), plus
+// fleetplay's taxi type unless the configuration loads that file already.
+std::vector<std::string> user_config_args(const SumoWorldOptions& options, const std::string& out_dir) {
+  pugi::xml_document doc;
+  if (!doc.load_file(options.sumocfg.c_str()))
+    throw InputError(options.sumocfg, 0, "not a readable SUMO configuration (XML)");
+  const pugi::xml_node root = doc.first_child();
+  const fs::path base = fs::absolute(options.sumocfg).parent_path();
+  const std::vector<std::string> additional = config_files(root.child("input"), "additional-files", base);
+  const std::string copies = out_dir + "/sumo-additional";
+  fs::create_directories(copies);
+  std::string list;
+  bool has_vtype_file = false;
+  for (const std::string& f : additional) {
+    if (!fs::exists(f)) throw InputError(options.sumocfg, 0, "lists the additional file " + f + ", which does not exist");
+    has_vtype_file = has_vtype_file || (!options.vtype_file.empty() && fs::exists(options.vtype_file) &&
+                                        fs::equivalent(f, options.vtype_file));
+    const std::string copy = copies + "/" + fs::path(f).filename().string();
+    fs::copy_file(f, copy, fs::copy_options::overwrite_existing);
+    list += (list.empty() ? "" : ",") + copy;
+  }
+  if (!has_vtype_file && !options.vtype_file.empty()) list += (list.empty() ? "" : ",") + options.vtype_file;
+  std::vector<std::string> args = {"-c", options.sumocfg, "--log", out_dir + "/sumo-log.txt"};
+  if (!list.empty()) args.insert(args.end(), {"--additional-files", list});
+  return args;
+}
+
+}  // namespace
+
 SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options, const std::string& dispatcher,
-                       uint64_t seed, const std::string& tripinfo_path) {
+                       uint64_t seed, const std::string& out_dir) {
   SumoLaunch launch;
   launch.gui = options.gui;
   launch.connect = options.connect;
-  if (!options.sumocfg.empty()) launch.args = {"-c", options.sumocfg};
+  if (!options.sumocfg.empty()) launch.args = user_config_args(options, out_dir);
   else launch.args = {"-n", scenario.net_path, "-a", options.vtype_file};
   const std::vector<std::string> common = {
       "--device.taxi.dispatch-algorithm", dispatcher,
@@ -29,7 +81,7 @@ SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options
       "--device.taxi.idle-algorithm", "stop",
       "--seed", std::to_string(seed % 2147483647),
       "--begin", "0", "--step-length", "1",
-      "--tripinfo-output", tripinfo_path, "--tripinfo-output.write-unfinished", "true",
+      "--tripinfo-output", out_dir + "/tripinfo.xml", "--tripinfo-output.write-unfinished", "true",
       "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", options.verbose ? "false" : "true"};
   launch.args.insert(launch.args.end(), common.begin(), common.end());
   launch.args.insert(launch.args.end(), options.extra_args.begin(), options.extra_args.end());

@@ -13,8 +13,9 @@ namespace fleetplay {
 // Throws InputError naming the configuration, net or taxi type file that is missing.
 void check_sumo_inputs(const Scenario& scenario, const SumoWorldOptions& options);
 
-// SUMO's command line for one episode writing its tripinfo to `tripinfo_path`.
+// SUMO's command line for one episode writing its outputs (tripinfo.xml, SUMO's log, the
+// outputs a user's configuration declares) into `out_dir`.
 SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options, const std::string& dispatcher,
-                       uint64_t seed, const std::string& tripinfo_path);
+                       uint64_t seed, const std::string& out_dir);
 
 }  // namespace fleetplay

@@ -75,7 +75,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   simulator_s_ = 0;
   sumo_ = make_sumo_bridge(options_.bridge);
   try {
-    timed(simulator_s_, [&] { sumo_->start(sumo_launch(*scenario_, options_, dispatcher_, seed, out_dir_ + "/tripinfo.xml")); });
+    timed(simulator_s_, [&] { sumo_->start(sumo_launch(*scenario_, options_, dispatcher_, seed, out_dir_)); });
   } catch (const SumoError& e) {
     sumo_.reset();
     throw InputError(std::string("SUMO failed to start: ") + e.what());
