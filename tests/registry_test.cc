@@ -42,7 +42,7 @@ TEST(Registry, ChecksParametersAgainstTheirDeclaration) {
   e = error_of([&] { r.check_param("rollout", "futures", "psychic", "--param"); });
   EXPECT_NE(e.find("one of stochastic, certainty-equivalent"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "samples", "0", "--param"); });
-  EXPECT_NE(e.find("a number in [1, 1e+07]"), std::string::npos) << e;
+  EXPECT_NE(e.find("a number in [1, 10000000]"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "samples", "many", "--param"); });
   EXPECT_NE(e.find("got 'many'"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "depth", "3", "--param"); });

@@ -1,5 +1,6 @@
 #include "policy/policy_params.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -8,6 +9,10 @@ namespace fleetplay {
 namespace {
 std::string format_number(double v) {
   char buf[32];
+  if (v == std::floor(v) && std::fabs(v) < 1e15) {  // whole numbers as written: 5000, not 5e+03
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf, "%.17g", v);
   // The shortest text that reads back to the same double, for messages and --help.
   for (int precision = 1; precision < 17; ++precision) {
