@@ -111,6 +111,7 @@ add_executable(fleetplay
   src/app/eval_workers.cc
   src/app/cmd_graph.cc
   src/app/cmd_import.cc
+  src/app/cmd_check_routes.cc
 )
 target_link_libraries(fleetplay PRIVATE fleetplay_registry fleetplay_learn CLI11::CLI11)
 

@@ -269,3 +269,16 @@ TEST(CliSumo, KilledWorkerKeepsTheRestAndResumeCompletes) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+TEST(CliSumo, CheckRoutesComparesPlannedAndSumoTimes) {
+  const auto r = testing::run_command(testing::fleetplay_bin() + " check-routes --pairs 200");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("pairs        200: 0 SUMO cannot route"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("planned epochs x epoch vs SUMO: median"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   const Command import_map = add_import_map_command(app);
   const Command import_trips = add_import_trips_command(app);
   const Command demand = add_demand_command(app);
+  const Command check_routes = add_check_routes_command(app);
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("import-map")) return import_map();
     if (app.got_subcommand("import-trips")) return import_trips();
     if (app.got_subcommand("demand")) return demand();
+    if (app.got_subcommand("check-routes")) return check_routes();
     return run();
   } catch (const InputError& e) {
     std::fprintf(stderr, "fleetplay: %s\n", e.what());

@@ -72,6 +72,12 @@ class BRIDGE_CLASS : public SumoBridge {
       return !API::Simulation::findRoute(from_edge, to_edge, vtype).edges.empty();
     });
   }
+  double route_time(const std::string& from_edge, const std::string& to_edge, const std::string& vtype) override {
+    return guarded("finding a route", [&] {
+      const libsumo::TraCIStage r = API::Simulation::findRoute(from_edge, to_edge, vtype);
+      return r.edges.empty() ? -1.0 : r.travelTime;
+    });
+  }
   std::vector<ReservationInfo> reservations() override {
     return guarded("reading taxi reservations", [] {
       std::vector<ReservationInfo> out;

@@ -53,6 +53,10 @@ class SumoBridge {
   virtual void add_request(const std::string& person, const std::string& from_edge, double pos,
                            const std::string& to_edge) = 0;
   virtual bool route_exists(const std::string& from_edge, const std::string& to_edge, const std::string& vtype) = 0;
+  // SUMO's routed travel time (s) from the start of `from_edge` to the end of `to_edge` for
+  // a vehicle of `vtype`, -1 when SUMO finds no route.
+  virtual double route_time(const std::string& from_edge, const std::string& to_edge, const std::string& vtype) = 0;
+
   // Reservations not yet assigned to a taxi (new or retrieved).
   virtual std::vector<ReservationInfo> reservations() = 0;
   // Of `persons` (dispatched ones), those now riding or already delivered.

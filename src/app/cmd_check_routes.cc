@@ -1,0 +1,107 @@
+// `fleetplay check-routes`: how far the planning model's travel times are from what SUMO
+// can drive. For random pairs of junctions, the planned time (the planning model's epochs,
+// and the free-flow seconds of its path) against SUMO's own route (Simulation::findRoute
+// with the taxi type) from where a taxi parks at one junction to a street entering the
+// other. Turn restrictions and lane permissions that the street graph ignores show up as
+// pairs SUMO cannot route and as SUMO routes longer than the plan.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/commands.h"
+#include "app/policies.h"
+#include "run/ride_edges.h"
+#include "run/sumo_launch.h"
+#include "sumo/sumo_bridge.h"
+#include "util/input_error.h"
+#include "util/rng.h"
+
+namespace fleetplay {
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * v.size())) - (q > 0 ? 1 : 0))];
+}
+
+}  // namespace
+
+Command add_check_routes_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("check-routes",
+                                 "Compare the planning model's travel times with SUMO's routes for random junction pairs");
+  auto opts = std::make_shared<ScenarioOptions>();
+  auto pairs = std::make_shared<int>(1000);
+  opts->add_to(*cmd);
+  cmd->add_option("--pairs", *pairs, "random (from, to) junction pairs (default 1000)")->check(CLI::Range(1, 1000000));
+  return [=] {
+    const ScenarioConfig config = for_world(opts->load(), "sumo");
+    const Scenario scenario = build_scenario(config);
+    const StreetGraph& g = *scenario.graph;
+    SumoWorldOptions so = sumo_world_options(config);
+    ensure_sumo_home();
+    check_sumo_inputs(scenario, so);
+    char tmpl[] = "/tmp/fleetplay-routes-XXXXXX";
+    if (!mkdtemp(tmpl)) throw InputError("cannot create a temporary folder for SUMO's outputs");
+    const std::string out_dir = tmpl;
+    std::unique_ptr<SumoBridge> sumo = make_sumo_bridge("libsumo");
+    try {
+      sumo->start(sumo_launch(scenario, so, "traci", config.seed, out_dir));
+    } catch (const SumoError& e) {
+      std::filesystem::remove_all(out_dir);
+      throw InputError(std::string("SUMO failed to start: ") + e.what());
+    }
+    const std::vector<int> parking = parking_edges(g);
+    std::vector<std::vector<int>> entering(g.num_nodes());
+    for (int e = 0; e < g.num_edges(); ++e) entering[g.edge(e).to].push_back(e);
+    Rng rng(config.seed);
+    std::vector<double> err_epochs, err_free_flow, ratio_epochs, ratio_free_flow;
+    int unroutable = 0, longer = 0;
+    for (int p = 0; p < *pairs; ++p) {
+      const int i = static_cast<int>(rng.below(g.num_nodes()));
+      int j = static_cast<int>(rng.below(g.num_nodes() - 1));
+      if (j >= i) ++j;
+      // SUMO: from the end of the street the taxi parks on at i to the end of the best street
+      // entering j (the taxi stands at the end of its first street: that one is not driven).
+      const std::string& from = g.edge(parking[i]).id;
+      const double first = sumo->edge_travel_time(from);
+      double sumo_s = -1;
+      for (int e : entering[j]) {
+        const double t = g.edge(e).id == from ? 0.0 : sumo->route_time(from, g.edge(e).id, so.vtype);
+        if (t >= 0 && (sumo_s < 0 || t - first < sumo_s)) sumo_s = t - first;
+      }
+      if (sumo_s < 0) {
+        ++unroutable;
+        continue;
+      }
+      double free_flow = 0;
+      for (int v = i; v != j;) {
+        const int h = g.next_hop(v, j);
+        const GraphEdge& e = g.edge(g.edge_between(v, h));
+        free_flow += e.length_m / e.speed_ms;
+        v = h;
+      }
+      const double planned = g.distance(i, j) * scenario.epoch_s;
+      sumo_s = std::max(sumo_s, 1.0);
+      err_epochs.push_back(std::fabs(planned - sumo_s) / sumo_s);
+      err_free_flow.push_back(std::fabs(free_flow - sumo_s) / sumo_s);
+      ratio_epochs.push_back(planned / sumo_s);
+      ratio_free_flow.push_back(free_flow / sumo_s);
+      longer += sumo_s > 1.2 * free_flow;
+    }
+    sumo->close();
+    std::filesystem::remove_all(out_dir);
+    std::printf("scenario     %s (%d nodes, %d edges), epochs of %.0f s\n", scenario.name.c_str(), g.num_nodes(),
+                g.num_edges(), scenario.epoch_s);
+    std::printf("pairs        %d: %d SUMO cannot route (%.1f%%); SUMO's route > 1.2x the planned path's free flow in %d\n",
+                *pairs, unroutable, 100.0 * unroutable / *pairs, longer);
+    std::printf("rel. error   planned epochs x epoch vs SUMO: median %.1f%%, p95 %.1f%% (planned / SUMO: median %.2f)\n",
+                100 * quantile(err_epochs, 0.5), 100 * quantile(err_epochs, 0.95), quantile(ratio_epochs, 0.5));
+    std::printf("rel. error   planned path free flow vs SUMO: median %.1f%%, p95 %.1f%% (planned / SUMO: median %.2f)\n",
+                100 * quantile(err_free_flow, 0.5), 100 * quantile(err_free_flow, 0.95), quantile(ratio_free_flow, 0.5));
+    return 0;
+  };
+}
+
+}  // namespace fleetplay
