@@ -197,7 +197,7 @@ namespace {
 TEST(CliSumo, GuiRunsInSumoGui) {
   if (testing::run_command("command -v xvfb-run && command -v sumo-gui").exit_code != 0)
     GTEST_SKIP() << "xvfb-run or sumo-gui is not installed (tools/setup.sh installs them)";
-  const auto r = testing::run_command("xvfb-run -a " + testing::fleetplay_bin() + " run --gui --demand high --horizon 10");
+  const auto r = testing::run_command("xvfb-run -a " + testing::fleetplay_bin() + " run --gui --gui-quit --gui-delay 0 --demand high --horizon 10");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("through traci + sumo-gui"), std::string::npos) << r.output;
 }
@@ -278,6 +278,33 @@ TEST(CliSumo, CheckRoutesComparesPlannedAndSumoTimes) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("pairs        200: 0 SUMO cannot route"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("planned epochs x epoch vs SUMO: median"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// An option that would do nothing is refused with the reason; --gui and --connect imply
+// world sumo; the seed shown is the one typed.
+TEST(CliOptions, OptionsThatWouldDoNothingAreRefused) {
+  const std::string bin = testing::fleetplay_bin();
+  for (const std::string opts : {"--world model --gui", "--world model --connect 127.0.0.1:1",
+                                 "--world model --bridge traci", "--world model --verbose", "--gui-quit",
+                                 "--gui-delay 10", "--replay-start \"2008-05-20 21:00\"",
+                                 "--replay trips.csv"}) {
+    const auto r = testing::run_command(bin + " run " + opts);
+    EXPECT_EQ(r.exit_code, 2) << opts << "\n" << r.output;
+    EXPECT_NE(r.output.find("fleetplay: "), std::string::npos) << opts << "\n" << r.output;
+  }
+  const auto seeded = testing::run_command(bin + " run --world model --seed 3 --horizon 5");
+  EXPECT_EQ(seeded.exit_code, 0) << seeded.output;
+  EXPECT_NE(seeded.output.find("seed 3 (episode seed "), std::string::npos) << seeded.output;
+  // --connect without --world means world sumo (here: nobody listens, so SUMO fails to start).
+  const auto connect = testing::run_command(bin + " run --connect 127.0.0.1:1 --horizon 5");
+  EXPECT_EQ(connect.exit_code, 2) << connect.output;
+  EXPECT_NE(connect.output.find("SUMO failed to start"), std::string::npos) << connect.output;
 }
 
 }  // namespace

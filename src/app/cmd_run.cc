@@ -26,6 +26,8 @@ Command add_run_command(CLI::App& app) {
   auto bridge = std::make_shared<std::string>();
   auto connect = std::make_shared<std::string>();
   auto gui = std::make_shared<bool>(false);
+  auto gui_delay = std::make_shared<int>(50);
+  auto gui_quit = std::make_shared<bool>(false);
   auto verbose = std::make_shared<bool>(false);
   auto out = std::make_shared<std::string>();
   auto replay = std::make_shared<std::string>();
@@ -46,13 +48,30 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"model", "sumo"}));
   cmd->add_option("--bridge", *bridge, "world sumo: libsumo (in-process) or traci (a separate sumo); default: sumo.bridge")
       ->check(CLI::IsMember({"libsumo", "traci"}));
-  cmd->add_flag("--gui", *gui, "show the run live in sumo-gui (through TraCI)");
-  cmd->add_option("--connect", *connect, "world sumo: use a running SUMO server at host:port (TraCI)");
+  cmd->add_flag("--gui", *gui, "show the run live in sumo-gui (through TraCI; implies world sumo)");
+  CLI::Option* gui_delay_option = cmd->add_option("--gui-delay", *gui_delay, "with --gui: milliseconds per simulated second (default 50: 20x real time)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_flag("--gui-quit", *gui_quit, "with --gui: close sumo-gui at the end (default: it stays open until closed)");
+  cmd->add_option("--connect", *connect, "use a running SUMO server at host:port (TraCI; implies world sumo)");
   cmd->add_flag("--verbose", *verbose, "log SUMO warnings and teleports");
   cmd->add_option("--out", *out, "folder for results.csv (one row) and SUMO's outputs (tripinfo.xml)");
   return [=] {
     const ScenarioConfig loaded = opts->load();
-    const std::string world_name = world->empty() ? loaded.world : *world;
+    // An option that would do nothing is refused: the run must be what the user asked for.
+    const bool needs_sumo = *gui || !connect->empty();
+    const std::string world_name = !world->empty() ? *world : needs_sumo ? "sumo" : loaded.world;
+    auto refuse_unless = [](bool ok, const std::string& what) {
+      if (!ok) throw InputError(what);
+    };
+    if (world_name == "model") {
+      refuse_unless(!*gui, "--gui shows SUMO: it needs world sumo, not --world model");
+      refuse_unless(connect->empty(), "--connect joins a SUMO server: it needs world sumo, not --world model");
+      refuse_unless(bridge->empty(), "--bridge chooses how to talk to SUMO: it needs world sumo, not --world model");
+      refuse_unless(!*verbose, "--verbose logs SUMO's warnings and teleports: it needs world sumo, not --world model");
+    }
+    refuse_unless(*gui || (!*gui_quit && gui_delay_option->count() == 0), "--gui-delay and --gui-quit go with --gui");
+    refuse_unless(!replay->empty() || replay_start->empty(), "--replay-start goes with --replay");
+    refuse_unless(replay->empty() || !replay_start->empty(), "--replay needs --replay-start \"YYYY-MM-DD HH:MM\"");
     const ScenarioConfig config = for_world(loaded, world_name);
     const std::string policy_name = policy->empty() ? config.policy : *policy;
     const bool sumo_world = world_name == "sumo";
@@ -83,6 +102,8 @@ Command add_run_command(CLI::App& app) {
     if (!bridge->empty()) so.bridge = *bridge;
     if (*gui || !connect->empty()) so.bridge = "traci";
     so.gui = *gui;
+    so.gui_delay_ms = *gui_delay;
+    so.gui_quit = *gui_quit;
     so.connect = *connect;
     so.out_dir = *out;
     so.verbose = *verbose;
@@ -106,7 +127,8 @@ Command add_run_command(CLI::App& app) {
                 sumo_world ? (" through " + bridge_name + (*gui ? " + sumo-gui" : "")).c_str() : "");
     std::printf("fleet      %d taxis, horizon %d epochs of %.0f s\n", scenario.taxis, scenario.horizon, scenario.epoch_s);
     std::printf("demand     %s: %.1f requests/hour expected\n", level.c_str(), d.requests_per_hour());
-    std::printf("policy     %s, seed %llu\n", policy_name.c_str(), static_cast<unsigned long long>(seed));
+    std::printf("policy     %s, seed %llu (episode seed %llu)\n", policy_name.c_str(),
+                static_cast<unsigned long long>(config.seed), static_cast<unsigned long long>(seed));
     std::printf("requests   %d, served %d (%.0f%%)%s\n", r.requests, r.served,
                 r.requests ? 100.0 * r.served / r.requests : 100.0,
                 r.rejected ? (", " + std::to_string(r.rejected) + " rejected (no route in SUMO)").c_str() : "");

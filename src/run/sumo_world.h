@@ -28,6 +28,8 @@ class SumoBridge;
 struct SumoWorldOptions {
   std::string bridge = "libsumo";  // or "traci"
   bool gui = false;                // sumo-gui through TraCI
+  int gui_delay_ms = 50;           // per simulated second: 20x real time
+  bool gui_quit = false;           // close sumo-gui at the end (else it stays open until closed)
   std::string connect;             // host:port of a running SUMO server (TraCI)
   std::string sumocfg;             // SUMO configuration to load; else -n net -a vtype_file
   std::string vtype_file;          // additional file defining `vtype`

@@ -245,6 +245,7 @@ class BRIDGE_CLASS : public SumoBridge {
   void after_close();
   bool running_ = false;
   int server_pid_ = -1;  // TraCI: the sumo process we started
+  bool wait_for_window_ = false;  // TraCI: a sumo-gui that stays open at the end
 };
 
 }  // namespace fleetplay

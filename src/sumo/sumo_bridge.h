@@ -20,6 +20,8 @@ class SumoError : public std::runtime_error {
 struct SumoLaunch {
   std::vector<std::string> args;  // sumo's options (no program name)
   bool gui = false;               // sumo-gui instead of sumo (TraCI only)
+  int gui_delay_ms = 50;          // sumo-gui: milliseconds per simulation step
+  bool gui_quit = false;          // sumo-gui: close at the end; else wait until the user closes it
   std::string connect;            // "host:port" of a running SUMO (TraCI only): args unused
 };
 

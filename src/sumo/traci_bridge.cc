@@ -59,7 +59,11 @@ void TraciBridge::start(const SumoLaunch& launch) {
     port = free_loopback_port();
     if (port <= 0) throw SumoError("no free loopback port for TraCI");
     std::vector<std::string> argv = {launch.gui ? "sumo-gui" : "sumo", "--remote-port", std::to_string(port)};
-    if (launch.gui) argv.insert(argv.end(), {"--start", "true", "--quit-on-end", "true"});
+    if (launch.gui) {
+      argv.insert(argv.end(), {"--start", "true", "--delay", std::to_string(launch.gui_delay_ms)});
+      if (launch.gui_quit) argv.insert(argv.end(), {"--quit-on-end", "true"});
+      wait_for_window_ = !launch.gui_quit;
+    }
     argv.insert(argv.end(), launch.args.begin(), launch.args.end());
     std::vector<char*> cargs;
     for (auto& s : argv) cargs.push_back(const_cast<char*>(s.c_str()));
@@ -87,6 +91,13 @@ void TraciBridge::start(const SumoLaunch& launch) {
 }
 
 void TraciBridge::after_close() {
+  if (server_pid_ > 0 && wait_for_window_) {
+    // sumo-gui stays open for a look at the end state until the user closes it.
+    std::fprintf(stderr, "fleetplay: the episode is over; close the sumo-gui window to finish\n");
+    int status = 0;
+    waitpid(server_pid_, &status, 0);
+    server_pid_ = -1;
+  }
   if (server_pid_ > 0) {
     int status = 0;
     for (int i = 0; i < 200 && waitpid(server_pid_, &status, WNOHANG) == 0; ++i)
