@@ -59,6 +59,7 @@ add_library(fleetplay_core STATIC
   src/run/run_episode.cc
   src/run/evaluation.cc
   src/run/results_writer.cc
+  src/run/requests_writer.cc
   src/run/eval_failures.cc
   src/run/eval_store.cc
   src/run/chart.cc

@@ -10,6 +10,7 @@
 #include "run/eval_store.h"
 #include "run/evaluation.h"
 #include "run/model_world.h"
+#include "run/requests_writer.h"
 #include "run/results_writer.h"
 #include "test_support.h"
 #include "util/input_error.h"
@@ -47,7 +48,7 @@ TEST(EvalFailures, OneFailingEpisodeIsRecordedAndTheRestGoOn) {
     EvalExecution execution;
     execution.threads = threads;
     int streamed = 0;
-    execution.on_row = [&](const ResultRow&) { ++streamed; };
+    execution.on_row = [&](const ResultRow&, const EpisodeResult&) { ++streamed; };
     const EvalOutcome out = run_evaluation(s.name, "model", spec, flaky, execution);
     EXPECT_EQ(out.rows.size(), 11u);
     EXPECT_EQ(streamed, 11);
@@ -70,9 +71,9 @@ TEST(EvalStore, RowsOnDiskAsTheyFinishAndResumeRunsOnlyTheRest) {
   const std::string fresh_dir = testing::temp_dir("eval_store_fresh"), dir = testing::temp_dir("eval_store_resumed");
   EvalSpec spec = small_spec();
   spec.episodes = 5;
-  EvalStore fresh(fresh_dir, s.name, "model", spec, false);
+  EvalStore fresh(fresh_dir, s.name, "model", spec, false, false, s.graph.get());
   EvalExecution all;
-  all.on_row = [&](const ResultRow& r) { fresh.add(r); };
+  all.on_row = [&](const ResultRow& r, const EpisodeResult& e) { fresh.add(r, &e); };
   run_evaluation(s.name, "model", spec, runner, all);
   const EvalOutcome expected = fresh.finish();
   ASSERT_EQ(expected.rows.size(), 20u);
@@ -81,21 +82,21 @@ TEST(EvalStore, RowsOnDiskAsTheyFinishAndResumeRunsOnlyTheRest) {
   EvalSpec first = spec;
   first.episodes = 3;
   {
-    EvalStore store(dir, s.name, "model", first, false);
+    EvalStore store(dir, s.name, "model", first, false, false, s.graph.get());
     EvalExecution e;
-    e.on_row = [&](const ResultRow& r) { store.add(r); };
+    e.on_row = [&](const ResultRow& r, const EpisodeResult& res) { store.add(r, &res); };
     run_evaluation(s.name, "model", first, runner, e);
     EXPECT_EQ(read_results_csv(dir + "/results.csv").size(), 12u);
   }
   // Resumed with five: only the missing eight run.
-  EvalStore store(dir, s.name, "model", spec, true);
+  EvalStore store(dir, s.name, "model", spec, true, false, s.graph.get());
   EXPECT_EQ(store.done().size(), 12u);
   EvalExecution rest;
   rest.skip = store.done();
   int ran = 0;
-  rest.on_row = [&](const ResultRow& r) {
+  rest.on_row = [&](const ResultRow& r, const EpisodeResult& res) {
     ++ran;
-    store.add(r);
+    store.add(r, &res);
   };
   run_evaluation(s.name, "model", spec, runner, rest);
   EXPECT_EQ(ran, 8);
@@ -105,6 +106,9 @@ TEST(EvalStore, RowsOnDiskAsTheyFinishAndResumeRunsOnlyTheRest) {
     EXPECT_EQ(format_results_row(resumed.rows[i]).substr(0, 60), format_results_row(expected.rows[i]).substr(0, 60));
     EXPECT_EQ(resumed.rows[i].total_wait_min, expected.rows[i].total_wait_min);
   }
+  // requests.csv too: in task order, the same as the fresh evaluation's.
+  EXPECT_EQ(testing::read_file(dir + "/requests.csv"), testing::read_file(fresh_dir + "/requests.csv"));
+  EXPECT_EQ(testing::read_file(dir + "/requests.csv").rfind(kRequestsHeader, 0), 0u);
   // Another seed cannot resume into the same folder.
   EvalSpec other = spec;
   other.seed = 5;

@@ -108,6 +108,23 @@ TEST_P(EveryPolicy, ServesEveryRequestConsistentlyAndReproducibly) {
     for (const auto& [person, w] : waits) tripinfo_sum += w;
     EXPECT_NEAR(tripinfo_sum, r.total_wait_min, 1e-6);
   }
+  // The request log (requests.csv) tells the same: every request, who boarded it, its wait.
+  ASSERT_EQ(static_cast<int>(r.request_log.size()), r.requests + r.rejected);
+  int boarded = 0;
+  double logged_wait = 0;
+  for (size_t i = 0; i < r.request_log.size(); ++i) {
+    const RequestRecord& q = r.request_log[i];
+    EXPECT_EQ(q.id, static_cast<int32_t>(i));
+    if (q.rejected) continue;
+    logged_wait += q.wait_min;
+    if (q.boarded_s >= 0) {
+      ++boarded;
+      EXPECT_EQ(q.taxi.rfind("taxi", 0), 0u) << q.taxi;
+      EXPECT_NEAR(q.wait_min, (q.boarded_s - q.arrival_s) / 60.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(boarded, r.served);
+  EXPECT_NEAR(logged_wait, r.total_wait_min, 1e-6);
   EXPECT_EQ(runs[1].waits_min, r.waits_min) << "same seed, different result";
   EXPECT_EQ(runs[1].served, r.served);
 }

@@ -81,9 +81,9 @@ Command add_eval_command(CLI::App& app) {
     if (worker && (std::sscanf(shard->c_str(), "%d/%d", &execution.shard, &execution.shards) != 2 ||
                    execution.shard < 0 || execution.shard >= execution.shards))
       throw InputError("--shard expects i/I with 0 <= i < I, got '" + *shard + "'");
-    EvalStore store(*out, scenario.name, *world, spec, *resume, worker);
+    EvalStore store(*out, scenario.name, *world, spec, *resume, worker, scenario.graph.get());
     execution.skip = worker ? store.settled() : store.done();
-    execution.on_row = [&store](const ResultRow& row) { store.add(row); };
+    execution.on_row = [&store](const ResultRow& row, const EpisodeResult& result) { store.add(row, &result); };
     execution.on_failure = [&store](const EvalFailure& f) {
       std::fprintf(stderr, "fleetplay: episode %d of %s at %s (seed %llu) failed: %s\n", f.episode, f.policy.c_str(),
                    f.demand.c_str(), static_cast<unsigned long long>(f.seed), f.reason.c_str());

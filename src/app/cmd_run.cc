@@ -9,6 +9,7 @@
 #include "demand/hourly_demand.h"
 #include "run/evaluation.h"
 #include "run/replay.h"
+#include "run/requests_writer.h"
 #include "run/results_writer.h"
 #include "run/run_episode.h"
 #include "sumo/sumo_bridge.h"
@@ -144,7 +145,9 @@ Command add_run_command(CLI::App& app) {
                   r.wall_s, r.simulator_s, 1000.0 * (r.wall_s - r.simulator_s) / (scenario.horizon * scenario.epoch_s / 60.0));
     if (!out->empty()) {
       write_results_csv(*out + "/results.csv", {row});
-      std::printf("wrote      %s/results.csv%s\n", out->c_str(), sumo_world ? " and SUMO's tripinfo.xml" : "");
+      write_requests_csv(*out + "/requests.csv", *scenario.graph, level, policy_name, 0, r.request_log);
+      std::printf("wrote      %s/results.csv, %s/requests.csv%s\n", out->c_str(), out->c_str(),
+                  sumo_world ? " and SUMO's tripinfo.xml" : "");
     }
     return exit_code;
   };

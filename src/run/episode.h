@@ -10,6 +10,17 @@
 
 namespace fleetplay {
 
+// One request of an episode as the world served it (a row of requests.csv).
+struct RequestRecord {
+  int32_t id = -1;
+  double arrival_s = 0;             // when it entered
+  int32_t pickup = -1, dropoff = -1;  // graph nodes
+  double boarded_s = -1;            // -1: not boarded by the horizon
+  double wait_min = 0;              // until boarding, or until the horizon
+  std::string taxi;                 // who boarded it ("taxi3"), "" if nobody
+  bool rejected = false;            // the world could not accept it (SUMO: no route)
+};
+
 struct EpisodeResult {
   int requests = 0;                // requests the world accepted
   int served = 0;                  // picked up before the horizon
@@ -22,6 +33,7 @@ struct EpisodeResult {
   double decision_ms_mean = 0, decision_ms_max = 0;
   double wall_s = 0;               // the episode's wall time
   double simulator_s = 0;          // of which inside the simulator (SUMO: start, steps, close)
+  std::vector<RequestRecord> request_log;  // every request in id order, rejected ones included
 };
 
 // The world's draws for one episode: initial taxi nodes and every epoch's requests.

@@ -1,22 +1,30 @@
 #include "run/eval_store.h"
 
-#include <algorithm>
-#include <filesystem>
+#include <sys/stat.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "run/requests_writer.h"
 #include "run/results_writer.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
 namespace fs = std::filesystem;
 
-EvalStore::EvalStore(std::string dir, std::string scenario, std::string world, EvalSpec spec, bool resume, bool worker)
-    : dir_(std::move(dir)), scenario_(std::move(scenario)), world_(std::move(world)), spec_(std::move(spec)) {
+EvalStore::EvalStore(std::string dir, std::string scenario, std::string world, EvalSpec spec, bool resume, bool worker,
+                     const StreetGraph* graph)
+    : dir_(std::move(dir)), scenario_(std::move(scenario)), world_(std::move(world)), graph_(graph), spec_(std::move(spec)) {
   fs::create_directories(dir_);
   results_ = dir_ + "/results.csv";
   failures_ = dir_ + "/failures.csv";
+  requests_ = dir_ + "/requests.csv";
   if (!resume && !worker) {
     fs::remove(results_);
     fs::remove(failures_);
+    fs::remove(requests_);
     return;
   }
   if (!worker) fs::remove(failures_);  // the old failures run again
@@ -53,7 +61,12 @@ std::set<size_t> EvalStore::settled() const {
   return s;
 }
 
-void EvalStore::add(const ResultRow& row) {
+void EvalStore::add(const ResultRow& row, const EpisodeResult* result) {
+  if (graph_ && result) {
+    struct stat st;
+    if (::stat(requests_.c_str(), &st) != 0 || st.st_size == 0) append_line(requests_, std::string(kRequestsHeader) + "\n");
+    append_line(requests_, format_request_rows(*graph_, row.demand, row.policy, row.episode, result->request_log));
+  }
   append_results_row(results_, row);
   rows_.push_back(row);
   const long i = index_of(row.demand, row.policy, row.episode);
@@ -86,6 +99,7 @@ EvalOutcome EvalStore::finish() {
   std::vector<ResultRow> all = outcome.rows;
   all.insert(all.end(), others.begin(), others.end());
   write_results_csv(results_, all);
+  if (graph_) finish_requests(by_task);
   std::set<long> reported;
   for (const EvalFailure& f : failed_) {
     const long i = index_of(f.demand, f.policy, f.episode);
@@ -96,6 +110,45 @@ EvalOutcome EvalStore::finish() {
   });
   write_failures_csv(failures_, outcome.failures);
   return outcome;
+}
+
+// requests.csv in task order, one block per episode with a row; rows of an episode that
+// ran twice (a kill between its requests and its row) kept once.
+void EvalStore::finish_requests(const std::vector<const ResultRow*>& by_task) {
+  std::ifstream in(requests_);
+  if (!in) return;
+  std::vector<std::vector<std::string>> lines(by_task.size());
+  std::vector<std::set<std::string>> seen(by_task.size());
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    // demand,policy,episode,request,...
+    size_t comma[4], at = 0;
+    bool ok = true;
+    for (int k = 0; k < 4 && ok; ++k) {
+      comma[k] = line.find(',', at);
+      ok = comma[k] != std::string::npos;
+      at = comma[k] + 1;
+    }
+    if (!ok) continue;
+    const std::string demand = line.substr(0, comma[0]);
+    const std::string policy = line.substr(comma[0] + 1, comma[1] - comma[0] - 1);
+    const int episode = std::atoi(line.substr(comma[1] + 1, comma[2] - comma[1] - 1).c_str());
+    const std::string request = line.substr(comma[2] + 1, comma[3] - comma[2] - 1);
+    const long i = index_of(demand, policy, episode);
+    if (i < 0 || !by_task[i] || !seen[i].insert(request).second) continue;
+    lines[i].push_back(line);
+  }
+  in.close();
+  const std::string tmp = requests_ + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << kRequestsHeader << '\n';
+    for (const auto& block : lines)
+      for (const auto& l : block) out << l << '\n';
+    if (!out) throw InputError(requests_, 0, "error while writing requests");
+  }
+  fs::rename(tmp, requests_);
 }
 
 }  // namespace fleetplay

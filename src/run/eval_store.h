@@ -1,6 +1,7 @@
 #pragma once
 // An evaluation's output folder as it fills: results.csv gets each episode's row as the
-// episode finishes and failures.csv each failed episode, appended by whichever process ran
+// episode finishes (requests.csv its requests, when a graph is given to name them) and
+// failures.csv each failed episode, appended by whichever process ran
 // it, so a killed evaluation leaves every finished row. With `resume` the rows already
 // there are kept and only the rest is run; at the end both files are rewritten in task
 // order.
@@ -8,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "graph/street_graph.h"
+#include "run/episode.h"
 #include "run/evaluation.h"
 
 namespace fleetplay {
@@ -19,7 +22,8 @@ class EvalStore {
   // episodes with another seed, scenario or world) and drops the old failures (they run
   // again). `worker`: a process of an evaluation already set up, which only appends and
   // also skips the failures recorded so far.
-  EvalStore(std::string dir, std::string scenario, std::string world, EvalSpec spec, bool resume, bool worker = false);
+  EvalStore(std::string dir, std::string scenario, std::string world, EvalSpec spec, bool resume, bool worker = false,
+            const StreetGraph* graph = nullptr);
 
   const std::string& results_path() const { return results_; }
   const std::string& failures_path() const { return failures_; }
@@ -27,7 +31,9 @@ class EvalStore {
   const std::set<size_t>& done() const { return done_; }
   std::set<size_t> settled() const;
 
-  void add(const ResultRow& row);
+  // The episode's requests first, then its row: a kill in between leaves no row, so the
+  // episode runs again on resume (its first request rows are then dropped as duplicates).
+  void add(const ResultRow& row, const EpisodeResult* result = nullptr);
   void add(const EvalFailure& failure);
   // Re-reads what every process has appended.
   void reload();
@@ -39,7 +45,9 @@ class EvalStore {
   long index_of(const std::string& demand, const std::string& policy, int episode) const {
     return task_index(spec_, demand, policy, episode);
   }
-  std::string dir_, scenario_, world_, results_, failures_;
+  void finish_requests(const std::vector<const ResultRow*>& by_task);
+  std::string dir_, scenario_, world_, results_, failures_, requests_;
+  const StreetGraph* graph_;
   EvalSpec spec_;
   std::vector<ResultRow> rows_;  // as read
   std::vector<EvalFailure> failed_;

@@ -108,12 +108,12 @@ EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& 
       const EvalTask& t = all[mine[i]];
       const uint64_t seed = episode_seed(spec.seed, t.episode);
       try {
-        ResultRow row = make_row(scenario_name, world, t.demand, t.policy, t.episode, seed,
-                                 runner(t.demand, t.policy, seed, policy_threads));
+        const EpisodeResult result = runner(t.demand, t.policy, seed, policy_threads);
+        ResultRow row = make_row(scenario_name, world, t.demand, t.policy, t.episode, seed, result);
         std::lock_guard<std::mutex> lock(mutex);
         rows[i] = row;
         done[i] = 1;
-        if (execution.on_row) execution.on_row(row);
+        if (execution.on_row) execution.on_row(row, result);
       } catch (const InputError&) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!input_error) input_error = std::current_exception();

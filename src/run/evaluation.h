@@ -61,8 +61,9 @@ struct EvalExecution {
   int shard = 0, shards = 1;
   int threads = 1;
   std::set<size_t> skip;  // task indices
-  // Called as each episode finishes or fails, one call at a time.
-  std::function<void(const ResultRow&)> on_row;
+  // Called as each episode finishes (its row and what the world measured) or fails, one
+  // call at a time.
+  std::function<void(const ResultRow&, const EpisodeResult&)> on_row;
   std::function<void(const EvalFailure&)> on_failure;
 };
 struct EvalOutcome {

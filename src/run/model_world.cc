@@ -15,6 +15,7 @@ void ModelWorld::reset(const EpisodeDraw& draw, uint64_t /*seed*/) {
   state_ = initial_state(draw.taxi_nodes);
   controls_.assign(draw.taxi_nodes.size(), Control::stay());
   waits_.clear();
+  log_.clear();
   requests_ = 0;
   total_wait_epochs_ = 0;
 }
@@ -31,12 +32,26 @@ const std::vector<Request>& ModelWorld::advance() {
   total_wait_epochs_ += scenario_->model->step(state_, controls_, arrivals, &pickups_);
   controls_.assign(controls_.size(), Control::stay());
   requests_ += static_cast<int>(arrivals.size());
-  for (const auto& p : pickups_) waits_.push_back(state_.time - 1 - p.request.arrival);
+  const double epoch_s = scenario_->epoch_s;
+  for (const auto& p : pickups_) {
+    const int wait = state_.time - 1 - p.request.arrival;
+    waits_.push_back(wait);
+    RequestRecord& rec = log_[p.request.id];
+    rec.boarded_s = (p.request.arrival + wait) * epoch_s;
+    rec.wait_min = wait * epoch_s / 60.0;
+    rec.taxi = "taxi" + std::to_string(p.agent);
+  }
   // The entered requests as the step numbered them: the last ones of the outstanding list.
   entered_.assign(arrivals.begin(), arrivals.end());
   for (size_t i = 0; i < entered_.size(); ++i) {
     entered_[i].id = first_id + static_cast<int32_t>(i);
     entered_[i].arrival = state_.time - 1;
+    RequestRecord rec;
+    rec.id = entered_[i].id;
+    rec.arrival_s = entered_[i].arrival * scenario_->epoch_s;
+    rec.pickup = entered_[i].pickup;
+    rec.dropoff = entered_[i].dropoff;
+    log_.push_back(rec);
   }
   return entered_;
 }
@@ -50,6 +65,9 @@ EpisodeResult ModelWorld::finish() {
   const double minutes = scenario_->epoch_s / 60.0;
   r.total_wait_min = total_wait_epochs_ * minutes;
   for (int w : waits) r.waits_min.push_back(w * minutes);
+  r.request_log = log_;
+  for (RequestRecord& rec : r.request_log)
+    if (rec.boarded_s < 0) rec.wait_min = (state_.time * scenario_->epoch_s - rec.arrival_s) / 60.0;
   return r;
 }
 

@@ -26,6 +26,7 @@ class ModelWorld : public World {
   std::vector<PickupEvent> pickups_;
   std::vector<Request> entered_;
   std::vector<int> waits_;  // epochs, per request picked up
+  std::vector<RequestRecord> log_;
   int requests_ = 0;
   int64_t total_wait_epochs_ = 0;
 };

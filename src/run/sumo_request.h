@@ -19,6 +19,7 @@ struct LiveRequest {
   std::string reservation;  // SUMO's reservation id once seen
   int state = 0;            // last reservation state seen (bits: 1 new, 2 retrieved, 4 assigned, 8 picked up)
   double boarded_s = -1;    // from polling (epoch resolution) or tripinfo (exact)
+  std::string taxi;         // the taxi dispatched to it (tripinfo's ride@vehicle wins)
 };
 
 struct SumoRequests {

@@ -222,6 +222,7 @@ void SumoWorld::apply(const Controls& controls) {
         continue;
       }
       q.state |= 4;
+      q.taxi = taxi_id_[l];
       // Later agents must not board the same request this epoch.
       state_.outstanding.erase(state_.outstanding.begin() + i);
       carrying_[l] = id;
