@@ -298,6 +298,9 @@ TEST(CliOptions, OptionsThatWouldDoNothingAreRefused) {
     EXPECT_EQ(r.exit_code, 2) << opts << "\n" << r.output;
     EXPECT_NE(r.output.find("fleetplay: "), std::string::npos) << opts << "\n" << r.output;
   }
+  const auto eval_bridge = testing::run_command(bin + " eval --bridge traci --out " + testing::temp_dir("cli_refused"));
+  EXPECT_EQ(eval_bridge.exit_code, 2) << eval_bridge.output;
+  EXPECT_NE(eval_bridge.output.find("needs --world sumo"), std::string::npos) << eval_bridge.output;
   const auto seeded = testing::run_command(bin + " run --world model --seed 3 --horizon 5");
   EXPECT_EQ(seeded.exit_code, 0) << seeded.output;
   EXPECT_NE(seeded.output.find("seed 3 (episode seed "), std::string::npos) << seeded.output;

@@ -58,6 +58,8 @@ Command add_eval_command(CLI::App& app) {
                 "failed episodes run again");
   cmd->add_option("--shard", *shard, "(internal) run only the episodes i of I as a worker")->group("");
   return [=] {
+    if (*world == "model" && !bridge->empty())
+      throw InputError("--bridge chooses how to talk to SUMO: it needs --world sumo");
     const ScenarioConfig config = for_world(opts->load(), *world);
     EvalSpec spec;
     spec.policies = policies->empty() ? config.eval_policies : split_list(*policies);
