@@ -8,6 +8,7 @@
 
 #include "app/policies.h"
 #include "config/scenario_config.h"
+#include "run/evaluation.h"
 #include "run/ride_edges.h"
 #include "run/run_episode.h"
 #include "run/sumo_world.h"
@@ -21,7 +22,11 @@ namespace {
 //   |      |
 //   a -- b-c ---- d      b-c: 0.2 m; c-d: lane 0 bus only; a->b is "ab[1][0]+2#0"
 std::string hazard_net() {
-  const std::string dir = testing::temp_dir("sumo_hazards_net");
+  // A folder per test: ctest runs them in parallel.
+  std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  for (char& ch : name)
+    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  const std::string dir = testing::temp_dir("sumo_hazards_" + name);
   testing::write_file(dir + "/h.nod.xml", R"(<nodes>
   <node id="a" x="0" y="0"/> <node id="b" x="100" y="0"/> <node id="c" x="100.2" y="0"/>
   <node id="d" x="200" y="0"/> <node id="e" x="200" y="100"/> <node id="f" x="0" y="100"/>
@@ -126,14 +131,19 @@ TEST(SumoScenarios, BolognaWithBackgroundTraffic) {
   const Scenario s = build_scenario(c);
   SumoWorldOptions o = sumo_world_options(c);
   o.out_dir = testing::temp_dir("sumo_bologna");
-  SumoWorld world(s, o);
   const DemandModel& d = s.demand("medium");
-  const auto policy = fleetplay_policies().make("greedy", policy_env(s, world, d, 1));
-  EpisodeOptions options;
-  options.seed = 3;
-  const EpisodeResult r = run_episode(world, *policy, draw_episode(s, d, 3), options);
-  EXPECT_GT(r.requests, 3);
-  EXPECT_GT(r.served, r.requests / 2);
+  // SUMO's own dispatcher too: it once sent a taxi to a person it could not reach (SUMO
+  // stopped with "no valid route"); such requests and taxi starts are now kept out.
+  for (const std::string name : {"sumo:greedyClosest", "greedy"}) {
+    SumoWorld world(s, o);
+    const auto policy = fleetplay_policies().make(name, policy_env(s, world, d, 1));
+    EpisodeOptions options;
+    options.seed = episode_seed(1, 0);  // `run --config configs/bologna-joined.toml`'s episode
+    EpisodeResult r;
+    ASSERT_NO_THROW(r = run_episode(world, *policy, draw_episode(s, d, options.seed), options)) << name;
+    EXPECT_GT(r.requests, 3) << name;
+    EXPECT_GT(r.served, r.requests / 2) << name;
+  }
   // The background traffic ran: far more vehicles than taxis in SUMO's tripinfo.
   const std::string tripinfo = testing::read_file(o.out_dir + "/tripinfo.xml");
   size_t vehicles = 0;

@@ -132,7 +132,7 @@ Command add_run_command(CLI::App& app) {
                 static_cast<unsigned long long>(config.seed), static_cast<unsigned long long>(seed));
     std::printf("requests   %d, served %d (%.0f%%)%s\n", r.requests, r.served,
                 r.requests ? 100.0 * r.served / r.requests : 100.0,
-                r.rejected ? (", " + std::to_string(r.rejected) + " rejected (no route in SUMO)").c_str() : "");
+                r.rejected ? (", " + std::to_string(r.rejected) + " rejected (SUMO cannot serve them: see the warnings)").c_str() : "");
     std::printf("wait       total %.1f min, mean %.2f min, p90 %.2f min per request\n", row.total_wait_min,
                 row.mean_wait_min, row.p90_wait_min);
     std::printf("decisions  %.3f ms mean, %.3f ms max\n", r.decision_ms_mean, r.decision_ms_max);

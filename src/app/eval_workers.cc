@@ -56,7 +56,15 @@ void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string&
       store.add(EvalFailure{scenario_name, "sumo", t.demand, t.policy, t.episode, episode_seed(spec.seed, t.episode),
                             "the worker process running it " + how});
       if (first_unsettled(spec, store, i, shards) < 0) break;
-      pids[i] = start_worker(i, shards);
+      try {
+        pids[i] = start_worker(i, shards);
+      } catch (const std::exception& e) {
+        // The rest of this share cannot run: each of its episodes is a failure, not lost.
+        for (long t; (t = first_unsettled(spec, store, i, shards)) >= 0;)
+          store.add(EvalFailure{scenario_name, "sumo", tasks[t].demand, tasks[t].policy, tasks[t].episode,
+                                episode_seed(spec.seed, tasks[t].episode), e.what()});
+        break;
+      }
     }
     progress.tick();
   }

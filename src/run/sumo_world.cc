@@ -92,14 +92,39 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
     dropoff_s_ = std::atof(sumo_->vtype_parameter(options_.vtype, "device.taxi.dropOffDuration").c_str());
   } catch (const SumoError&) {
   }
+  // The hub: a street of the busiest junction. SUMO can drive between two streets when both
+  // reach it and are reached from it (its strongly connected part, turn restrictions and
+  // lane permissions included); the street graph alone cannot tell.
+  int hub_node = 0;
+  for (int v = 1; v < g.num_nodes(); ++v)
+    if (g.out_degree(v) > g.out_degree(hub_node)) hub_node = v;
+  hub_edge_ = g.edge(in_edge_[hub_node]).id;
+  reachable_.clear();
   const int m = scenario_->taxis;
   taxi_id_.resize(m);
+  last_node_.assign(draw.taxi_nodes.begin(), draw.taxi_nodes.end());
   for (int l = 0; l < m; ++l) {
     taxi_id_[l] = "taxi" + std::to_string(l);
-    const GraphEdge& e = g.edge(in_edge_[draw.taxi_nodes[l]]);
+    // A start SUMO could not leave for the rest of the city moves to the nearest junction
+    // that can (same for every policy: the draw decides it).
+    int start = draw.taxi_nodes[l];
+    if (!fleet_can_reach(g.edge(in_edge_[start]).id)) {
+      int best = -1;
+      for (int v = 0; v < g.num_nodes(); ++v)
+        if ((best < 0 || g.distance(draw.taxi_nodes[l], v) < g.distance(draw.taxi_nodes[l], best)) &&
+            fleet_can_reach(g.edge(in_edge_[v]).id))
+          best = v;
+      if (best >= 0) {
+        std::fprintf(stderr, "fleetplay: warning: %s cannot start at junction %s (SUMO cannot drive from there to the "
+                     "rest of the net): starts at %s\n", taxi_id_[l].c_str(), g.node(start).id.c_str(),
+                     g.node(best).id.c_str());
+        start = best;
+      }
+    }
+    last_node_[l] = start;
+    const GraphEdge& e = g.edge(in_edge_[start]);
     sumo_->add_taxi(taxi_id_[l], options_.vtype, e.id, parking_position(e));
   }
-  last_node_.assign(draw.taxi_nodes.begin(), draw.taxi_nodes.end());
   carrying_.assign(m, -1);
   requests_ = SumoRequests();
   k_ = 0;
@@ -146,6 +171,13 @@ void SumoWorld::sync_epoch() {
     ++teleports_;
     if (options_.verbose) std::fprintf(stderr, "sumo: %s teleported at %.0f s\n", v.c_str(), now);
   }
+}
+
+bool SumoWorld::fleet_can_reach(const std::string& edge) {
+  const auto it = reachable_.find(edge);
+  if (it != reachable_.end()) return it->second;
+  const bool both = sumo_->route_exists(hub_edge_, edge, options_.vtype) && sumo_->route_exists(edge, hub_edge_, options_.vtype);
+  return reachable_[edge] = both;
 }
 
 const State& SumoWorld::observe() {
@@ -252,11 +284,15 @@ void SumoWorld::inject(const std::vector<Request>& arrivals) {
     const RideEdges edges = ride_edges(g, r.pickup, r.dropoff, in_edge_);
     const GraphEdge& from = g.edge(edges.pickup_edge);
     const GraphEdge& to = g.edge(edges.dropoff_edge);
-    if (!sumo_->route_exists(from.id, to.id, options_.vtype)) {
+    const char* why = !sumo_->route_exists(from.id, to.id, options_.vtype) ? "has no route in SUMO"
+                      : !fleet_can_reach(from.id) || !fleet_can_reach(to.id)
+                          ? "starts or ends where SUMO cannot take the fleet (turn restrictions, lanes)"
+                          : nullptr;
+    if (why) {
       q.rejected = true;
       ++requests_.rejected;
-      std::fprintf(stderr, "fleetplay: warning: request %s from %s to %s has no route in SUMO: rejected\n",
-                   q.person.c_str(), g.node(r.pickup).id.c_str(), g.node(r.dropoff).id.c_str());
+      std::fprintf(stderr, "fleetplay: warning: request %s from %s to %s %s: rejected\n", q.person.c_str(),
+                   g.node(r.pickup).id.c_str(), g.node(r.dropoff).id.c_str(), why);
     } else {
       sumo_->add_request(q.person, from.id, edges.pickup_pos, to.id);
       entered_.push_back(q.request);

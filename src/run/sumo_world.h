@@ -69,6 +69,8 @@ class SumoWorld : public World {
   void read_taxis();       // (a)
   void inject(const std::vector<Request>& arrivals);  // (d)
   void close_simulation();
+  // Whether SUMO can drive from the hub to `edge` and back (cached per episode).
+  bool fleet_can_reach(const std::string& edge);
 
   const Scenario* scenario_;
   SumoWorldOptions options_;
@@ -87,6 +89,8 @@ class SumoWorld : public World {
   std::vector<std::string> taxi_id_;
   std::vector<int> last_node_, carrying_;  // carrying: request dispatched to each taxi, -1
   SumoRequests requests_;
+  std::string hub_edge_;
+  std::unordered_map<std::string, bool> reachable_;
   int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0;
   State state_;
   std::vector<Request> entered_;

@@ -64,7 +64,13 @@ int wait_subprocess(int pid) {
 std::string self_executable() {
   char buf[4096];
   const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  return n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string();
+  std::string path = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string();
+  // Rebuilt while running: the kernel names the old file "PATH (deleted)"; the program now
+  // at PATH is the one to start.
+  const std::string deleted = " (deleted)";
+  if (path.size() > deleted.size() && path.compare(path.size() - deleted.size(), deleted.size(), deleted) == 0)
+    path.resize(path.size() - deleted.size());
+  return path;
 }
 
 }  // namespace fleetplay
