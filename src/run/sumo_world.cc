@@ -261,7 +261,11 @@ void SumoWorld::apply(const Controls& controls) {
     } else if (c.type == ControlType::kMove) {
       const int e = g.edge_between(a.node, c.target);
       if (e < 0) continue;
-      if (!sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)))) {
+      std::vector<std::string> same_junction;  // the target's parking street first
+      if (in_edge_[c.target] != e) same_junction.push_back(g.edge(in_edge_[c.target]).id);
+      for (int f = 0; f < g.num_edges(); ++f)
+        if (g.edge(f).to == c.target && f != e && f != in_edge_[c.target]) same_junction.push_back(g.edge(f).id);
+      if (!sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)), same_junction)) {
         ++unhonoured_;
         if (options_.verbose)
           std::fprintf(stderr, "sumo: %s cannot park on %s at %.0f s: parked at the nearest place ahead\n",

@@ -151,21 +151,29 @@ class BRIDGE_CLASS : public SumoBridge {
       }
     });
   }
-  bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos) override {
+  bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos,
+                     const std::vector<std::string>& same_junction) override {
     return guarded(("moving " + taxi + " to " + edge).c_str(), [&] {
       release_hold(taxi);
+      bool routed = false;
       try {
-        API::Vehicle::changeTarget(taxi, edge);
-        if (try_hold(taxi, edge, stop_pos)) return true;
+        routed = routed_to(taxi, edge);
+        if (routed && try_hold(taxi, edge, stop_pos)) return true;
+        // SUMO cannot drive there from where the taxi is (a forbidden turn): another street
+        // into the same junction, by whatever way SUMO can drive.
+        if (!routed)
+          for (const std::string& other : same_junction)
+            if (routed_to(taxi, other) && try_hold(taxi, other, API::Lane::getLength(other + "_0") - 1.0)) return false;
       } catch (const libsumo::TraCIException&) {
         // No route to it from where the taxi is: hold it ahead instead.
       }
       // Too close to brake there, a street too short or without a lane for taxis, or the
       // target is behind: hold the taxi at the nearest place ahead where it can stop, so
-      // that it never leaves the simulation.
+      // that it never leaves the simulation. Without any route there, not where it stands
+      // (it would be asked the same again): on a street after it.
       const std::vector<std::string> route = API::Vehicle::getRoute(taxi);
       const std::string last = route.empty() ? edge : route.back();
-      if (try_hold(taxi, last, API::Lane::getLength(last + "_0") - 1.0)) return false;
+      if (routed && try_hold(taxi, last, API::Lane::getLength(last + "_0") - 1.0)) return false;
       if (hold_ahead(taxi, last)) return false;
       // Nowhere within reach: SUMO's idle algorithm ("stop") parks it at its route's end.
       return false;
@@ -187,6 +195,12 @@ class BRIDGE_CLASS : public SumoBridge {
   static void release_hold(const std::string& taxi) {
     if (API::Vehicle::getStopState(taxi) & 1) API::Vehicle::resume(taxi);
     else if (!API::Vehicle::getStops(taxi, 1).empty()) API::Vehicle::replaceStop(taxi, 0, "");
+  }
+  // Routes `taxi` to `edge`; false when SUMO finds no way there (it keeps its route then).
+  static bool routed_to(const std::string& taxi, const std::string& edge) {
+    API::Vehicle::changeTarget(taxi, edge);
+    const std::vector<std::string> route = API::Vehicle::getRoute(taxi);
+    return !route.empty() && route.back() == edge;
   }
   // Parks `taxi` at `pos` on `edge` (clamped to the street) on the rightmost lane it may use.
   bool try_hold(const std::string& taxi, const std::string& edge, double pos) {

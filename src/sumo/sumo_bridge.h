@@ -71,7 +71,10 @@ class SumoBridge {
   // Drives an idle taxi to `edge` and parks it at `stop_pos` there. Where that cannot be
   // done (a street too short to brake on, no lane for taxis, not reachable any more) the
   // taxi is parked at the nearest place ahead where it can be, and the call returns false.
-  virtual bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos) = 0;
+  // When SUMO cannot drive to `edge` at all (a forbidden turn), the first of
+  // `same_junction` (other streets into the junction `edge` leads to) it can reach serves.
+  virtual bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos,
+                             const std::vector<std::string>& same_junction = {}) = 0;
   // Vehicles that began a teleport in the last step.
   virtual std::vector<std::string> teleporting() = 0;
   virtual std::string vtype_parameter(const std::string& vtype, const std::string& key) = 0;
