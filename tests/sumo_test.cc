@@ -215,7 +215,9 @@ TEST(SumoFaults, SumoDyingMidRunIsReportedWithTheResultsSoFar) {
   o.connect = "127.0.0.1:" + std::to_string(port);
   o.out_dir = dir;
   std::thread killer([pid] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    // Late enough for the first requests even on a loaded machine (the episode's decisions
+    // take ~10 s), early enough to be mid-run.
+    std::this_thread::sleep_for(std::chrono::milliseconds(3000));
     kill(pid, SIGKILL);
   });
   EpisodeResult partial;
