@@ -41,6 +41,7 @@ add_library(fleetplay_core STATIC
   src/demand/cabspotting.cc
   src/demand/hourly_demand.cc
   src/model/planning_model.cc
+  src/policy/policy.cc
   src/policy/policy_params.cc
   src/policy/registry.cc
   src/policy/base_policy.cc

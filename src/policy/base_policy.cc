@@ -1,7 +1,5 @@
 #include "policy/base_policy.h"
 
-#include <algorithm>
-
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -13,15 +11,5 @@ BasePolicy::BasePolicy(std::unique_ptr<Policy> policy, const std::string& name)
 }
 
 BasePolicy BasePolicy::copy() const { return BasePolicy(policy_->clone(), name_); }
-
-void Policy::decide_batch(const State* const* states, int n, Rng& rng, Control* out) {
-  for (int i = 0; i < n; ++i) {
-    decide(*states[i], rng, batch_controls_);
-    const size_t m = states[i]->agents.size();
-    batch_controls_.resize(m);
-    std::copy(batch_controls_.begin(), batch_controls_.end(), out);
-    out += m;
-  }
-}
 
 }  // namespace fleetplay

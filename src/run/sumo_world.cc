@@ -84,6 +84,10 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   in_edge_ = parking_edges(g);
   edge_index_.clear();
   for (int e = 0; e < g.num_edges(); ++e) edge_index_.emplace(g.edge(e).id, e);
+  streets_into_.assign(g.num_nodes(), {});
+  for (int v = 0; v < g.num_nodes(); ++v) streets_into_[v].push_back(g.edge(in_edge_[v]).id);
+  for (int e = 0; e < g.num_edges(); ++e)
+    if (e != in_edge_[g.edge(e).to]) streets_into_[g.edge(e).to].push_back(g.edge(e).id);
   mean_speed_ = 0;
   for (const auto& e : g.edges()) mean_speed_ += e.speed_ms / g.num_edges();
   // A vType without the parameter has SUMO's default drop-off duration, 0 here.
@@ -261,11 +265,7 @@ void SumoWorld::apply(const Controls& controls) {
     } else if (c.type == ControlType::kMove) {
       const int e = g.edge_between(a.node, c.target);
       if (e < 0) continue;
-      std::vector<std::string> same_junction;  // the target's parking street first
-      if (in_edge_[c.target] != e) same_junction.push_back(g.edge(in_edge_[c.target]).id);
-      for (int f = 0; f < g.num_edges(); ++f)
-        if (g.edge(f).to == c.target && f != e && f != in_edge_[c.target]) same_junction.push_back(g.edge(f).id);
-      if (!sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)), same_junction)) {
+      if (!sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)), streets_into_[c.target])) {
         ++unhonoured_;
         if (options_.verbose)
           std::fprintf(stderr, "sumo: %s cannot park on %s at %.0f s: parked at the nearest place ahead\n",

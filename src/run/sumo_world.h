@@ -84,6 +84,7 @@ class SumoWorld : public World {
 
   const EpisodeDraw* draw_ = nullptr;
   std::vector<int> in_edge_;  // per node the edge taxis park on
+  std::vector<std::vector<std::string>> streets_into_;  // per node its streets in, parking edge first
   std::unordered_map<std::string, int> edge_index_;
   double mean_speed_ = 0, dropoff_s_ = 0, next_refresh_s_ = 0;
   std::vector<std::string> taxi_id_;

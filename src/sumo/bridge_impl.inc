@@ -163,7 +163,9 @@ class BRIDGE_CLASS : public SumoBridge {
         // into the same junction, by whatever way SUMO can drive.
         if (!routed)
           for (const std::string& other : same_junction)
-            if (routed_to(taxi, other) && try_hold(taxi, other, API::Lane::getLength(other + "_0") - 1.0)) return false;
+            if (other != edge && routed_to(taxi, other) &&
+                try_hold(taxi, other, API::Lane::getLength(other + "_0") - 1.0))
+              return false;
       } catch (const libsumo::TraCIException&) {
         // No route to it from where the taxi is: hold it ahead instead.
       }

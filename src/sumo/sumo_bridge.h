@@ -72,7 +72,8 @@ class SumoBridge {
   // done (a street too short to brake on, no lane for taxis, not reachable any more) the
   // taxi is parked at the nearest place ahead where it can be, and the call returns false.
   // When SUMO cannot drive to `edge` at all (a forbidden turn), the first of
-  // `same_junction` (other streets into the junction `edge` leads to) it can reach serves.
+  // `same_junction` (the streets into the junction `edge` leads to; `edge` itself is
+  // skipped) it can reach serves.
   virtual bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos,
                              const std::vector<std::string>& same_junction = {}) = 0;
   // Vehicles that began a teleport in the last step.
