@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 list(APPEND CMAKE_PREFIX_PATH /usr/share/sumo)
 find_package(SUMO CONFIG REQUIRED)
 find_package(Torch REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
@@ -95,15 +96,28 @@ add_library(fleetplay_cosim STATIC
 target_include_directories(fleetplay_cosim PUBLIC src)
 target_link_libraries(fleetplay_cosim PUBLIC fleetplay_core fleetplay_sumo)
 
-# The only code that includes libtorch headers.
-add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc)
+# The learned policies as they run: features, Eigen inference, model files, training data.
+# No torch: the lookahead calls the networks from here.
+add_library(fleetplay_learn_core STATIC
+  src/learn/gnn_features.cc
+  src/learn/gnn_network.cc
+  src/learn/gnn_model.cc
+  src/learn/gnn_policy.cc
+  src/learn/gnn_samples.cc
+  src/learn/training_data.cc
+)
+target_include_directories(fleetplay_learn_core PUBLIC src)
+target_link_libraries(fleetplay_learn_core PUBLIC fleetplay_core Eigen3::Eigen)
+
+# The only code that includes libtorch headers: training.
+add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc src/learn/gnn_training.cc)
 target_include_directories(fleetplay_learn PUBLIC src)
-target_link_libraries(fleetplay_learn PUBLIC torch)
+target_link_libraries(fleetplay_learn PUBLIC fleetplay_learn_core torch)
 
 # Every policy of the program and its worlds, assembled by explicit registration calls.
 add_library(fleetplay_registry STATIC src/app/policies.cc)
 target_include_directories(fleetplay_registry PUBLIC src)
-target_link_libraries(fleetplay_registry PUBLIC fleetplay_cosim)
+target_link_libraries(fleetplay_registry PUBLIC fleetplay_cosim fleetplay_learn_core)
 
 add_executable(fleetplay
   src/app/main.cc
@@ -114,6 +128,8 @@ add_executable(fleetplay
   src/app/cmd_graph.cc
   src/app/cmd_import.cc
   src/app/cmd_check_routes.cc
+  src/app/cmd_gen_data.cc
+  src/app/cmd_train.cc
 )
 target_link_libraries(fleetplay PRIVATE fleetplay_registry fleetplay_learn CLI11::CLI11)
 

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   const Command import_trips = add_import_trips_command(app);
   const Command demand = add_demand_command(app);
   const Command check_routes = add_check_routes_command(app);
+  const Command gen_data = add_gen_data_command(app);
+  const Command train = add_train_command(app);
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
@@ -41,6 +43,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("import-trips")) return import_trips();
     if (app.got_subcommand("demand")) return demand();
     if (app.got_subcommand("check-routes")) return check_routes();
+    if (app.got_subcommand("gen-data")) return gen_data();
+    if (app.got_subcommand("train")) return train();
     return run();
   } catch (const InputError& e) {
     std::fprintf(stderr, "fleetplay: %s\n", e.what());

@@ -1,5 +1,6 @@
 #include "app/policies.h"
 
+#include "learn/gnn_policy.h"
 #include "policy/core_policies.h"
 #include "run/model_world.h"
 #include "util/input_error.h"
@@ -11,6 +12,7 @@ const PolicyRegistry& fleetplay_policies() {
     PolicyRegistry r;
     register_core_policies(r);
     register_sumo_dispatchers(r);
+    register_learned_policies(r);
     return r;
   }();
   return registry;

@@ -104,10 +104,12 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
 
 }  // namespace
 
-std::string default_config_path() {
-  if (const char* dir = std::getenv("FLEETPLAY_DATA_DIR")) return (fs::path(dir) / "configs" / "default.toml").string();
-  return (fs::path(FLEETPLAY_DATA_DIR) / "configs" / "default.toml").string();
+std::string data_dir() {
+  if (const char* dir = std::getenv("FLEETPLAY_DATA_DIR")) return dir;
+  return FLEETPLAY_DATA_DIR;
 }
+
+std::string default_config_path() { return (fs::path(data_dir()) / "configs" / "default.toml").string(); }
 
 ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistry& registry) {
   if (!fs::exists(path)) throw InputError(path, 0, "cannot open the scenario file");
@@ -167,7 +169,7 @@ ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistr
   }
   if (c.demand_file.empty() && c.synthetic_order.empty())
     throw InputError(path, 0, "the scenario needs demand: 'demand.file' or a [demand.requests_per_hour] table");
-  c.sumo.vtype_file = (fs::path(std::getenv("FLEETPLAY_DATA_DIR") ? std::getenv("FLEETPLAY_DATA_DIR") : FLEETPLAY_DATA_DIR) /
+  c.sumo.vtype_file = (fs::path(data_dir()) /
                        "sumo_scenarios" / "taxi.vtype.xml").string();
   if (const toml::table* t = top.table("sumo")) {
     TableReader r(*t, path, "sumo");

@@ -53,7 +53,10 @@ struct ScenarioConfig {
 // Parses and validates a scenario file, policy names and parameters against `registry`;
 // throws InputError.
 ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistry& registry = core_policies());
-// The embedded default scenario (configs/default.toml of the installed data folder).
+// The repository's data (configs/, nets/, models/): $FLEETPLAY_DATA_DIR, else the source tree
+// the program was built from.
+std::string data_dir();
+// The embedded default scenario (configs/default.toml of the data folder).
 std::string default_config_path();
 // Builds graph, planning model and demand levels; throws InputError.
 Scenario build_scenario(const ScenarioConfig& config);

@@ -25,6 +25,7 @@ struct PolicyEnv {
   int horizon = 60;       // N, in epochs
   double epoch_s = 60.0;  // for reporting only
   int threads = 1;        // threads a parallel policy may use for one decision
+  int agents = 0;         // m, the fleet size (0: not known when the policy is built)
   PolicyParams params;
   const PolicyRegistry* registry = nullptr;
 };

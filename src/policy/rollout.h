@@ -46,6 +46,9 @@ class RolloutPolicy : public Policy {
   // Q-factor estimates (total over samples) of the last agent optimised, for tests.
   const std::vector<int64_t>& last_q() const { return last_q_; }
   const Controls& last_candidates() const { return candidates_; }
+  // The base policy's controls mu(x) of the last decision (the later agents' controls each
+  // agent was scored against; training data records them).
+  const Controls& last_base() const { return mu_; }
 
  private:
   struct alignas(64) Worker {

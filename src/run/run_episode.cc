@@ -15,6 +15,7 @@ PolicyEnv policy_env(const Scenario& scenario, const World& world, const DemandM
   env.epoch_s = scenario.epoch_s;
   env.params = scenario.params;
   env.threads = threads;
+  env.agents = scenario.taxis;
   return env;
 }
 

@@ -34,8 +34,9 @@ void Progress::finish() {
 void Progress::print_locked(bool final_line) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double remaining = done_ > 0 ? elapsed * (total_ - done_) / done_ : 0;
-  std::fprintf(stderr, "\r%s: %d/%d done, %.1f s elapsed, ~%.1f s left   %s", label_.c_str(), done_,
-               total_, elapsed, remaining, final_line ? "\n" : "");
+  const double rate = elapsed > 0 ? done_ / elapsed : 0;
+  std::fprintf(stderr, "\r%s: %d/%d done, %.1f/s, %.1f s elapsed, ~%.1f s left   %s", label_.c_str(), done_,
+               total_, rate, elapsed, remaining, final_line ? "\n" : "");
   std::fflush(stderr);
 }
 

@@ -1,0 +1,181 @@
+// `fleetplay gen-data`: random states labelled by one-agent-at-a-time rollout, the training
+// data of the GNN (Fig. 2). Appends to the file, so an interrupted run resumes where it
+// stopped; state i depends only on (seed, i), so the file is the same whatever the number of
+// jobs and however often the run was interrupted.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "app/commands.h"
+#include "app/policies.h"
+#include "learn/training_data.h"
+#include "policy/rollout.h"
+#include "run/scenario.h"
+#include "util/input_error.h"
+#include "util/progress.h"
+
+namespace fleetplay {
+namespace {
+
+struct GenDataOptions {
+  ScenarioOptions scenario;
+  std::string demand = "medium", out, world = "model";
+  int64_t states = 1000;
+  int jobs = 0;
+  bool progress = false;
+};
+
+std::string labeller_text(const PolicyParams& p) {
+  return "rollout samples=" + std::to_string(p.integer("rollout.samples")) +
+         " lookahead=" + std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
+         " futures=" + p.text("rollout.futures");
+}
+
+int gen_data(const GenDataOptions& o) {
+  const ScenarioConfig config = for_world(o.scenario.load(), o.world);
+  Scenario scenario = build_scenario(config);
+  const DemandModel& demand = scenario.demand(o.demand);
+  // Defaults of the rollout's declared parameters filled in, user values checked.
+  PolicyEnv env;
+  env.model = scenario.model.get();
+  env.demand = &demand;
+  env.horizon = scenario.horizon;
+  env.epoch_s = scenario.epoch_s;
+  env.threads = 1;
+  env.agents = scenario.taxis;
+  env.params = scenario.params;
+  const PolicyRegistry& registry = fleetplay_policies();
+  for (const PolicyParamInfo& info : registry.find("rollout")->params)
+    if (!env.params.has("rollout." + info.key)) env.params.set("rollout." + info.key, info.default_value);
+  if (env.params.text("rollout.base") != "greedy")
+    throw InputError("gen-data labels with rollout over the greedy base policy (the GNN's features give the later agents "
+                     "greedy controls); rollout.base=" + env.params.text("rollout.base") + " is not supported");
+  const TrainingDataHeader header =
+      training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon, labeller_text(env.params), config.seed);
+
+  int64_t have = 0;
+  if (std::filesystem::exists(o.out) && std::filesystem::file_size(o.out) > 0) {
+    const TrainingData existing = read_training_data(o.out);
+    check_training_header(existing.header, header, o.out, true);
+    for (size_t i = 0; i < existing.states.size(); ++i)
+      if (existing.states[i].index != static_cast<int64_t>(i))
+        throw InputError(o.out + ": record " + std::to_string(i + 1) + " has index " +
+                         std::to_string(existing.states[i].index) + ", expected " + std::to_string(i));
+    have = static_cast<int64_t>(existing.states.size());
+    if (existing.valid_bytes < static_cast<int64_t>(std::filesystem::file_size(o.out))) {
+      std::fprintf(stderr, "%s: dropping an unfinished last line (an interrupted write)\n", o.out.c_str());
+      std::filesystem::resize_file(o.out, static_cast<uintmax_t>(existing.valid_bytes));
+    }
+  } else {
+    if (std::filesystem::path(o.out).has_parent_path()) std::filesystem::create_directories(std::filesystem::path(o.out).parent_path());
+    std::ofstream(o.out) << format_header(header);
+  }
+  std::printf("gen-data: %s, %d taxis, demand %s (%.1f requests/h), labeller %s, seed %llu\n", header.map_name.c_str(),
+              scenario.taxis, demand.name.c_str(), demand.requests_per_hour(), header.labeller.c_str(),
+              static_cast<unsigned long long>(config.seed));
+  if (have >= o.states) {
+    std::printf("%s already holds %lld states (asked for %lld): nothing to do\n", o.out.c_str(),
+                static_cast<long long>(have), static_cast<long long>(o.states));
+    return 0;
+  }
+  if (have > 0) std::printf("resuming at state %lld of %lld\n", static_cast<long long>(have), static_cast<long long>(o.states));
+  std::ofstream out(o.out, std::ios::app | std::ios::binary);
+  if (!out) throw InputError(o.out + ": cannot append");
+
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  Progress progress("gen-data", static_cast<int>(o.states - have), o.progress || Progress::stderr_is_terminal());
+  std::atomic<int64_t> next{have};
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::map<int64_t, std::string> done;
+  std::string failure;
+  int64_t labels = 0, pickups = 0, moves = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto worker = [&] {
+    try {
+      const std::unique_ptr<Policy> policy = registry.make("rollout", env);
+      auto* rollout = dynamic_cast<RolloutPolicy*>(policy.get());
+      Controls chosen;
+      for (int64_t i; (i = next.fetch_add(1)) < o.states;) {
+        LabelledState s;
+        s.index = i;
+        Rng state_rng(mix_seed(config.seed, static_cast<uint64_t>(i), 0x7374617465ull));  // "state"
+        Rng policy_rng(mix_seed(config.seed, static_cast<uint64_t>(i), 0x6c6162656cull));  // "label"
+        s.state = random_training_state(*scenario.graph, demand, scenario.taxis, scenario.horizon, state_rng);
+        rollout->decide(s.state, policy_rng, chosen);
+        s.base = rollout->last_base();
+        s.chosen = chosen;
+        int64_t l = 0, p = 0, mv = 0;
+        for (int a = 0; a < scenario.taxis; ++a)
+          if (s.state.agents[a].available()) {
+            ++l;
+            p += chosen[a].type == ControlType::kPickup;
+            mv += chosen[a].type == ControlType::kMove;
+          }
+        std::lock_guard<std::mutex> lock(mutex);
+        done.emplace(i, format_record(s));
+        labels += l, pickups += p, moves += mv;
+        ready.notify_one();
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (failure.empty()) failure = e.what();
+      next = o.states;
+      ready.notify_one();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  // Records are written in index order as soon as they are contiguous, each flushed whole.
+  int64_t written = have;
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (written < o.states && failure.empty()) {
+      ready.wait(lock, [&] { return !failure.empty() || done.count(written); });
+      while (done.count(written)) {
+        out << done[written];
+        done.erase(written++);
+        out.flush();
+        progress.tick();
+      }
+    }
+  }
+  for (auto& t : threads) t.join();
+  progress.finish();
+  if (!out) throw InputError(o.out + ": write failed");
+  if (!failure.empty()) throw std::runtime_error("labelling failed: " + failure);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("wrote %lld states (%lld free-taxi labels: %lld board, %lld move, %lld stay) in %.1f s, %.1f states/s, %d jobs -> %s\n",
+              static_cast<long long>(o.states - have), static_cast<long long>(labels), static_cast<long long>(pickups),
+              static_cast<long long>(moves), static_cast<long long>(labels - pickups - moves), secs,
+              (o.states - have) / std::max(secs, 1e-9), jobs, o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_gen_data_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "gen-data",
+      "Label random states with one-agent-at-a-time rollout: training data for the GNN (resumable, appends to --out)");
+  auto o = std::make_shared<GenDataOptions>();
+  o->scenario.add_to(*cmd);
+  cmd->add_option("--demand", o->demand, "demand level the states and the rollout's futures are drawn from (default medium)");
+  cmd->add_option("--states", o->states, "total states the file should hold (default 1000)")->check(CLI::Range(1, 100000000));
+  cmd->add_option("--out", o->out, "data file; appended to and resumed when it exists")->required();
+  cmd->add_option("--world", o->world, "whose planning model: model (the config's [scenario] epochs) or sumo ([sumo] epochs)")
+      ->check(CLI::IsMember({"model", "sumo"}));
+  cmd->add_option("--jobs", o->jobs, "labelling threads (default: every core)")->check(CLI::Range(1, 256));
+  cmd->add_flag("--progress", o->progress, "progress line even when stderr is not a terminal");
+  cmd->footer("The labels' rollout is set like any policy: --param rollout.samples=N, rollout.lookahead=T.");
+  return [o] { return gen_data(*o); };
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,189 @@
+// `fleetplay train`: the pickup and move networks from gen-data files (Sec. IV-D), written as
+// a model directory (model.toml, pickup.net, move.net) with the learning curves beside it.
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.h"
+#include "learn/gnn_model.h"
+#include "learn/gnn_samples.h"
+#include "learn/gnn_training.h"
+#include "learn/torch_runtime.h"
+#include "run/scenario.h"
+#include "util/input_error.h"
+#include "util/subprocess.h"
+
+namespace fleetplay {
+namespace {
+
+struct TrainCommandOptions {
+  ScenarioOptions scenario;
+  std::vector<std::string> data;
+  std::string out, world = "model";
+  std::string pickup_gcn = "8,8,8", pickup_mlp = "32,16", move_gcn = "16,16", move_mlp = "64,64,64";
+  GnnTrainOptions train;
+  int threads = 0;
+};
+
+std::vector<int> widths(const std::string& text, const std::string& option, size_t count) {
+  std::vector<int> w;
+  std::stringstream s(text);
+  std::string part;
+  while (std::getline(s, part, ',')) {
+    try {
+      size_t used = 0;
+      const int v = std::stoi(part, &used);
+      if (used != part.size() || v < 1 || v > 4096) throw std::invalid_argument(part);
+      w.push_back(v);
+    } catch (const std::exception&) {
+      throw InputError(option + ": '" + part + "' is not a layer width in 1..4096");
+    }
+  }
+  if (w.size() != count)
+    throw InputError(option + ": expected " + std::to_string(count) + " comma-separated widths (the paper's architecture), got '" +
+                     text + "'");
+  return w;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+void write_curves(const std::string& dir, const std::vector<EpochStats>& curve) {
+  const std::string csv = dir + "/learning_curves.csv";
+  std::ofstream out(csv);
+  out << "network,epoch,train_loss,validation_loss,train_accuracy,validation_accuracy,seconds\n";
+  for (const EpochStats& e : curve)
+    out << e.network << "," << e.epoch << "," << e.train_loss << "," << e.validation_loss << "," << e.train_accuracy << ","
+        << e.validation_accuracy << "," << e.seconds << "\n";
+  out.close();
+  const std::string gp = dir + "/learning_curves.gp";
+  std::ofstream g(gp);
+  g << "set terminal pngcairo size 1000,400 font ',10'\nset output '" << dir << "/learning_curves.png'\n"
+    << "set datafile separator ','\nset multiplot layout 1,2\n"
+    << "set title 'validation loss'\nset xlabel 'epoch'\nset key top right\n"
+    << "plot '" << csv << "' using (strcol(1) eq 'pickup' ? $2 : 1/0):4 every ::1 with lines lw 2 title 'pickup', "
+    << "'' using (strcol(1) eq 'move' ? $2 : 1/0):4 every ::1 with lines lw 2 title 'move'\n"
+    << "set title 'validation accuracy'\nset yrange [0:1]\nset key bottom right\n"
+    << "plot '" << csv << "' using (strcol(1) eq 'pickup' ? $2 : 1/0):6 every ::1 with lines lw 2 title 'pickup', "
+    << "'' using (strcol(1) eq 'move' ? $2 : 1/0):6 every ::1 with lines lw 2 title 'move'\nunset multiplot\n";
+  g.close();
+  const SubprocessResult r = run_subprocess({"gnuplot", gp});
+  if (!r.started || r.exit_code != 0)
+    std::fprintf(stderr, "note: no learning_curves.png (%s)\n", r.started ? r.output.c_str() : "gnuplot not installed");
+}
+
+int train(TrainCommandOptions o) {
+  o.train.pickup_gcn = widths(o.pickup_gcn, "--pickup-gcn", 3);
+  o.train.pickup_mlp = widths(o.pickup_mlp, "--pickup-mlp", 2);
+  o.train.move_gcn = widths(o.move_gcn, "--move-gcn", 2);
+  o.train.move_mlp = widths(o.move_mlp, "--move-mlp", 3);
+  std::printf("%s\n", init_torch_runtime(o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))).c_str());
+  const ScenarioConfig config = for_world(o.scenario.load(), o.world);
+  const Scenario scenario = build_scenario(config);
+  const StreetGraph& g = *scenario.graph;
+  const TrainingDataHeader expected = training_data_header(g, scenario.taxis, scenario.demands.front(), scenario.horizon, "", 0);
+  std::vector<LabelledState> states;
+  TrainingDataHeader first;
+  std::string demand_name, files;
+  for (size_t i = 0; i < o.data.size(); ++i) {
+    TrainingData d = read_training_data(o.data[i]);
+    check_training_header(d.header, expected, o.data[i], false);
+    if (i == 0) first = d.header, demand_name = d.header.demand_name;
+    if (d.header.demand_name != demand_name) demand_name = "mixed";
+    files += (i ? " " : "") + o.data[i];
+    std::printf("%s: %zu states, demand %s, %s\n", o.data[i].c_str(), d.states.size(), d.header.demand_name.c_str(),
+                d.header.labeller.c_str());
+    for (auto& s : d.states) states.push_back(std::move(s));
+  }
+  if (states.empty()) throw InputError("the training data holds no labelled state");
+  const GnnSamples samples = gnn_samples(g, states, scenario.taxis);
+  std::printf("%zu states -> %lld pickup samples, %lld move samples; %d epochs, batch %d\n", states.size(),
+              static_cast<long long>(samples.pickup.count()), static_cast<long long>(samples.move.count()), o.train.epochs,
+              o.train.batch);
+  const auto start = std::chrono::steady_clock::now();
+  const GnnTrainResult r = train_gnn(samples, gcn_adjacency(g), o.train, [](const EpochStats& e) {
+    std::printf("  %-6s epoch %3d  loss %.4f / validation %.4f  accuracy %.3f / validation %.3f  (%.1f s)\n",
+                e.network.c_str(), e.epoch, e.train_loss, e.validation_loss, e.train_accuracy, e.validation_accuracy,
+                e.seconds);
+    std::fflush(stdout);
+  });
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  GnnModel model;
+  GnnModelInfo& info = model.info;
+  info.map_name = map_name(g);
+  info.map_hash = map_hash(g);
+  info.nodes = g.num_nodes();
+  info.agents = scenario.taxis;
+  info.feature_layout = kFeatureLayoutVersion;
+  info.demand_name = demand_name;
+  info.epoch_s = first.epoch_s;
+  for (const DemandModel& d : scenario.demands)
+    if (d.name == demand_name) {
+      info.eta = d.eta.probabilities();
+      info.requests_per_hour = d.requests_per_hour();
+    }
+  info.data = files;
+  info.samples = samples.pickup.count() + samples.move.count();
+  std::ostringstream t;
+  t << "epochs=" << o.train.epochs << " batch=" << o.train.batch << " pickup_lr=" << o.train.pickup_lr
+    << " move_lr=" << o.train.move_lr << " weight_decay=" << o.train.weight_decay << " validation=" << o.train.validation
+    << " seed=" << o.train.seed << " pickup=" << o.pickup_gcn << "/" << o.pickup_mlp << " move=" << o.move_gcn << "/"
+    << o.move_mlp << " labeller=" << first.labeller << " seconds=" << static_cast<int>(secs);
+  info.training = t.str();
+  info.pickup_accuracy = r.pickup_accuracy;
+  info.move_accuracy = r.move_accuracy;
+  info.created = utc_now();
+  model.pickup = r.pickup;
+  model.move = r.move;
+  save_gnn_model(o.out, model);
+  write_curves(o.out, r.curve);
+  const auto size = [&](const char* f) { return std::filesystem::file_size(o.out + "/" + f) / 1024.0; };
+  std::printf("model -> %s (pickup %s, %lld weights, %.0f KiB; move %s, %lld weights, %.0f KiB)\n"
+              "validation accuracy: pickup %.3f on %lld samples, move %.3f on %lld samples; %.1f s\n",
+              o.out.c_str(), model.pickup.architecture().describe().c_str(),
+              static_cast<long long>(model.pickup.parameter_count()), size("pickup.net"),
+              model.move.architecture().describe().c_str(), static_cast<long long>(model.move.parameter_count()),
+              size("move.net"), r.pickup_accuracy, static_cast<long long>(r.pickup_validation), r.move_accuracy,
+              static_cast<long long>(r.move_validation), secs);
+  return 0;
+}
+
+}  // namespace
+
+Command add_train_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("train", "Train the GNN pickup and move networks on gen-data files (libtorch, CPU)");
+  auto o = std::make_shared<TrainCommandOptions>();
+  o->scenario.add_to(*cmd);
+  cmd->add_option("--data", o->data, "training-data files of gen-data (the scenario's map and fleet size)")->required();
+  cmd->add_option("--out", o->out, "model directory to write")->required();
+  cmd->add_option("--world", o->world, "the planning model the data was made for: model or sumo")
+      ->check(CLI::IsMember({"model", "sumo"}));
+  cmd->add_option("--epochs", o->train.epochs, "passes over the data; the epoch of lowest validation loss is kept (default 40)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--batch", o->train.batch, "samples per Adam step (default 128)")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--pickup-lr", o->train.pickup_lr, "Adam learning rate of the pickup network (paper: 0.005)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--move-lr", o->train.move_lr, "Adam learning rate of the move network (paper: 0.002)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--weight-decay", o->train.weight_decay, "Adam weight decay (paper: 1e-5)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--validation", o->train.validation, "share of the states held out for validation (default 0.1)")
+      ->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--train-seed", o->train.seed, "seed of initialisation, shuffling and the split (default 1)");
+  cmd->add_option("--threads", o->threads, "libtorch threads (default: libtorch's)")->check(CLI::Range(1, 256));
+  cmd->add_option("--pickup-gcn", o->pickup_gcn, "widths of the pickup network's 3 graph convolutions (default 8,8,8)");
+  cmd->add_option("--pickup-mlp", o->pickup_mlp, "hidden widths of its 3 linear layers (2 values; default 32,16)");
+  cmd->add_option("--move-gcn", o->move_gcn, "widths of the move network's 2 graph convolutions (default 16,16)");
+  cmd->add_option("--move-mlp", o->move_mlp, "hidden widths of its 4 linear layers (3 values; default 64,64,64)");
+  return [o] { return train(*o); };
+}
+
+}  // namespace fleetplay

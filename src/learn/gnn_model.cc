@@ -1,0 +1,167 @@
+#include "learn/gnn_model.h"
+
+#include <cstdio>
+#include <cstring>
+#include <tuple>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "graph/street_graph.h"
+#include "learn/gnn_features.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace {
+
+uint64_t fnv1a(uint64_t h, const std::string& s) {
+  for (unsigned char ch : s) h = (h ^ ch) * 0x100000001b3ull;
+  return (h ^ 0xff) * 0x100000001b3ull;  // separator
+}
+
+void write_network(const std::string& path, const GnnNetwork& net) {
+  std::ofstream out(path, std::ios::binary);
+  net.write(out);
+  if (!out) throw InputError(path + ": cannot write");
+}
+
+GnnNetwork read_network(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the network file");
+  return GnnNetwork::read(in, path);
+}
+
+std::string quoted(const std::string& s) {
+  std::ostringstream o;
+  o << toml::value<std::string>(s);
+  return o.str();
+}
+
+}  // namespace
+
+std::string map_hash(const StreetGraph& g) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (const GraphNode& n : g.nodes()) h = fnv1a(h, n.id);
+  for (const GraphEdge& e : g.edges())
+    h = fnv1a(h, std::to_string(e.from) + ">" + std::to_string(e.to) + ":" + e.id);
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string map_name(const StreetGraph& g) {
+  std::string stem = std::filesystem::path(g.source()).filename().string();
+  for (const char* suffix : {".gz", ".xml", ".net"})
+    if (stem.size() > std::strlen(suffix) && stem.compare(stem.size() - std::strlen(suffix), std::string::npos, suffix) == 0)
+      stem.resize(stem.size() - std::strlen(suffix));
+  return stem;
+}
+
+void save_gnn_model(const std::string& dir, const GnnModel& model) {
+  std::filesystem::create_directories(dir);
+  const GnnModelInfo& i = model.info;
+  std::ostringstream t;
+  t << std::setprecision(17);
+  t << "# A fleetplay GNN policy model: networks pickup.net and move.net beside this file.\n";
+  t << "format = 1\n";
+  t << "map_name = " << quoted(i.map_name) << "\nmap_hash = " << quoted(i.map_hash) << "\n";
+  t << "nodes = " << i.nodes << "\nagents = " << i.agents << "\nfeature_layout = " << i.feature_layout << "\n";
+  t << "demand_name = " << quoted(i.demand_name) << "\nepoch_s = " << i.epoch_s
+    << "\nrequests_per_hour = " << i.requests_per_hour << "\neta = [";
+  for (size_t k = 0; k < i.eta.size(); ++k) t << (k ? ", " : "") << i.eta[k];
+  t << "]\ndata = " << quoted(i.data) << "\nsamples = " << i.samples << "\ntraining = " << quoted(i.training) << "\n";
+  t << std::setprecision(6) << "pickup_accuracy = " << i.pickup_accuracy << "\nmove_accuracy = " << i.move_accuracy << "\n";
+  t << "created = " << quoted(i.created) << "\n";
+  t << "pickup_architecture = " << quoted(model.pickup.architecture().describe()) << "\n";
+  t << "move_architecture = " << quoted(model.move.architecture().describe()) << "\n";
+  const std::string meta = dir + "/model.toml";
+  std::ofstream out(meta);
+  out << t.str();
+  if (!out) throw InputError(meta + ": cannot write");
+  write_network(dir + "/pickup.net", model.pickup);
+  write_network(dir + "/move.net", model.move);
+}
+
+GnnModel load_gnn_model(const std::string& dir) {
+  const std::string meta = dir + "/model.toml";
+  if (!std::filesystem::exists(meta))
+    throw InputError(meta + ": no model here (expected model.toml, pickup.net and move.net; train one with `fleetplay train`)");
+  toml::table t;
+  try {
+    t = toml::parse_file(meta);
+  } catch (const toml::parse_error& e) {
+    throw InputError(meta, static_cast<long>(e.source().begin.line), std::string(e.description()));
+  }
+  auto need = [&](const char* key) -> toml::node& {
+    toml::node* n = t.get(key);
+    if (!n) throw InputError(meta + ": missing key '" + key + "'");
+    return *n;
+  };
+  auto text = [&](const char* key) {
+    auto v = need(key).value<std::string>();
+    if (!v) throw InputError(meta + ": '" + key + "' must be a string");
+    return *v;
+  };
+  auto integer = [&](const char* key) {
+    auto v = need(key).value<int64_t>();
+    if (!v) throw InputError(meta + ": '" + key + "' must be an integer");
+    return *v;
+  };
+  auto number = [&](const char* key) {
+    auto v = need(key).value<double>();
+    if (!v) throw InputError(meta + ": '" + key + "' must be a number");
+    return *v;
+  };
+  if (integer("format") != 1) throw InputError(meta + ": model format " + std::to_string(integer("format")) + ", this fleetplay reads 1");
+  GnnModel m;
+  GnnModelInfo& i = m.info;
+  i.map_name = text("map_name");
+  i.map_hash = text("map_hash");
+  i.nodes = static_cast<int>(integer("nodes"));
+  i.agents = static_cast<int>(integer("agents"));
+  i.feature_layout = static_cast<int>(integer("feature_layout"));
+  if (i.feature_layout != kFeatureLayoutVersion)
+    throw InputError(meta + ": feature layout " + std::to_string(i.feature_layout) + ", this fleetplay computes layout " +
+                     std::to_string(kFeatureLayoutVersion) + ": retrain the model");
+  i.demand_name = text("demand_name");
+  i.epoch_s = number("epoch_s");
+  i.requests_per_hour = number("requests_per_hour");
+  if (const toml::array* eta = need("eta").as_array())
+    for (const toml::node& v : *eta) i.eta.push_back(v.value<double>().value_or(0.0));
+  i.data = text("data");
+  i.samples = integer("samples");
+  i.training = text("training");
+  i.pickup_accuracy = number("pickup_accuracy");
+  i.move_accuracy = number("move_accuracy");
+  i.created = text("created");
+  m.pickup = read_network(dir + "/pickup.net");
+  m.move = read_network(dir + "/move.net");
+  const FeatureShape shape{i.nodes, i.agents};
+  for (const auto& [name, net, outputs] : {std::tuple<const char*, const GnnNetwork*, int>{"pickup.net", &m.pickup, 1},
+                                            {"move.net", &m.move, i.nodes}}) {
+    const GnnArchitecture& a = net->architecture();
+    if (a.nodes != shape.nodes || a.node_channels != shape.node_channels() || a.global != shape.global() ||
+        a.outputs != outputs)
+      throw InputError(dir + "/" + name + ": its shape (nodes " + std::to_string(a.nodes) + ", channels " +
+                       std::to_string(a.node_channels) + ", outputs " + std::to_string(a.outputs) +
+                       ") does not match model.toml (" + std::to_string(i.nodes) + " nodes, " +
+                       std::to_string(i.agents) + " agents)");
+  }
+  return m;
+}
+
+void check_model_fits(const GnnModel& model, const StreetGraph& graph, int agents, const std::string& dir) {
+  const GnnModelInfo& i = model.info;
+  const std::string here = map_name(graph) + " (" + std::to_string(graph.num_nodes()) + " junctions, hash " + map_hash(graph) + ")";
+  if (i.map_hash != map_hash(graph) || i.nodes != graph.num_nodes())
+    throw InputError(dir + ": the model was trained on map " + i.map_name + " (" + std::to_string(i.nodes) +
+                     " junctions, hash " + i.map_hash + "), not on this scenario's map " + here);
+  if (i.agents != agents)
+    throw InputError(dir + ": the model was trained for " + std::to_string(i.agents) + " taxis on " + i.map_name +
+                     ", this scenario has " + std::to_string(agents) + " (the features have one channel per taxi)");
+}
+
+}  // namespace fleetplay

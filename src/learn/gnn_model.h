@@ -1,0 +1,50 @@
+#pragma once
+// A trained (pickup, move) network pair and what it was trained on, one directory each:
+//   DIR/model.toml   metadata (map, fleet size, feature layout, p_eta, data, training, accuracy)
+//   DIR/pickup.net   P(pickup | F(x, l)), one logit
+//   DIR/move.net     one score per node; the agent's own node means "stay"
+// A model fits one street graph (its junction ids and streets, hashed) and one fleet size
+// (the features have one presence channel per taxi).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "learn/gnn_network.h"
+
+namespace fleetplay {
+
+class StreetGraph;
+
+struct GnnModelInfo {
+  std::string map_name;  // the net's file stem, for messages
+  std::string map_hash;  // topology hash (map_hash()), what is checked
+  int nodes = 0, agents = 0;
+  int feature_layout = 0;
+  std::string demand_name;
+  double epoch_s = 60;
+  std::vector<double> eta;  // p_eta over {0..B} of the demand the labels were made with
+  double requests_per_hour = 0;
+  std::string data;         // the training-data files
+  int64_t samples = 0;      // labelled (state, agent) pairs used
+  std::string training;     // the training configuration, one line
+  double pickup_accuracy = 0, move_accuracy = 0;  // on the validation split
+  std::string created;      // UTC date
+};
+
+struct GnnModel {
+  GnnModelInfo info;
+  GnnNetwork pickup, move;
+};
+
+// Stable over runs and machines: FNV-1a over the junction ids and the streets (from, to, id).
+std::string map_hash(const StreetGraph& graph);
+// "downtown" for .../downtown.net.xml.
+std::string map_name(const StreetGraph& graph);
+
+void save_gnn_model(const std::string& dir, const GnnModel& model);
+// Throws InputError naming the file for a missing, damaged or inconsistent model.
+GnnModel load_gnn_model(const std::string& dir);
+// Throws InputError naming both maps (or both fleet sizes) when the model does not fit.
+void check_model_fits(const GnnModel& model, const StreetGraph& graph, int agents, const std::string& dir);
+
+}  // namespace fleetplay

@@ -1,0 +1,213 @@
+#include "learn/gnn_network.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <istream>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "graph/street_graph.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+
+GcnAdjacency gcn_adjacency(const StreetGraph& g) {
+  const int n = g.num_nodes();
+  std::vector<std::vector<int32_t>> links(n);
+  for (int i = 0; i < n; ++i) {
+    links[i].push_back(i);  // self loop
+    for (const int32_t* j = g.neighbours_begin(i); j != g.neighbours_end(i); ++j) {
+      links[i].push_back(*j);
+      links[*j].push_back(i);
+    }
+  }
+  GcnAdjacency a;
+  a.nodes = n;
+  a.offset.assign(1, 0);
+  std::vector<float> degree(n);
+  for (int i = 0; i < n; ++i) {
+    std::sort(links[i].begin(), links[i].end());
+    links[i].erase(std::unique(links[i].begin(), links[i].end()), links[i].end());
+    degree[i] = static_cast<float>(links[i].size());
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int32_t j : links[i]) {
+      a.index.push_back(j);
+      a.value.push_back(1.0f / std::sqrt(degree[i] * degree[j]));
+    }
+    a.offset.push_back(static_cast<int32_t>(a.index.size()));
+  }
+  return a;
+}
+
+std::string GnnArchitecture::describe() const {
+  std::ostringstream s;
+  s << gcn_widths.size() << " GCN (";
+  for (size_t i = 0; i < gcn_widths.size(); ++i) s << (i ? "," : "") << gcn_widths[i];
+  s << ") + " << mlp_widths.size() + 1 << " linear (";
+  for (size_t i = 0; i < mlp_widths.size(); ++i) s << (i ? "," : "") << mlp_widths[i];
+  s << " -> " << outputs << ")";
+  return s.str();
+}
+
+namespace {
+
+DenseLayer zero_layer(int in, int out) {
+  DenseLayer l;
+  l.in = in;
+  l.out = out;
+  l.weight.assign(static_cast<size_t>(in) * out, 0.0f);
+  l.bias.assign(out, 0.0f);
+  return l;
+}
+
+using ConstMap = Eigen::Map<const GnnNetwork::Matrix>;
+using RowVec = Eigen::Matrix<float, 1, Eigen::Dynamic>;
+
+}  // namespace
+
+GnnNetwork::GnnNetwork(const GnnArchitecture& arch) : arch_(arch) {
+  if (arch.nodes <= 0 || arch.node_channels <= 0 || arch.outputs <= 0 || arch.gcn_widths.empty())
+    throw std::invalid_argument("GNN architecture without nodes, channels, outputs or graph convolutions");
+  int in = arch.node_channels;
+  for (int w : arch.gcn_widths) {
+    if (w <= 0) throw std::invalid_argument("GNN layer of width " + std::to_string(w));
+    gcn_.push_back(zero_layer(in, w));
+    in = w;
+  }
+  in = arch.readout_width();
+  for (int w : arch.mlp_widths) {
+    if (w <= 0) throw std::invalid_argument("GNN layer of width " + std::to_string(w));
+    mlp_.push_back(zero_layer(in, w));
+    in = w;
+  }
+  mlp_.push_back(zero_layer(in, arch.outputs));
+}
+
+int64_t GnnNetwork::parameter_count() const {
+  int64_t k = 0;
+  for (const auto* layers : {&gcn_, &mlp_})
+    for (const DenseLayer& l : *layers) k += static_cast<int64_t>(l.weight.size() + l.bias.size());
+  return k;
+}
+
+void GnnNetwork::forward(const GcnAdjacency& a, const float* node, const float* global, int batch, float* out,
+                         Workspace& ws) const {
+  const int n = arch_.nodes, c = arch_.node_channels, last = arch_.gcn_widths.back();
+  ws.z.resize(batch, arch_.readout_width());
+  for (int b = 0; b < batch; ++b) {
+    ConstMap x(node + static_cast<size_t>(b) * n * c, n, c);
+    for (size_t li = 0; li < gcn_.size(); ++li) {
+      const DenseLayer& l = gcn_[li];
+      ConstMap w(l.weight.data(), l.out, l.in);
+      // t = H W^T, then H' = relu(A_hat t + b), row by row over the sparse A_hat.
+      if (li == 0)
+        ws.t.noalias() = x * w.transpose();
+      else
+        ws.t.noalias() = ws.h * w.transpose();
+      const bool into_readout = li + 1 == gcn_.size();
+      if (!into_readout) ws.h.resize(n, l.out);
+      Eigen::Map<const RowVec> bias(l.bias.data(), l.out);
+      auto aggregate = [&](int i, auto&& row) {
+        row = bias;
+        for (int k = a.offset[i]; k < a.offset[i + 1]; ++k) row += a.value[k] * ws.t.row(a.index[k]);
+        row = row.cwiseMax(0.0f);
+      };
+      for (int i = 0; i < n; ++i) {
+        if (into_readout)
+          aggregate(i, ws.z.block(b, static_cast<Eigen::Index>(i) * last, 1, last));
+        else
+          aggregate(i, ws.h.row(i));
+      }
+    }
+    for (int k = 0; k < arch_.global; ++k) ws.z(b, static_cast<Eigen::Index>(n) * last + k) = global[static_cast<size_t>(b) * arch_.global + k];
+  }
+  const Matrix* in = &ws.z;
+  for (size_t li = 0; li < mlp_.size(); ++li) {
+    const DenseLayer& l = mlp_[li];
+    ConstMap w(l.weight.data(), l.out, l.in);
+    Eigen::Map<const RowVec> bias(l.bias.data(), l.out);
+    Matrix& y = (li % 2 == 0) ? ws.y : ws.t;
+    y.noalias() = *in * w.transpose();
+    y.rowwise() += bias;
+    if (li + 1 < mlp_.size()) y = y.cwiseMax(0.0f);
+    in = &y;
+  }
+  std::memcpy(out, in->data(), sizeof(float) * static_cast<size_t>(batch) * arch_.outputs);
+}
+
+void GnnNetwork::write(std::ostream& out) const {
+  out << "fleetplay-gnn-network 1\n";
+  out << "nodes " << arch_.nodes << " node_channels " << arch_.node_channels << " global " << arch_.global
+      << " outputs " << arch_.outputs << "\n";
+  out << "gcn";
+  for (int w : arch_.gcn_widths) out << " " << w;
+  out << "\nmlp";
+  for (int w : arch_.mlp_widths) out << " " << w;
+  out << "\nfloats " << parameter_count() << "\n";
+  for (const auto* layers : {&gcn_, &mlp_})
+    for (const DenseLayer& l : *layers) {
+      out.write(reinterpret_cast<const char*>(l.weight.data()), static_cast<std::streamsize>(sizeof(float) * l.weight.size()));
+      out.write(reinterpret_cast<const char*>(l.bias.data()), static_cast<std::streamsize>(sizeof(float) * l.bias.size()));
+    }
+}
+
+namespace {
+std::vector<int> read_widths(const std::string& line, const std::string& key, const std::string& where) {
+  std::istringstream s(line);
+  std::string k;
+  s >> k;
+  if (k != key) throw InputError(where + ": expected a '" + key + "' line, found '" + line + "'");
+  std::vector<int> widths;
+  int w;
+  while (s >> w) widths.push_back(w);
+  return widths;
+}
+}  // namespace
+
+GnnNetwork GnnNetwork::read(std::istream& in, const std::string& where) {
+  static_assert(sizeof(float) == 4, "float32 weights");
+  std::string line;
+  std::getline(in, line);
+  if (line != "fleetplay-gnn-network 1")
+    throw InputError(where + ": not a fleetplay GNN network file (version 1), first line '" + line + "'");
+  GnnArchitecture arch;
+  std::getline(in, line);
+  {
+    std::istringstream s(line);
+    std::string k1, k2, k3, k4;
+    if (!(s >> k1 >> arch.nodes >> k2 >> arch.node_channels >> k3 >> arch.global >> k4 >> arch.outputs) ||
+        k1 != "nodes" || k2 != "node_channels" || k3 != "global" || k4 != "outputs")
+      throw InputError(where + ": line 2: expected 'nodes N node_channels C global G outputs O', found '" + line + "'");
+  }
+  std::getline(in, line);
+  arch.gcn_widths = read_widths(line, "gcn", where + ": line 3");
+  std::getline(in, line);
+  arch.mlp_widths = read_widths(line, "mlp", where + ": line 4");
+  GnnNetwork net;
+  try {
+    net = GnnNetwork(arch);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(where + ": " + e.what());
+  }
+  std::getline(in, line);
+  if (line != "floats " + std::to_string(net.parameter_count()))
+    throw InputError(where + ": line 5: expected 'floats " + std::to_string(net.parameter_count()) +
+                     "' for this architecture, found '" + line + "'");
+  for (auto* layers : {&net.gcn_, &net.mlp_})
+    for (DenseLayer& l : *layers) {
+      in.read(reinterpret_cast<char*>(l.weight.data()), static_cast<std::streamsize>(sizeof(float) * l.weight.size()));
+      in.read(reinterpret_cast<char*>(l.bias.data()), static_cast<std::streamsize>(sizeof(float) * l.bias.size()));
+    }
+  if (!in) throw InputError(where + ": the file ends before its " + std::to_string(net.parameter_count()) + " weights");
+  for (const auto* layers : {&net.gcn_, &net.mlp_})
+    for (const DenseLayer& l : *layers)
+      for (const auto* v : {&l.weight, &l.bias})
+        for (float f : *v)
+          if (!std::isfinite(f)) throw InputError(where + ": a weight is not a finite number");
+  return net;
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,79 @@
+#pragma once
+// A graph-convolution network as the policies run it: plain C++ and Eigen, no libtorch, so
+// the lookahead can call it millions of times and every file can include it. Training
+// (gnn_training.cc, libtorch) builds the same architecture and exports its weights here;
+// the two forwards agree to 1e-5 (tested).
+//
+// Architecture (Sec. III-B, Fig. 3):
+//   H_0 = node features (n x c), H_{i+1} = relu(A_hat H_i W_i^T + b_i) for each GCN layer;
+//   z_0 = [flatten(H_L) node-major, global features]; z_{j+1} = relu(V_j z_j + c_j) for every
+//   linear layer but the last, which gives the outputs (no activation).
+// A_hat = D^-1/2 (A + I) D^-1/2 (Kipf & Welling) with A the street graph made undirected: a
+// street i->j links i and j both ways. Direction is not lost: the flattened readout keeps
+// every node's own embedding, and the move network scores the agent's out-neighbours only.
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace fleetplay {
+
+class StreetGraph;
+
+struct GcnAdjacency {  // CSR, symmetric
+  int nodes = 0;
+  std::vector<int32_t> offset, index;
+  std::vector<float> value;
+};
+GcnAdjacency gcn_adjacency(const StreetGraph& graph);
+
+struct DenseLayer {
+  int in = 0, out = 0;
+  std::vector<float> weight;  // out x in, row-major (libtorch's Linear layout)
+  std::vector<float> bias;    // out
+};
+
+struct GnnArchitecture {
+  int nodes = 0, node_channels = 0, global = 0, outputs = 0;
+  std::vector<int> gcn_widths;  // output width of each graph-convolution layer
+  std::vector<int> mlp_widths;  // hidden widths of the linear layers (the last one, to outputs, is extra)
+  int readout_width() const { return nodes * gcn_widths.back() + global; }
+  std::string describe() const;  // "3 GCN (16,16,16) + 3 linear (64,32 -> 1)"
+};
+
+class GnnNetwork {
+ public:
+  using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // Scratch space of one caller (thread): forward() allocates nothing once it has grown.
+  struct Workspace {
+    Matrix h, t, z, y;
+  };
+
+  GnnNetwork() = default;
+  // Zero weights of the architecture's shapes; throws std::invalid_argument on empty layers.
+  explicit GnnNetwork(const GnnArchitecture& arch);
+
+  const GnnArchitecture& architecture() const { return arch_; }
+  std::vector<DenseLayer>& gcn_layers() { return gcn_; }
+  std::vector<DenseLayer>& mlp_layers() { return mlp_; }
+  const std::vector<DenseLayer>& gcn_layers() const { return gcn_; }
+  const std::vector<DenseLayer>& mlp_layers() const { return mlp_; }
+  int64_t parameter_count() const;
+
+  // `batch` samples: node[b * n*c ...], global[b * g ...] -> out[b * outputs ...].
+  void forward(const GcnAdjacency& adjacency, const float* node, const float* global, int batch, float* out,
+               Workspace& ws) const;
+
+  // A text header (architecture) and the weights as little-endian float32.
+  void write(std::ostream& out) const;
+  // Throws InputError naming `where` for a damaged or foreign file.
+  static GnnNetwork read(std::istream& in, const std::string& where);
+
+ private:
+  GnnArchitecture arch_;
+  std::vector<DenseLayer> gcn_, mlp_;
+};
+
+}  // namespace fleetplay

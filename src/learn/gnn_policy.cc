@@ -1,0 +1,173 @@
+#include "learn/gnn_policy.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include "config/scenario_config.h"
+#include "demand/demand_model.h"
+#include "policy/greedy.h"
+#include "policy/registry.h"
+#include "policy/rollout.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+
+GnnPolicy::GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel> gnn, int agents, int batch)
+    : model_(&model), features_(model.graph(), agents), batch_(std::max(1, batch)) {
+  set_model(std::move(gnn));
+  adjacency_ = std::make_shared<const GcnAdjacency>(gcn_adjacency(model.graph()));
+  const FeatureShape& s = features_.shape();
+  node_.resize(static_cast<size_t>(batch_) * s.node_values());
+  global_.resize(static_cast<size_t>(batch_) * s.global());
+  logits_.resize(static_cast<size_t>(batch_) * s.nodes);
+  rows_.reserve(batch_);
+}
+
+void GnnPolicy::set_model(std::shared_ptr<const GnnModel> gnn) {
+  check_model_fits(*gnn, model_->graph(), features_.shape().agents, gnn->info.map_name);
+  gnn_ = std::move(gnn);
+}
+
+void GnnPolicy::decide(const State& state, Rng& rng, Controls& out) {
+  out.resize(state.agents.size());
+  const State* one = &state;
+  decide_batch(&one, 1, rng, out.data());
+}
+
+void GnnPolicy::decide_batch(const State* const* states, int n, Rng& /*rng*/, Control* out) {
+  const int m = features_.shape().agents;
+  for (int first = 0; first < n; first += batch_) {
+    const int count = std::min(batch_, n - first);
+    decide_chunk(states + first, count, out + static_cast<size_t>(first) * m);
+  }
+}
+
+void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
+  const StreetGraph& g = model_->graph();
+  const FeatureShape& s = features_.shape();
+  const int m = s.agents;
+  for (int i = 0; i < n; ++i) {
+    if (static_cast<int>(states[i]->agents.size()) != m)
+      throw std::invalid_argument("the GNN model is for " + std::to_string(m) + " taxis, the state has " +
+                                  std::to_string(states[i]->agents.size()));
+    GreedyPolicy::decide_all(g, *states[i], out + static_cast<size_t>(i) * m);  // mu^(l+1..m)
+  }
+  for (int l = 0; l < m; ++l) {
+    // Rows: the states where agent l is free, those where it may board first.
+    rows_.clear();
+    int can_board = 0;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int i = 0; i < n; ++i) {
+        const State& x = *states[i];
+        const Agent& a = x.agents[l];
+        if (!a.available()) continue;
+        int waiting = 0, boarded = 0;
+        for (const Request& r : x.outstanding) waiting += r.pickup == a.node;
+        const Control* u = out + static_cast<size_t>(i) * m;
+        for (int j = 0; j < l; ++j)
+          boarded += u[j].type == ControlType::kPickup && x.agents[j].available() && x.agents[j].node == a.node;
+        if ((waiting > boarded) == (pass == 0)) rows_.push_back(i);
+        if (pass == 0 && waiting > boarded) ++can_board;
+      }
+    if (rows_.empty()) continue;
+    const int rows = static_cast<int>(rows_.size());
+    for (int r = 0; r < rows; ++r) {
+      const int i = rows_[r];
+      features_.compute(*states[i], l, out + static_cast<size_t>(i) * m, node_.data() + static_cast<size_t>(r) * s.node_values(),
+                        global_.data() + static_cast<size_t>(r) * s.global());
+    }
+    int decided = 0;  // rows_[0..can_board) that board
+    std::vector<int32_t>& boards = boarded_;
+    boards.assign(rows, 0);
+    if (can_board > 0) {
+      gnn_->pickup.forward(*adjacency_, node_.data(), global_.data(), can_board, logits_.data(), ws_);
+      for (int r = 0; r < can_board; ++r)
+        if (logits_[r] > 0.0f) {
+          out[static_cast<size_t>(rows_[r]) * m + l] = Control::pickup();
+          boards[r] = 1;
+          ++decided;
+        }
+    }
+    if (decided == rows) continue;
+    gnn_->move.forward(*adjacency_, node_.data(), global_.data(), rows, logits_.data(), ws_);
+    for (int r = 0; r < rows; ++r) {
+      if (boards[r]) continue;
+      const int i = rows_[r];
+      const int node = states[i]->agents[l].node;
+      const float* score = logits_.data() + static_cast<size_t>(r) * s.nodes;
+      int best = node;  // stay first: ties keep it
+      for (const int32_t* j = g.neighbours_begin(node); j != g.neighbours_end(node); ++j)
+        if (score[*j] > score[best]) best = *j;
+      out[static_cast<size_t>(i) * m + l] = best == node ? Control::stay() : Control::move(best);
+    }
+  }
+}
+
+std::string default_gnn_model_dir(const StreetGraph& graph, int agents, const std::string& demand_name) {
+  return (std::filesystem::path(data_dir()) / "models" / (map_name(graph) + "-" + std::to_string(agents) + "taxis") /
+          demand_name)
+      .string();
+}
+
+std::string resolve_gnn_model_dir(const std::string& value, const StreetGraph& graph, int agents,
+                                  const std::string& demand_name) {
+  if (value != "auto") return value;
+  const std::string dir = default_gnn_model_dir(graph, agents, demand_name);
+  if (!std::filesystem::exists(std::filesystem::path(dir) / "model.toml"))
+    throw InputError("gnn.model=auto: no trained model for map " + map_name(graph) + " with " + std::to_string(agents) +
+                     " taxis at demand '" + demand_name + "' (looked in " + dir +
+                     "); train one (fleetplay gen-data, fleetplay train) and pass --param gnn.model=DIR");
+  return dir;
+}
+
+namespace {
+
+// Models are read once per directory and shared by every policy built from them.
+std::shared_ptr<const GnnModel> cached_model(const std::string& dir) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const GnnModel>> cache;
+  const std::string key = std::filesystem::weakly_canonical(dir).string();
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, std::make_shared<const GnnModel>(load_gnn_model(dir))).first;
+  return it->second;
+}
+
+std::unique_ptr<Policy> make_gnn(const PolicyEnv& env, const std::string& model_value, int batch) {
+  if (env.agents <= 0) throw InputError("the gnn policy needs the fleet size when it is built");
+  const std::string dir = resolve_gnn_model_dir(model_value, env.model->graph(), env.agents, env.demand->name);
+  std::shared_ptr<const GnnModel> gnn = cached_model(dir);
+  check_model_fits(*gnn, env.model->graph(), env.agents, dir);
+  return std::make_unique<GnnPolicy>(*env.model, gnn, env.agents, batch);
+}
+
+}  // namespace
+
+void register_learned_policies(PolicyRegistry& r) {
+  const PolicyParamInfo model = PolicyParamInfo::text(
+      "model", "auto", "model directory (fleetplay train --out), or auto: models/MAP-MTAXIS/LEVEL of the data folder");
+  r.add({"gnn", "graph-convolution approximation of one-agent-at-a-time rollout, trained offline (Sec. III-B)",
+         {model, PolicyParamInfo::number("batch", 32, 1, 4096, "states per batched forward in a lookahead")}, true, ""},
+        [](const PolicyEnv& env) {
+          return make_gnn(env, env.params.text("gnn.model"), env.params.integer("gnn.batch"));
+        });
+  r.add({"online-play", "one-agent-at-a-time rollout with the GNN as its base policy (online play, Sec. III-A2)",
+         {model, PolicyParamInfo::number("samples", 200, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
+          PolicyParamInfo::number("lookahead", 5, 0, 1000, "base-policy steps t before truncation"),
+          PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
+          PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead trajectories per batched GNN forward")},
+         false, ""},
+        [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
+          RolloutOptions o;
+          o.samples = env.params.integer("online-play.samples");
+          o.lookahead = env.params.integer("online-play.lookahead");
+          const int threads = env.params.integer("online-play.threads");
+          o.threads = threads > 0 ? threads : env.threads;
+          BasePolicy base(make_gnn(env, env.params.text("online-play.model"), env.params.integer("online-play.batch")), "gnn");
+          return std::make_unique<RolloutPolicy>(env, o, base);
+        });
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,60 @@
+#pragma once
+// The offline approximation mu_hat of one-agent-at-a-time rollout (Sec. III-A2, III-B):
+// agent by agent, each free agent's features F(x, l) see the controls already chosen for
+// agents 1..l-1 and the greedy base controls of agents l+1..m (what the rollout that made
+// the labels saw). The pickup network decides whether to board a request waiting at the
+// agent's node (logit > 0); otherwise the move network's best score among the agent's
+// out-neighbours and its own node ("stay") is taken.
+//
+// decide_batch evaluates agent l of every state of the batch in one forward, so online play
+// (rollout with this policy as its base) runs its lock-step lookahead as batched inference.
+// The model is shared between clones; each clone has its own buffers (allocation-free once
+// warm). set_model() swaps the (pickup, move) pair, e.g. for Wasserstein switching.
+#include <memory>
+#include <string>
+
+#include "learn/gnn_features.h"
+#include "learn/gnn_model.h"
+#include "policy/policy.h"
+
+namespace fleetplay {
+
+class PolicyRegistry;
+
+class GnnPolicy : public Policy {
+ public:
+  // Throws InputError when the model does not fit the graph or fleet size.
+  GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel> gnn, int agents, int batch = 32);
+  void decide(const State& state, Rng& rng, Controls& out) override;
+  void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
+  int preferred_batch() const override { return batch_; }
+  std::unique_ptr<Policy> clone() const override { return std::make_unique<GnnPolicy>(*this); }
+
+  void set_model(std::shared_ptr<const GnnModel> gnn);
+  const GnnModel& model() const { return *gnn_; }
+
+ private:
+  void decide_chunk(const State* const* states, int n, Control* out);
+
+  const PlanningModel* model_;
+  std::shared_ptr<const GnnModel> gnn_;
+  std::shared_ptr<const GcnAdjacency> adjacency_;
+  GnnFeatures features_;
+  int batch_;
+  // Per-call buffers.
+  std::vector<float> node_, global_, logits_;
+  std::vector<int32_t> rows_;  // state index of each batch row
+  std::vector<int32_t> boarded_;
+  GnnNetwork::Workspace ws_;
+};
+
+// The model a `gnn.model` value names: a directory, or "auto" for the committed model of
+// the scenario's map, fleet size and demand level under data_dir()/models/.
+std::string resolve_gnn_model_dir(const std::string& value, const StreetGraph& graph, int agents,
+                                  const std::string& demand_name);
+std::string default_gnn_model_dir(const StreetGraph& graph, int agents, const std::string& demand_name);
+
+// `gnn` and `online-play` (rollout with gnn as its base policy, Sec. III-A2).
+void register_learned_policies(PolicyRegistry& registry);
+
+}  // namespace fleetplay
