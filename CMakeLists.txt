@@ -108,6 +108,15 @@ add_library(fleetplay_learn_core STATIC
 )
 target_include_directories(fleetplay_learn_core PUBLIC src)
 target_link_libraries(fleetplay_learn_core PUBLIC fleetplay_core Eigen3::Eigen)
+# The network forwards are the lookahead's hot path: let Eigen use the build machine's
+# vector units (AVX2/FMA here). Only this library: elsewhere float contraction could change
+# committed results.
+option(FLEETPLAY_NATIVE_INFERENCE "compile the GNN inference for the build machine's CPU" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native FLEETPLAY_HAS_MARCH_NATIVE)
+if(FLEETPLAY_NATIVE_INFERENCE AND FLEETPLAY_HAS_MARCH_NATIVE)
+  target_compile_options(fleetplay_learn_core PRIVATE -march=native)
+endif()
 
 # The only code that includes libtorch headers: training.
 add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc src/learn/gnn_training.cc)

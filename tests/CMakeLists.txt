@@ -48,3 +48,9 @@ add_executable(sumo_tests test_support.cc sumo_test.cc every_policy_test.cc sumo
 target_link_libraries(sumo_tests PRIVATE fleetplay_registry GTest::gtest_main)
 target_compile_definitions(sumo_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 gtest_discover_tests(sumo_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# The learned policies: libtorch-linked (training, the libtorch/Eigen agreement).
+add_executable(learn_tests test_support.cc learn_test.cc)
+target_link_libraries(learn_tests PRIVATE fleetplay_learn GTest::gtest_main)
+target_compile_definitions(learn_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
+gtest_discover_tests(learn_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)

@@ -18,11 +18,46 @@ using testing::run_command;
 std::string bin() { return testing::fleetplay_bin(); }
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const std::string sub : {"", " run", " eval", " graph"}) {
+  for (const std::string sub : {"", " run", " eval", " graph", " gen-data", " train"}) {
     const auto r = run_command(bin() + sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub << r.output;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;
   }
+}
+
+// The GNN pipeline as a newcomer runs it, tiny: labelled states (resumed half way give the
+// same file), a model trained on them, and the gnn policy evaluated with it.
+TEST(Cli, GenDataResumesToTheSameFileAndTrainWritesAUsableModel) {
+  const std::string dir = testing::temp_dir("cli_gnn");
+  const std::string gen = bin() + " gen-data --demand high --param rollout.samples=100 --param rollout.lookahead=4 --out ";
+  auto r = run_command(gen + dir + "/whole.txt --states 40");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(gen + dir + "/resumed.txt --states 15 --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(gen + dir + "/resumed.txt --states 40");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming at state 15"), std::string::npos) << r.output;
+  EXPECT_EQ(testing::read_file(dir + "/whole.txt"), testing::read_file(dir + "/resumed.txt"));
+  // Resuming with other labeller settings would mix two jobs in one file: refused.
+  r = run_command(bin() + " gen-data --demand high --param rollout.samples=99 --out " + dir + "/whole.txt --states 50");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("labeller"), std::string::npos) << r.output;
+
+  r = run_command(bin() + " train --data " + dir + "/whole.txt --epochs 2 --out " + dir + "/model");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"model.toml", "pickup.net", "move.net", "learning_curves.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/model/" + f)) << f;
+  r = run_command(bin() + " eval --world model --policies gnn,online-play --demands high --episodes 2 --param gnn.model=" +
+                  dir + "/model --param online-play.model=" + dir + "/model --param online-play.samples=20 --out " + dir +
+                  "/eval");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  // Data of a 3-taxi fleet does not train a model for 4.
+  r = run_command(bin() + " train --taxis 4 --data " + dir + "/whole.txt --out " + dir + "/model4");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("3 taxis"), std::string::npos) << r.output;
+  r = run_command(bin() + " run --world model --taxis 4 --policy gnn --param gnn.model=" + dir + "/model");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("trained for 3 taxis"), std::string::npos) << r.output;
 }
 
 TEST(Cli, RunWithoutArgumentsRunsTheDefault) {

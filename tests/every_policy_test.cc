@@ -43,6 +43,7 @@ struct Uncongested {
     config.params.set("rollout.samples", 200);
     config.params.set("rollout-ce.samples", 100);
     config.params.set("tss.samples", 30);
+    config.params.set("online-play.samples", 50);
     config = for_world(config, world);
     scenario = build_scenario(config);
     draw = draw_episode(scenario, scenario.demand("high"), 77);

@@ -85,7 +85,10 @@ int train(TrainCommandOptions o) {
   o.train.pickup_mlp = widths(o.pickup_mlp, "--pickup-mlp", 2);
   o.train.move_gcn = widths(o.move_gcn, "--move-gcn", 2);
   o.train.move_mlp = widths(o.move_mlp, "--move-mlp", 3);
-  std::printf("%s\n", init_torch_runtime(o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))).c_str());
+  // One thread by default: these networks are small, and libtorch's OpenMP threads cost more
+  // than they gain (measured: 0.6 s per move epoch on 1 thread, 2.7 s on 2); train several
+  // levels side by side instead.
+  std::printf("%s\n", init_torch_runtime(o.threads > 0 ? o.threads : 1).c_str());
   const ScenarioConfig config = for_world(o.scenario.load(), o.world);
   const Scenario scenario = build_scenario(config);
   const StreetGraph& g = *scenario.graph;
@@ -178,7 +181,7 @@ Command add_train_command(CLI::App& app) {
   cmd->add_option("--validation", o->train.validation, "share of the states held out for validation (default 0.1)")
       ->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--train-seed", o->train.seed, "seed of initialisation, shuffling and the split (default 1)");
-  cmd->add_option("--threads", o->threads, "libtorch threads (default: libtorch's)")->check(CLI::Range(1, 256));
+  cmd->add_option("--threads", o->threads, "libtorch threads (default 1: faster for these small networks)")->check(CLI::Range(1, 256));
   cmd->add_option("--pickup-gcn", o->pickup_gcn, "widths of the pickup network's 3 graph convolutions (default 8,8,8)");
   cmd->add_option("--pickup-mlp", o->pickup_mlp, "hidden widths of its 3 linear layers (2 values; default 32,16)");
   cmd->add_option("--move-gcn", o->move_gcn, "widths of the move network's 2 graph convolutions (default 16,16)");

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Core>
+
 #include "graph/street_graph.h"
 #include "util/input_error.h"
 
@@ -63,7 +65,8 @@ DenseLayer zero_layer(int in, int out) {
   return l;
 }
 
-using ConstMap = Eigen::Map<const GnnNetwork::Matrix>;
+using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using ConstMap = Eigen::Map<const Matrix>;
 using RowVec = Eigen::Matrix<float, 1, Eigen::Dynamic>;
 
 }  // namespace
@@ -96,46 +99,61 @@ int64_t GnnNetwork::parameter_count() const {
 void GnnNetwork::forward(const GcnAdjacency& a, const float* node, const float* global, int batch, float* out,
                          Workspace& ws) const {
   const int n = arch_.nodes, c = arch_.node_channels, last = arch_.gcn_widths.back();
-  ws.z.resize(batch, arch_.readout_width());
+  const int readout = arch_.readout_width();
+  int widest = c;
+  for (int w : arch_.gcn_widths) widest = std::max(widest, w);
+  int widest_mlp = arch_.outputs;
+  for (int w : arch_.mlp_widths) widest_mlp = std::max(widest_mlp, w);
+  // Sizes only grow: no allocation once warm.
+  auto reserve = [](std::vector<float>& v, size_t size) {
+    if (v.size() < size) v.resize(size);
+  };
+  reserve(ws.h, static_cast<size_t>(n) * widest);
+  reserve(ws.t, std::max(static_cast<size_t>(n) * widest, static_cast<size_t>(batch) * widest_mlp));
+  reserve(ws.z, static_cast<size_t>(batch) * readout);
+  reserve(ws.y, static_cast<size_t>(batch) * widest_mlp);
+  Eigen::Map<Matrix> z(ws.z.data(), batch, readout);
   for (int b = 0; b < batch; ++b) {
-    ConstMap x(node + static_cast<size_t>(b) * n * c, n, c);
     for (size_t li = 0; li < gcn_.size(); ++li) {
       const DenseLayer& l = gcn_[li];
       ConstMap w(l.weight.data(), l.out, l.in);
       // t = H W^T, then H' = relu(A_hat t + b), row by row over the sparse A_hat.
+      Eigen::Map<Matrix> t(ws.t.data(), n, l.out);
       if (li == 0)
-        ws.t.noalias() = x * w.transpose();
+        t.noalias() = ConstMap(node + static_cast<size_t>(b) * n * c, n, c) * w.transpose();
       else
-        ws.t.noalias() = ws.h * w.transpose();
+        t.noalias() = Eigen::Map<const Matrix>(ws.h.data(), n, l.in) * w.transpose();
       const bool into_readout = li + 1 == gcn_.size();
-      if (!into_readout) ws.h.resize(n, l.out);
+      Eigen::Map<Matrix> h(ws.h.data(), n, l.out);
       Eigen::Map<const RowVec> bias(l.bias.data(), l.out);
       auto aggregate = [&](int i, auto&& row) {
         row = bias;
-        for (int k = a.offset[i]; k < a.offset[i + 1]; ++k) row += a.value[k] * ws.t.row(a.index[k]);
+        for (int k = a.offset[i]; k < a.offset[i + 1]; ++k) row += a.value[k] * t.row(a.index[k]);
         row = row.cwiseMax(0.0f);
       };
       for (int i = 0; i < n; ++i) {
         if (into_readout)
-          aggregate(i, ws.z.block(b, static_cast<Eigen::Index>(i) * last, 1, last));
+          aggregate(i, z.block(b, static_cast<Eigen::Index>(i) * last, 1, last));
         else
-          aggregate(i, ws.h.row(i));
+          aggregate(i, h.row(i));
       }
     }
-    for (int k = 0; k < arch_.global; ++k) ws.z(b, static_cast<Eigen::Index>(n) * last + k) = global[static_cast<size_t>(b) * arch_.global + k];
+    for (int k = 0; k < arch_.global; ++k)
+      z(b, static_cast<Eigen::Index>(n) * last + k) = global[static_cast<size_t>(b) * arch_.global + k];
   }
-  const Matrix* in = &ws.z;
+  const float* in = ws.z.data();
   for (size_t li = 0; li < mlp_.size(); ++li) {
     const DenseLayer& l = mlp_[li];
     ConstMap w(l.weight.data(), l.out, l.in);
     Eigen::Map<const RowVec> bias(l.bias.data(), l.out);
-    Matrix& y = (li % 2 == 0) ? ws.y : ws.t;
-    y.noalias() = *in * w.transpose();
+    float* target = (li % 2 == 0) ? ws.y.data() : ws.t.data();
+    Eigen::Map<Matrix> y(target, batch, l.out);
+    y.noalias() = ConstMap(in, batch, l.in) * w.transpose();
     y.rowwise() += bias;
     if (li + 1 < mlp_.size()) y = y.cwiseMax(0.0f);
-    in = &y;
+    in = target;
   }
-  std::memcpy(out, in->data(), sizeof(float) * static_cast<size_t>(batch) * arch_.outputs);
+  std::memcpy(out, in, sizeof(float) * static_cast<size_t>(batch) * arch_.outputs);
 }
 
 void GnnNetwork::write(std::ostream& out) const {

@@ -16,8 +16,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 namespace fleetplay {
 
 class StreetGraph;
@@ -45,10 +43,11 @@ struct GnnArchitecture {
 
 class GnnNetwork {
  public:
-  using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   // Scratch space of one caller (thread): forward() allocates nothing once it has grown.
+  // Plain vectors: Eigen stays inside gnn_network.cc, which is compiled for the build
+  // machine's vector units (Eigen types in a header would differ in layout between files).
   struct Workspace {
-    Matrix h, t, z, y;
+    std::vector<float> h, t, z, y;
   };
 
   GnnNetwork() = default;

@@ -1,0 +1,446 @@
+// The GNN policy approximation and online play (issue 10): features, the graph convolution,
+// model files, the libtorch/Eigen agreement, training, training-data files, and online
+// play's decision as an exact one-agent-at-a-time argmin over the GNN base policy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "learn/gnn_features.h"
+#include "learn/gnn_model.h"
+#include "learn/gnn_network.h"
+#include "learn/gnn_policy.h"
+#include "learn/gnn_samples.h"
+#include "learn/gnn_training.h"
+#include "learn/training_data.h"
+#include "policy/greedy.h"
+#include "policy/rollout.h"
+#include "test_support.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace {
+
+// 3x3 grid, node r*3+c:
+//   6 7 8
+//   3 4 5
+//   0 1 2
+struct Grid {
+  StreetGraph g = testing::grid_graph(3, 3);
+  PlanningModel model{g};
+};
+
+TEST(GnnFeatures, EveryChannelOnAHandMadeState) {
+  const Grid grid;
+  GnnFeatures f(grid.g, 3);
+  ASSERT_EQ(f.shape().node_channels(), 5);
+  State x = initial_state({4, 4, 8});
+  x.agents[1].tau = 2, x.agents[1].dropoff = 0;  // busy, 2 epochs from its dropoff
+  for (int p : {2, 2, 6}) {
+    Request r;
+    r.id = x.next_request_id++;
+    r.pickup = p, r.dropoff = 0;
+    x.outstanding.push_back(r);
+  }
+  const Controls context = {Control::move(1), Control::move(3), Control::move(5)};
+  std::vector<float> node(f.shape().node_values(), -1.0f), global(3, -1.0f);
+  auto at = [&](int n, int c) { return node[n * 5 + c]; };
+
+  // Agent 0 decided: its presence is channel 0, agents 1 and 2 follow.
+  f.compute(x, 0, context.data(), node.data(), global.data());
+  for (int n = 0; n < 9; ++n) {
+    EXPECT_EQ(at(n, 0), n == 4 ? 1.0f : 0.0f) << n;
+    EXPECT_EQ(at(n, 1), n == 4 ? 1.0f : 0.0f) << n;
+    EXPECT_EQ(at(n, 2), n == 8 ? 1.0f : 0.0f) << n;
+    // Other agents' next moves: agent 2's move to 5; busy agent 1's control is ignored and
+    // agent 0's own is not a feature of itself.
+    EXPECT_EQ(at(n, 3), n == 5 ? 1.0f : 0.0f) << n;
+    EXPECT_EQ(at(n, 4), n == 2 ? 2.0f : n == 6 ? 1.0f : 0.0f) << n;
+  }
+  // tau over the longest travel time of the grid (4 epochs, corner to corner).
+  EXPECT_EQ(global, (std::vector<float>{0.0f, 0.5f, 0.0f}));
+
+  // Agent 2 decided: channel 0 is agent 2, then agents 0 and 1.
+  f.compute(x, 2, context.data(), node.data(), global.data());
+  for (int n = 0; n < 9; ++n) {
+    EXPECT_EQ(at(n, 0), n == 8 ? 1.0f : 0.0f) << n;
+    EXPECT_EQ(at(n, 1), n == 4 ? 1.0f : 0.0f) << n;
+    EXPECT_EQ(at(n, 2), n == 4 ? 1.0f : 0.0f) << n;
+    EXPECT_EQ(at(n, 3), n == 1 ? 1.0f : 0.0f) << n;  // agent 0's move to 1
+  }
+  EXPECT_EQ(global, (std::vector<float>{0.0f, 0.0f, 0.5f}));
+
+  // A boarding counts at the boarding agent's node.
+  State y = initial_state({2, 0, 0});
+  y.outstanding = x.outstanding;
+  const Controls boarding = {Control::stay(), Control::stay(), Control::pickup()};
+  f.compute(y, 0, boarding.data(), node.data(), global.data());
+  EXPECT_EQ(at(0, 3), 1.0f);  // agent 2 boards at node 0
+  const Controls boarding_at_2 = {Control::pickup(), Control::stay(), Control::stay()};
+  f.compute(y, 1, boarding_at_2.data(), node.data(), global.data());
+  EXPECT_EQ(at(2, 3), 1.0f);
+}
+
+// 0 <-> 1 <-> 2
+StreetGraph path3() {
+  std::vector<GraphNode> nodes = {{"a", 0, 0}, {"b", 100, 0}, {"c", 200, 0}};
+  std::vector<GraphEdge> edges = {{"ab", 0, 1, 100, 10, 1}, {"ba", 1, 0, 100, 10, 1},
+                                  {"bc", 1, 2, 100, 10, 1}, {"cb", 2, 1, 100, 10, 1}};
+  return StreetGraph(nodes, edges, {}, "path3");
+}
+
+TEST(GnnNetwork, GraphConvolutionEqualsAHandComputation) {
+  const StreetGraph g = path3();
+  const GcnAdjacency a = gcn_adjacency(g);
+  // A + I has degrees 2, 3, 2: A_hat = D^-1/2 (A + I) D^-1/2.
+  ASSERT_EQ(a.offset, (std::vector<int32_t>{0, 2, 5, 7}));
+  EXPECT_FLOAT_EQ(a.value[0], 0.5f);
+  EXPECT_FLOAT_EQ(a.value[1], 1.0f / std::sqrt(6.0f));
+  EXPECT_FLOAT_EQ(a.value[3], 1.0f / 3.0f);
+
+  GnnArchitecture arch;
+  arch.nodes = 3, arch.node_channels = 1, arch.global = 1, arch.outputs = 1;
+  arch.gcn_widths = {1};
+  GnnNetwork net(arch);
+  net.gcn_layers()[0].weight = {2.0f};
+  net.gcn_layers()[0].bias = {-1.0f};
+  net.mlp_layers()[0].weight = {1.0f, 1.0f, 1.0f, 0.5f};
+  const float node[3] = {1.0f, 0.0f, 2.0f}, global[1] = {2.0f};
+  // t = 2x = (2, 0, 4); A_hat t = (1, 6/sqrt(6), 2); minus 1, relu: (0, sqrt(6) - 1, 1);
+  // readout 0 + sqrt(6) - 1 + 1 + 0.5 * 2 = sqrt(6) + 1.
+  float out = 0;
+  GnnNetwork::Workspace ws;
+  net.forward(a, node, global, 1, &out, ws);
+  EXPECT_NEAR(out, std::sqrt(6.0f) + 1.0f, 1e-6);
+  EXPECT_NEAR(torch_forward(net, a, node, global, 1)[0], std::sqrt(6.0f) + 1.0f, 1e-6);
+}
+
+// A model of untrained (libtorch-initialised) networks for `graph` and `agents`.
+GnnModel untrained_model(const StreetGraph& graph, int agents) {
+  GnnSamples none;
+  none.pickup.shape = none.move.shape = FeatureShape{graph.num_nodes(), agents};
+  GnnTrainOptions o;
+  o.epochs = 0;
+  GnnTrainResult r = train_gnn(none, gcn_adjacency(graph), o);
+  GnnModel m;
+  m.info.map_name = map_name(graph);
+  m.info.map_hash = map_hash(graph);
+  m.info.nodes = graph.num_nodes();
+  m.info.agents = agents;
+  m.info.feature_layout = kFeatureLayoutVersion;
+  m.info.demand_name = "test";
+  m.pickup = r.pickup;
+  m.move = r.move;
+  // Untrained move weights are libtorch's random initialisation; give the pickup network
+  // random weights too (its empty-data default is a constant).
+  Rng rng(5);
+  for (auto* layers : {&m.pickup.gcn_layers(), &m.pickup.mlp_layers()})
+    for (DenseLayer& l : *layers)
+      for (float& w : l.weight) w = static_cast<float>(rng.uniform() - 0.5);
+  return m;
+}
+
+std::vector<float> random_inputs(size_t count, uint64_t seed) {
+  Rng rng(seed);
+  std::vector<float> v(count);
+  for (float& x : v) x = rng.uniform() < 0.2 ? static_cast<float>(rng.below(3)) : 0.0f;
+  return v;
+}
+
+TEST(GnnNetwork, LibtorchAndEigenForwardsAgree) {
+  const StreetGraph g = load_street_graph(testing::source_dir() + "/nets/downtown.net.xml");
+  const GnnModel m = untrained_model(g, 3);
+  const GcnAdjacency a = gcn_adjacency(g);
+  const int batch = 7;
+  const FeatureShape s{g.num_nodes(), 3};
+  const std::vector<float> node = random_inputs(batch * s.node_values(), 1), global = random_inputs(batch * 3, 2);
+  for (const GnnNetwork* net : {&m.pickup, &m.move}) {
+    std::vector<float> eigen(batch * net->architecture().outputs);
+    GnnNetwork::Workspace ws;
+    net->forward(a, node.data(), global.data(), batch, eigen.data(), ws);
+    const std::vector<float> torch = torch_forward(*net, a, node.data(), global.data(), batch);
+    ASSERT_EQ(torch.size(), eigen.size());
+    for (size_t i = 0; i < eigen.size(); ++i) EXPECT_NEAR(eigen[i], torch[i], 1e-5) << i;
+  }
+}
+
+TEST(GnnModel, SaveLoadRoundTripGivesBitIdenticalOutputs) {
+  const Grid grid;
+  GnnModel m = untrained_model(grid.g, 2);
+  m.info.eta = {0.5, 0.25, 0.25};
+  m.info.training = "epochs=0 'quoted' \"both\"";
+  const std::string dir = testing::temp_dir("gnn_model_roundtrip");
+  save_gnn_model(dir, m);
+  const GnnModel back = load_gnn_model(dir);
+  EXPECT_EQ(back.info.map_hash, m.info.map_hash);
+  EXPECT_EQ(back.info.eta, m.info.eta);
+  EXPECT_EQ(back.info.training, m.info.training);
+  const GcnAdjacency a = gcn_adjacency(grid.g);
+  const FeatureShape s{9, 2};
+  const std::vector<float> node = random_inputs(3 * s.node_values(), 3), global = random_inputs(6, 4);
+  for (auto [before, after] : {std::pair{&m.pickup, &back.pickup}, std::pair{&m.move, &back.move}}) {
+    std::vector<float> x(3 * before->architecture().outputs), y(x.size());
+    GnnNetwork::Workspace ws;
+    before->forward(a, node.data(), global.data(), 3, x.data(), ws);
+    after->forward(a, node.data(), global.data(), 3, y.data(), ws);
+    EXPECT_EQ(std::memcmp(x.data(), y.data(), sizeof(float) * x.size()), 0);
+  }
+}
+
+TEST(GnnModel, AModelOfAnotherMapOrFleetIsRefused) {
+  const Grid grid;
+  const StreetGraph other = testing::grid_graph(3, 4);
+  const GnnModel m = untrained_model(grid.g, 2);
+  try {
+    check_model_fits(m, other, 2, "DIR");
+    FAIL() << "a model of another map was accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("9 junctions"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("12 junctions"), std::string::npos) << msg;
+  }
+  EXPECT_THROW(check_model_fits(m, grid.g, 3, "DIR"), InputError);
+  EXPECT_THROW(GnnPolicy(grid.model, std::make_shared<const GnnModel>(m), 3), InputError);
+  // A damaged file and a model of another feature layout are refused with the file named.
+  const std::string dir = testing::temp_dir("gnn_model_refused");
+  save_gnn_model(dir, m);
+  std::string meta = testing::read_file(dir + "/model.toml");
+  meta.replace(meta.find("feature_layout = 1"), 18, "feature_layout = 9");
+  testing::write_file(dir + "/model.toml", meta);
+  EXPECT_THROW(load_gnn_model(dir), InputError);
+  save_gnn_model(dir, m);
+  std::filesystem::resize_file(dir + "/move.net", 200);
+  try {
+    load_gnn_model(dir);
+    FAIL() << "a truncated network file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("move.net"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GnnTraining, LearnsATriviallyLearnableRuleAndLowersTheValidationLoss) {
+  const Grid grid;
+  // Pickup label: board exactly when the deciding agent stands in the left column (0, 3, 6).
+  GnnSamples s;
+  s.pickup.shape = s.move.shape = FeatureShape{9, 2};
+  GnnFeatures f(grid.g, 2);
+  Rng rng(11);
+  const Controls context(2);
+  std::vector<float> node(f.shape().node_values()), global(2);
+  for (int i = 0; i < 600; ++i) {
+    State x = initial_state({static_cast<int32_t>(rng.below(9)), static_cast<int32_t>(rng.below(9))});
+    Request r;
+    r.pickup = x.agents[0].node, r.dropoff = 8;
+    x.outstanding.push_back(r);
+    f.compute(x, 0, context.data(), node.data(), global.data());
+    s.pickup.node.insert(s.pickup.node.end(), node.begin(), node.end());
+    s.pickup.global.insert(s.pickup.global.end(), global.begin(), global.end());
+    s.pickup.label.push_back(x.agents[0].node % 3 == 0);
+    s.pickup.state.push_back(i);
+  }
+  GnnTrainOptions o;
+  o.epochs = 30;
+  o.batch = 32;
+  const GnnTrainResult r = train_gnn(s, gcn_adjacency(grid.g), o);
+  ASSERT_EQ(r.curve.size(), 30u);
+  EXPECT_GE(r.pickup_accuracy, 0.9);
+  EXPECT_LT(r.curve.back().validation_loss, r.curve.front().validation_loss);
+}
+
+TEST(GnnTraining, RolloutLabelsOfASmallGeneratedSetLowerTheValidationLoss) {
+  const Grid grid;
+  DemandModel d;
+  d.name = "tiny";
+  d.eta = Categorical({0.5, 0.5});
+  std::vector<double> p(9, 1.0 / 9);
+  d.pickup = Categorical(p);
+  d.dropoff = Categorical(p);
+  PolicyEnv env;
+  env.model = &grid.model;
+  env.demand = &d;
+  env.horizon = 20;
+  RolloutOptions ro;
+  ro.samples = 64;
+  ro.lookahead = 4;
+  RolloutPolicy rollout(env, ro, BasePolicy(std::make_unique<GreedyPolicy>(grid.model), "greedy"));
+  std::vector<LabelledState> states;
+  for (int i = 0; i < 400; ++i) {
+    Rng rng(mix_seed(3, i));
+    LabelledState s;
+    s.index = i;
+    s.state = random_training_state(grid.g, d, 2, 20, rng);
+    rollout.decide(s.state, rng, s.chosen);
+    s.base = rollout.last_base();
+    states.push_back(s);
+  }
+  const GnnSamples samples = gnn_samples(grid.g, states, 2);
+  ASSERT_GT(samples.move.count(), 300);
+  GnnTrainOptions o;
+  o.epochs = 15;
+  o.batch = 32;
+  o.validation = 0.25;
+  const GnnTrainResult r = train_gnn(samples, gcn_adjacency(grid.g), o);
+  double first = -1, best = 1e30;
+  for (const EpochStats& e : r.curve)
+    if (e.network == "move") {
+      if (first < 0) first = e.validation_loss;
+      best = std::min(best, e.validation_loss);
+    }
+  EXPECT_LT(best, first);
+  EXPECT_GT(r.move_accuracy, 0.3);  // better than choosing among ~4 legal controls at random
+}
+
+TEST(TrainingData, RecordsRoundTripAndForeignFilesAreRefused) {
+  const Grid grid;
+  DemandModel d;
+  d.name = "tiny";
+  d.eta = Categorical({0.2, 0.4, 0.4});
+  d.pickup = Categorical(std::vector<double>(9, 1.0));
+  d.dropoff = Categorical(std::vector<double>(9, 1.0));
+  const TrainingDataHeader h = training_data_header(grid.g, 2, d, 30, "rollout samples=1", 7);
+  const std::string dir = testing::temp_dir("training_data");
+  const std::string path = dir + "/data.txt";
+  std::string text = format_header(h);
+  std::vector<LabelledState> written;
+  for (int i = 0; i < 20; ++i) {
+    Rng rng(i);
+    LabelledState s;
+    s.index = i;
+    s.state = random_training_state(grid.g, d, 2, 30, rng);
+    s.base = {Control::move(1), Control::stay()};
+    s.chosen = {Control::pickup(), Control::move(5)};
+    written.push_back(s);
+    text += format_record(s);
+  }
+  testing::write_file(path, text + "20 3 | 1:0:0:-1");  // an interrupted last write
+  const TrainingData back = read_training_data(path);
+  ASSERT_EQ(back.states.size(), 20u);
+  EXPECT_EQ(back.valid_bytes, static_cast<int64_t>(text.size()));
+  for (size_t i = 0; i < written.size(); ++i) {
+    EXPECT_EQ(format_record(back.states[i]), format_record(written[i]));
+    EXPECT_EQ(back.states[i].state.outstanding.size(), written[i].state.outstanding.size());
+  }
+  EXPECT_NO_THROW(check_training_header(back.header, h, path, true));
+  const StreetGraph other = testing::grid_graph(3, 4);
+  EXPECT_THROW(check_training_header(back.header, training_data_header(other, 2, d, 30, "rollout samples=1", 7), path, false),
+               InputError);
+  EXPECT_THROW(check_training_header(back.header, training_data_header(grid.g, 3, d, 30, "rollout samples=1", 7), path, false),
+               InputError);
+  EXPECT_THROW(check_training_header(back.header, training_data_header(grid.g, 2, d, 30, "rollout samples=2", 7), path, true),
+               InputError);
+  // A damaged record names the file and line.
+  testing::write_file(path, format_header(h) + "0 3 | 1:0:0:-1 99:0:0:-1 | | s s | s s\n");
+  try {
+    read_training_data(path);
+    FAIL() << "a node outside the map was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("data.txt:7"), std::string::npos) << e.what();
+  }
+}
+
+// Exact Q-factor with lookahead t = 1 and base policy `base` in the second step (B = 1).
+double exact_q(const PlanningModel& model, const DemandModel& d, Policy& base, const State& x, const Controls& u) {
+  const int n = model.graph().num_nodes();
+  std::vector<std::pair<double, std::vector<Request>>> outcomes = {{d.eta.probability(0), {}}};
+  for (int p = 0; p < n; ++p)
+    for (int q = 0; q < n; ++q) {
+      const double pr = d.eta.probability(1) * d.pickup.probability(p) * d.dropoff.probability(q);
+      if (pr == 0) continue;
+      Request r;
+      r.pickup = p, r.dropoff = q;
+      outcomes.push_back({pr, {r}});
+    }
+  double total = 0;
+  Rng unused(0);
+  for (const auto& [p0, w0] : outcomes)
+    for (const auto& [p1, w1] : outcomes) {
+      State s = x;
+      double cost = model.step(s, u, w0);
+      Controls g;
+      base.decide(s, unused, g);
+      cost += model.step(s, g, w1);
+      cost += s.outstanding.size();
+      total += p0 * p1 * cost;
+    }
+  return total;
+}
+
+TEST(OnlinePlay, DecisionIsTheExactOneAgentAtATimeArgminOverTheGnnBase) {
+  const Grid grid;
+  DemandModel d;
+  d.name = "tiny";
+  d.eta = Categorical({0.6, 0.4});
+  std::vector<double> pickup(9, 0.0), dropoff(9, 0.0);
+  pickup[8] = 0.7, pickup[6] = 0.3;
+  dropoff[0] = 1.0;
+  d.pickup = Categorical(pickup);
+  d.dropoff = Categorical(dropoff);
+  auto gnn = std::make_shared<const GnnModel>(untrained_model(grid.g, 2));
+  GnnPolicy base(grid.model, gnn, 2);
+  State x = initial_state({4, 0});
+  Request r;
+  r.id = x.next_request_id++;
+  r.pickup = 2, r.dropoff = 0;
+  x.outstanding.push_back(r);
+  PolicyEnv env;
+  env.model = &grid.model;
+  env.demand = &d;
+  env.horizon = 60;
+  RolloutOptions o;
+  o.samples = 50000;
+  o.lookahead = 1;
+  RolloutPolicy online(env, o, BasePolicy(std::make_unique<GnnPolicy>(base), "gnn"));
+  Rng rng(3);
+  Controls decided;
+  online.decide(x, rng, decided);
+  // Agents before l fixed to their decided controls, agents after l on the GNN's controls.
+  Controls chosen;
+  Rng unused(0);
+  base.decide(x, unused, chosen);
+  EXPECT_EQ(online.last_base(), chosen);
+  for (int l = 0; l < 2; ++l) {
+    Controls candidates;
+    grid.model.legal_controls(x, l, true, candidates);
+    double best = 1e300;
+    for (const Control& c : candidates) {
+      Controls u = chosen;
+      u[l] = c;
+      best = std::min(best, exact_q(grid.model, d, base, x, u));
+    }
+    Controls u = chosen;
+    u[l] = decided[l];
+    EXPECT_NEAR(exact_q(grid.model, d, base, x, u), best, 0.02) << "agent " << l;
+    chosen[l] = decided[l];
+  }
+}
+
+TEST(GnnPolicy, BatchedDecisionsEqualOneByOne) {
+  const StreetGraph g = load_street_graph(testing::source_dir() + "/nets/downtown.net.xml");
+  const PlanningModel model(g);
+  DemandModel d = synthetic_demand(g, 25, 60, 6, "high");
+  auto gnn = std::make_shared<const GnnModel>(untrained_model(g, 3));
+  GnnPolicy batched(model, gnn, 3, 8), single(model, gnn, 3, 1);
+  std::vector<State> states;
+  for (int i = 0; i < 50; ++i) {
+    Rng rng(i);
+    states.push_back(random_training_state(g, d, 3, 60, rng));
+  }
+  std::vector<const State*> views;
+  for (const State& s : states) views.push_back(&s);
+  std::vector<Control> together(50 * 3);
+  Rng rng(0);
+  batched.decide_batch(views.data(), 50, rng, together.data());
+  for (int i = 0; i < 50; ++i) {
+    Controls one;
+    single.decide(states[i], rng, one);
+    for (int l = 0; l < 3; ++l) {
+      EXPECT_EQ(one[l], together[i * 3 + l]) << "state " << i << " agent " << l;
+      EXPECT_TRUE(model.is_legal(states[i], l, one[l]));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fleetplay
