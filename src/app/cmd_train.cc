@@ -24,7 +24,7 @@ struct TrainCommandOptions {
   ScenarioOptions scenario;
   std::vector<std::string> data;
   std::string out, world = "model";
-  std::string pickup_gcn = "8,8,8", pickup_mlp = "32,16", move_gcn = "16,16", move_mlp = "64,64,64";
+  std::string pickup_gcn = "8,8,8", pickup_mlp = "32,16", move_gcn = "32,32", move_mlp = "128,64,64";
   GnnTrainOptions train;
   int threads = 0;
 };
@@ -184,8 +184,8 @@ Command add_train_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "libtorch threads (default 1: faster for these small networks)")->check(CLI::Range(1, 256));
   cmd->add_option("--pickup-gcn", o->pickup_gcn, "widths of the pickup network's 3 graph convolutions (default 8,8,8)");
   cmd->add_option("--pickup-mlp", o->pickup_mlp, "hidden widths of its 3 linear layers (2 values; default 32,16)");
-  cmd->add_option("--move-gcn", o->move_gcn, "widths of the move network's 2 graph convolutions (default 16,16)");
-  cmd->add_option("--move-mlp", o->move_mlp, "hidden widths of its 4 linear layers (3 values; default 64,64,64)");
+  cmd->add_option("--move-gcn", o->move_gcn, "widths of the move network's 2 graph convolutions (default 32,32)");
+  cmd->add_option("--move-mlp", o->move_mlp, "hidden widths of its 4 linear layers (3 values; default 128,64,64)");
   return [o] { return train(*o); };
 }
 

@@ -15,7 +15,7 @@ struct GnnTrainOptions {
   // The paper: pickup 3 GCN + 3 linear, move 2 GCN + 4 linear; widths by our search
   // (BENCHMARKS.md).
   std::vector<int> pickup_gcn{8, 8, 8}, pickup_mlp{32, 16};
-  std::vector<int> move_gcn{16, 16}, move_mlp{64, 64, 64};
+  std::vector<int> move_gcn{32, 32}, move_mlp{128, 64, 64};
   int epochs = 40;
   int batch = 128;
   double pickup_lr = 0.005, move_lr = 0.002;  // the paper's Adam settings
