@@ -13,25 +13,11 @@
 #include "learn/gnn_training.h"
 #include "policy/greedy.h"
 #include "policy/rollout.h"
+#include "decision_states.h"
 #include "run/episode.h"
 
 namespace fleetplay {
 namespace {
-
-std::vector<State> decision_states(const Scenario& s, const DemandModel& d, uint64_t seed) {
-  const EpisodeDraw draw = draw_episode(s, d, seed);
-  State x = initial_state(draw.taxi_nodes);
-  std::vector<State> out;
-  Controls u(s.taxis);
-  for (int k = 0; k < s.horizon; ++k) {
-    bool free = false;
-    for (const Agent& a : x.agents) free = free || a.available();
-    if (free && !x.outstanding.empty()) out.push_back(x);
-    GreedyPolicy::decide_all(*s.graph, x, u.data());
-    s.model->step(x, u, draw.arrivals[k]);
-  }
-  return out;
-}
 
 std::shared_ptr<const GnnModel> model_for(const Scenario& s, const std::string& level) {
   const std::string dir = default_gnn_model_dir(*s.graph, s.taxis, level);
@@ -109,8 +95,8 @@ void BM_OnlinePlayDefaultMap(benchmark::State& bench) {
       benchmark::Counter(static_cast<double>(online.stats().steps), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OnlinePlayDefaultMap)
-    ->Args({1, 200, 5})
-    ->Args({2, 200, 5})
+    ->Args({1, 200, 10})
+    ->Args({2, 200, 10})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

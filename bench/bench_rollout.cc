@@ -12,27 +12,11 @@
 #include "policy/auction.h"
 #include "policy/greedy.h"
 #include "policy/rollout.h"
+#include "decision_states.h"
 #include "run/episode.h"
 
 namespace fleetplay {
 namespace {
-
-// States of one greedy episode with at least one free taxi and one waiting request.
-std::vector<State> decision_states(const Scenario& s, const DemandModel& d, uint64_t seed) {
-  const EpisodeDraw draw = draw_episode(s, d, seed);
-  State x = initial_state(draw.taxi_nodes);
-  std::vector<State> out;
-  Controls u(s.taxis);
-
-  for (int k = 0; k < s.horizon; ++k) {
-    bool free = false;
-    for (const Agent& a : x.agents) free = free || a.available();
-    if (free && !x.outstanding.empty()) out.push_back(x);
-    GreedyPolicy::decide_all(*s.graph, x, u.data());
-    s.model->step(x, u, draw.arrivals[k]);
-  }
-  return out;
-}
 
 void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel& d, RolloutOptions o,
                    const BasePolicy& base) {

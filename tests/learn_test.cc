@@ -30,6 +30,13 @@ namespace {
 struct Grid {
   StreetGraph g = testing::grid_graph(3, 3);
   PlanningModel model{g};
+  PolicyEnv env(const DemandModel& d, int horizon) const {
+    PolicyEnv e;
+    e.model = &model;
+    e.demand = &d;
+    e.horizon = horizon;
+    return e;
+  }
 };
 
 TEST(GnnFeatures, EveryChannelOnAHandMadeState) {
@@ -257,10 +264,7 @@ TEST(GnnTraining, RolloutLabelsOfASmallGeneratedSetLowerTheValidationLoss) {
   std::vector<double> p(9, 1.0 / 9);
   d.pickup = Categorical(p);
   d.dropoff = Categorical(p);
-  PolicyEnv env;
-  env.model = &grid.model;
-  env.demand = &d;
-  env.horizon = 20;
+  const PolicyEnv env = grid.env(d, 20);
   RolloutOptions ro;
   ro.samples = 64;
   ro.lookahead = 4;
@@ -384,10 +388,7 @@ TEST(OnlinePlay, DecisionIsTheExactOneAgentAtATimeArgminOverTheGnnBase) {
   r.id = x.next_request_id++;
   r.pickup = 2, r.dropoff = 0;
   x.outstanding.push_back(r);
-  PolicyEnv env;
-  env.model = &grid.model;
-  env.demand = &d;
-  env.horizon = 60;
+  const PolicyEnv env = grid.env(d, 60);
   RolloutOptions o;
   o.samples = 50000;
   o.lookahead = 1;

@@ -1,7 +1,10 @@
 #include "learn/gnn_policy.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <set>
 #include <map>
 #include <mutex>
 
@@ -113,7 +116,13 @@ std::string default_gnn_model_dir(const StreetGraph& graph, int agents, const st
 
 std::string resolve_gnn_model_dir(const std::string& value, const StreetGraph& graph, int agents,
                                   const std::string& demand_name) {
-  if (value != "auto") return value;
+  namespace fs = std::filesystem;
+  if (value != "auto") {
+    // A folder of models by level (what `train --out DIR/LEVEL` makes for several levels).
+    if (!fs::exists(fs::path(value) / "model.toml") && fs::exists(fs::path(value) / demand_name / "model.toml"))
+      return (fs::path(value) / demand_name).string();
+    return value;
+  }
   const std::string dir = default_gnn_model_dir(graph, agents, demand_name);
   if (!std::filesystem::exists(std::filesystem::path(dir) / "model.toml"))
     throw InputError("gnn.model=auto: no trained model for map " + map_name(graph) + " with " + std::to_string(agents) +
@@ -140,6 +149,15 @@ std::unique_ptr<Policy> make_gnn(const PolicyEnv& env, const std::string& model_
   const std::string dir = resolve_gnn_model_dir(model_value, env.model->graph(), env.agents, env.demand->name);
   std::shared_ptr<const GnnModel> gnn = cached_model(dir);
   check_model_fits(*gnn, env.model->graph(), env.agents, dir);
+  // Another epoch length changes what a move and a request rate mean: usable, but said (once).
+  if (std::abs(gnn->info.epoch_s - env.epoch_s) > 1e-9) {
+    static std::mutex mutex;
+    static std::set<std::string> warned;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (warned.insert(dir).second)
+      std::fprintf(stderr, "note: GNN model %s was trained with %g s epochs, this world decides every %g s\n", dir.c_str(),
+                   gnn->info.epoch_s, env.epoch_s);
+  }
   return std::make_unique<GnnPolicy>(*env.model, gnn, env.agents, batch);
 }
 
@@ -147,7 +165,8 @@ std::unique_ptr<Policy> make_gnn(const PolicyEnv& env, const std::string& model_
 
 void register_learned_policies(PolicyRegistry& r) {
   const PolicyParamInfo model = PolicyParamInfo::text(
-      "model", "auto", "model directory (fleetplay train --out), or auto: models/MAP-MTAXIS/LEVEL of the data folder");
+      "model", "auto", "model directory (fleetplay train --out), a folder of them by level (DIR/LEVEL), or auto: "
+      "models/MAP-MTAXIS/LEVEL of the data folder");
   r.add({"gnn", "graph-convolution approximation of one-agent-at-a-time rollout, trained offline (Sec. III-B)",
          {model, PolicyParamInfo::number("batch", 32, 1, 4096, "states per batched forward in a lookahead")}, true, ""},
         [](const PolicyEnv& env) {
@@ -155,7 +174,7 @@ void register_learned_policies(PolicyRegistry& r) {
         });
   r.add({"online-play", "one-agent-at-a-time rollout with the GNN as its base policy (online play, Sec. III-A2)",
          {model, PolicyParamInfo::number("samples", 200, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
-          PolicyParamInfo::number("lookahead", 5, 0, 1000, "base-policy steps t before truncation"),
+          PolicyParamInfo::number("lookahead", 10, 0, 1000, "base-policy steps t before truncation"),
           PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
           PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead trajectories per batched GNN forward")},
          false, ""},

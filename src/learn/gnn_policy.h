@@ -48,8 +48,9 @@ class GnnPolicy : public Policy {
   GnnNetwork::Workspace ws_;
 };
 
-// The model a `gnn.model` value names: a directory, or "auto" for the committed model of
-// the scenario's map, fleet size and demand level under data_dir()/models/.
+// The model a `gnn.model` value names: a model directory; a folder holding one per demand
+// level (DIR/LEVEL); or "auto" for the committed model of the scenario's map, fleet size and
+// demand level under data_dir()/models/.
 std::string resolve_gnn_model_dir(const std::string& value, const StreetGraph& graph, int agents,
                                   const std::string& demand_name);
 std::string default_gnn_model_dir(const StreetGraph& graph, int agents, const std::string& demand_name);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "learn/torch_runtime.h"
 #include "util/rng.h"
 
 namespace fleetplay {
@@ -231,7 +232,7 @@ GnnArchitecture architecture(const FeatureShape& s, const std::vector<int>& gcn,
 
 GnnTrainResult train_gnn(const GnnSamples& samples, const GcnAdjacency& adjacency, const GnnTrainOptions& o,
                          const std::function<void(const EpochStats&)>& progress) {
-  if (o.threads > 0) at::set_num_threads(o.threads);
+  if (o.threads > 0) init_torch_runtime(o.threads);
   const TorchAdjacency adj(adjacency);
   const FeatureShape& s = samples.move.shape;
   GnnTrainResult r;

@@ -22,7 +22,7 @@ struct GnnTrainOptions {
   double weight_decay = 1e-5;
   double validation = 0.1;  // share of the labelled states held out
   uint64_t seed = 1;
-  int threads = 0;          // libtorch intra-op threads (0: keep)
+  int threads = 1;          // libtorch and BLAS threads (0: keep theirs)
 };
 
 struct EpochStats {

@@ -1,0 +1,26 @@
+#pragma once
+// The states the decision benchmarks decide at: those of one greedy episode where a taxi is
+// free and a request waits (the expensive decisions).
+#include <vector>
+
+#include "policy/greedy.h"
+#include "run/episode.h"
+
+namespace fleetplay {
+
+inline std::vector<State> decision_states(const Scenario& s, const DemandModel& d, uint64_t seed) {
+  const EpisodeDraw draw = draw_episode(s, d, seed);
+  State x = initial_state(draw.taxi_nodes);
+  std::vector<State> out;
+  Controls u(s.taxis);
+  for (int k = 0; k < s.horizon; ++k) {
+    bool free = false;
+    for (const Agent& a : x.agents) free = free || a.available();
+    if (free && !x.outstanding.empty()) out.push_back(x);
+    GreedyPolicy::decide_all(*s.graph, x, u.data());
+    s.model->step(x, u, draw.arrivals[k]);
+  }
+  return out;
+}
+
+}  // namespace fleetplay
