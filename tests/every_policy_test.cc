@@ -43,7 +43,8 @@ struct Uncongested {
     config.params.set("rollout.samples", 200);
     config.params.set("rollout-ce.samples", 100);
     config.params.set("tss.samples", 30);
-    config.params.set("online-play.samples", 50);
+    config.params.set("online-play.samples", 20);  // a GNN step costs ~100 greedy steps
+    config.params.set("online-play.lookahead", 4);
     config = for_world(config, world);
     scenario = build_scenario(config);
     draw = draw_episode(scenario, scenario.demand("high"), 77);

@@ -1,5 +1,7 @@
 #include "learn/training_data.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -250,7 +252,12 @@ State random_training_state(const StreetGraph& g, const DemandModel& d, int agen
     }
     x.agents.push_back(a);
   }
-  const int window = 1 + static_cast<int>(rng.below(10));
+  // Requests of the last 1..W epochs; W = 10, longer where demand is so thin that ten epochs
+  // would hold hardly any request (~1.5 expected over W): states without requests teach only
+  // repositioning, and a low-demand model trained on them mishandled the requests it met.
+  const double per_epoch = d.eta.mean();
+  const int longest = std::max(10, per_epoch > 0 ? static_cast<int>(std::lround(1.5 / per_epoch)) : 10);
+  const int window = 1 + static_cast<int>(rng.below(static_cast<uint32_t>(longest)));
   for (int k = window - 1; k >= 0; --k) {
     const int count = d.eta.sample(rng);
     for (int i = 0; i < count; ++i) {

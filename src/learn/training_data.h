@@ -70,8 +70,8 @@ void check_training_header(const TrainingDataHeader& h, const TrainingDataHeader
 // A random state of the kind the GNN must decide (the paper's "random states"): time
 // uniform in [0, horizon); taxis at uniform random junctions, a quarter of them carrying a
 // passenger (dropoff drawn from p_delta, tau its remaining trip), some empty ones still on a
-// street that takes several epochs; outstanding requests of the last 1..10 epochs drawn
-// from the demand model (p_eta per epoch, p_rho, p_delta).
+// street that takes several epochs; outstanding requests of the last 1..W epochs drawn
+// from the demand model (p_eta per epoch, p_rho, p_delta), W = max(10, round(1.5 / E[eta])).
 State random_training_state(const StreetGraph& graph, const DemandModel& demand, int agents, int horizon, Rng& rng);
 
 }  // namespace fleetplay
