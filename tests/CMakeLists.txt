@@ -24,6 +24,7 @@ add_executable(core_tests
   registry_test.cc
   eval_store_test.cc
   import_test.cc
+  thread_pool_test.cc
 )
 target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(core_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})

@@ -24,13 +24,23 @@ void ThreadPool::run_on_all(const std::function<void(int)>& fn) {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &fn;
     pending_ = static_cast<int>(workers_.size());
+    worker_error_ = nullptr;
     ++generation_;
   }
   start_.notify_all();
-  fn(0);
+  // The workers read fn until they are done: never leave before them, even on a throw.
+  std::exception_ptr error;
+  try {
+    fn(0);
+  } catch (...) {
+    error = std::current_exception();
+  }
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return pending_ == 0; });
   job_ = nullptr;
+  if (!error) error = worker_error_;
+  worker_error_ = nullptr;
+  if (error) std::rethrow_exception(error);
 }
 
 void ThreadPool::loop(int worker) {
@@ -44,9 +54,15 @@ void ThreadPool::loop(int worker) {
       seen = generation_;
       job = job_;
     }
-    (*job)(worker);
+    std::exception_ptr error;
+    try {
+      (*job)(worker);
+    } catch (...) {
+      error = std::current_exception();  // escaping a thread would terminate the program
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      if (error && !worker_error_) worker_error_ = error;
       if (--pending_ == 0) done_.notify_one();
     }
   }

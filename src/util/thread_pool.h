@@ -2,6 +2,7 @@
 // A fixed pool of worker threads for fork-join loops in the hot path (one Monte-Carlo
 // decision is ~10 ms: starting threads per decision would cost more than it saves).
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -18,7 +19,9 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
-  // Calls fn(worker) once on each of size() workers (worker 0 is the caller) and waits.
+  // Calls fn(worker) once on each of size() workers (worker 0 is the caller) and waits for
+  // all of them. An exception of any call is rethrown here once all have returned (the
+  // caller's first, else the first a worker threw); the pool stays usable.
   void run_on_all(const std::function<void(int worker)>& fn);
 
  private:
@@ -29,6 +32,7 @@ class ThreadPool {
   const std::function<void(int)>* job_ = nullptr;
   long generation_ = 0;
   int pending_ = 0;
+  std::exception_ptr worker_error_;
   bool stop_ = false;
 };
 
