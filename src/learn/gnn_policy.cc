@@ -26,6 +26,7 @@ GnnPolicy::GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel>
   global_.resize(static_cast<size_t>(batch_) * s.global());
   logits_.resize(static_cast<size_t>(batch_) * s.nodes);
   rows_.reserve(batch_);
+  others_.reserve(batch_);
 }
 
 void GnnPolicy::set_model(std::shared_ptr<const GnnModel> gnn) {
@@ -58,22 +59,16 @@ void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
     GreedyPolicy::decide_all(g, *states[i], out + static_cast<size_t>(i) * m);  // mu^(l+1..m)
   }
   for (int l = 0; l < m; ++l) {
-    // Rows: the states where agent l is free, those where it may board first.
+    // Rows: the states where agent l is free, those where it may board first (one pass: the
+    // others are collected behind and appended).
     rows_.clear();
-    int can_board = 0;
-    for (int pass = 0; pass < 2; ++pass)
-      for (int i = 0; i < n; ++i) {
-        const State& x = *states[i];
-        const Agent& a = x.agents[l];
-        if (!a.available()) continue;
-        int waiting = 0, boarded = 0;
-        for (const Request& r : x.outstanding) waiting += r.pickup == a.node;
-        const Control* u = out + static_cast<size_t>(i) * m;
-        for (int j = 0; j < l; ++j)
-          boarded += u[j].type == ControlType::kPickup && x.agents[j].available() && x.agents[j].node == a.node;
-        if ((waiting > boarded) == (pass == 0)) rows_.push_back(i);
-        if (pass == 0 && waiting > boarded) ++can_board;
-      }
+    others_.clear();
+    for (int i = 0; i < n; ++i) {
+      if (!states[i]->agents[l].available()) continue;
+      (PlanningModel::can_board(*states[i], l, out + static_cast<size_t>(i) * m) ? rows_ : others_).push_back(i);
+    }
+    const int can_board = static_cast<int>(rows_.size());
+    rows_.insert(rows_.end(), others_.begin(), others_.end());
     if (rows_.empty()) continue;
     const int rows = static_cast<int>(rows_.size());
     for (int r = 0; r < rows; ++r) {
@@ -82,21 +77,20 @@ void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
                         global_.data() + static_cast<size_t>(r) * s.global());
     }
     int decided = 0;  // rows_[0..can_board) that board
-    std::vector<int32_t>& boards = boarded_;
-    boards.assign(rows, 0);
+    boards_.assign(rows, 0);
     if (can_board > 0) {
       gnn_->pickup.forward(*adjacency_, node_.data(), global_.data(), can_board, logits_.data(), ws_);
       for (int r = 0; r < can_board; ++r)
         if (logits_[r] > 0.0f) {
           out[static_cast<size_t>(rows_[r]) * m + l] = Control::pickup();
-          boards[r] = 1;
+          boards_[r] = 1;
           ++decided;
         }
     }
     if (decided == rows) continue;
     gnn_->move.forward(*adjacency_, node_.data(), global_.data(), rows, logits_.data(), ws_);
     for (int r = 0; r < rows; ++r) {
-      if (boards[r]) continue;
+      if (boards_[r]) continue;
       const int i = rows_[r];
       const int node = states[i]->agents[l].node;
       const float* score = logits_.data() + static_cast<size_t>(r) * s.nodes;

@@ -43,8 +43,8 @@ class GnnPolicy : public Policy {
   int batch_;
   // Per-call buffers.
   std::vector<float> node_, global_, logits_;
-  std::vector<int32_t> rows_;  // state index of each batch row
-  std::vector<int32_t> boarded_;
+  std::vector<int32_t> rows_, others_;  // state index of each batch row
+  std::vector<uint8_t> boards_;         // per row: the pickup network boards
   GnnNetwork::Workspace ws_;
 };
 

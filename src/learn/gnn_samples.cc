@@ -1,6 +1,7 @@
 #include "learn/gnn_samples.h"
 
 #include "graph/street_graph.h"
+#include "model/planning_model.h"
 
 namespace fleetplay {
 
@@ -26,13 +27,9 @@ GnnSamples gnn_samples(const StreetGraph& g, const std::vector<LabelledState>& s
       if (!a.available()) continue;
       context = s.chosen;
       for (int j = l + 1; j < agents; ++j) context[j] = s.base[j];
-      int waiting = 0, boarded = 0;
-      for (const Request& r : x.outstanding) waiting += r.pickup == a.node;
-      for (int j = 0; j < l; ++j)
-        boarded += s.chosen[j].type == ControlType::kPickup && x.agents[j].available() && x.agents[j].node == a.node;
       const Control& u = s.chosen[l];
       const bool boards = u.type == ControlType::kPickup;
-      if (waiting > boarded) add(out.pickup, x, l, boards ? 1 : 0, static_cast<int32_t>(si));
+      if (PlanningModel::can_board(x, l, s.chosen.data())) add(out.pickup, x, l, boards ? 1 : 0, static_cast<int32_t>(si));
       if (boards) continue;
       add(out.move, x, l, u.type == ControlType::kMove ? u.target : a.node, static_cast<int32_t>(si));
       const size_t at = out.move.legal.size();

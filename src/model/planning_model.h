@@ -50,6 +50,17 @@ class PlanningModel {
 
   // Index in state.outstanding of the request `c` would board for agent at `node`, or -1.
   static int pickup_index(const State& state, int node, int32_t request_id);
+  // Whether free agent l could board a request at its node that the earlier agents 0..l-1
+  // do not board under `controls` (one control per agent; only those before l are read).
+  static bool can_board(const State& state, int l, const Control* controls) {
+    const int32_t node = state.agents[l].node;
+    int waiting = 0, boarded = 0;
+    for (const Request& r : state.outstanding) waiting += r.pickup == node;
+    if (waiting == 0) return false;
+    for (int j = 0; j < l; ++j)
+      boarded += controls[j].type == ControlType::kPickup && state.agents[j].available() && state.agents[j].node == node;
+    return waiting > boarded;
+  }
 
  private:
   const StreetGraph* graph_;

@@ -37,17 +37,13 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
   for (int l = 0; l < m; ++l) {
     const Agent& a = x.agents[l];
     if (!a.available()) continue;
-    // Pickup is possible while a request at this node is left after earlier agents' boardings.
-    int waiting = 0, boarded = 0;
-    for (const Request& r : x.outstanding) waiting += r.pickup == a.node;
-    for (int j = 0; j < l; ++j)
-      boarded += chosen_[j].type == ControlType::kPickup && x.agents[j].available() && x.agents[j].node == a.node;
     candidates_.clear();
     candidates_.push_back(mu_[l]);  // the base control first: ties keep it (cost improvement)
     auto add = [&](const Control& c) {
       if (std::find(candidates_.begin(), candidates_.end(), c) == candidates_.end()) candidates_.push_back(c);
     };
-    if (waiting > boarded && mu_[l].type != ControlType::kPickup) add(Control::pickup());
+    // Pickup is possible while a request at this node is left after earlier agents' boardings.
+    if (mu_[l].type != ControlType::kPickup && PlanningModel::can_board(x, l, chosen_.data())) add(Control::pickup());
     add(Control::stay());
     const StreetGraph& g = model_->graph();
     for (const int32_t* n = g.neighbours_begin(a.node); n != g.neighbours_end(a.node); ++n) add(Control::move(*n));
