@@ -17,6 +17,7 @@
 #include "app/policies.h"
 #include "learn/training_data.h"
 #include "policy/rollout.h"
+#include "run/run_episode.h"
 #include "run/scenario.h"
 #include "util/input_error.h"
 #include "util/progress.h"
@@ -42,18 +43,10 @@ int gen_data(const GenDataOptions& o) {
   const ScenarioConfig config = for_world(o.scenario.load(), o.world);
   Scenario scenario = build_scenario(config);
   const DemandModel& demand = scenario.demand(o.demand);
-  // Defaults of the rollout's declared parameters filled in, user values checked.
-  PolicyEnv env;
-  env.model = scenario.model.get();
-  env.demand = &demand;
-  env.horizon = scenario.horizon;
-  env.epoch_s = scenario.epoch_s;
-  env.threads = 1;
-  env.agents = scenario.taxis;
-  env.params = scenario.params;
+  // One thread per labelling job; the rollout's defaults filled in (the labeller's text names them).
+  PolicyEnv env = policy_env(scenario, *scenario.model, demand, 1);
   const PolicyRegistry& registry = fleetplay_policies();
-  for (const PolicyParamInfo& info : registry.find("rollout")->params)
-    if (!env.params.has("rollout." + info.key)) env.params.set("rollout." + info.key, info.default_value);
+  env.params = registry.with_defaults("rollout", env.params);
   if (env.params.text("rollout.base") != "greedy")
     throw InputError("gen-data labels with rollout over the greedy base policy (the GNN's features give the later agents "
                      "greedy controls); rollout.base=" + env.params.text("rollout.base") + " is not supported");

@@ -137,6 +137,7 @@ GnnModel load_gnn_model(const std::string& dir) {
   i.pickup_accuracy = number("pickup_accuracy");
   i.move_accuracy = number("move_accuracy");
   i.created = text("created");
+  i.dir = dir;
   m.pickup = read_network(dir + "/pickup.net");
   m.move = read_network(dir + "/move.net");
   const FeatureShape shape{i.nodes, i.agents};

@@ -29,6 +29,7 @@ struct GnnModelInfo {
   std::string training;     // the training configuration, one line
   double pickup_accuracy = 0, move_accuracy = 0;  // on the validation split
   std::string created;      // UTC date
+  std::string dir;          // where load_gnn_model read it (not stored), for messages
 };
 
 struct GnnModel {

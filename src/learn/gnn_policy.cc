@@ -10,6 +10,7 @@
 
 #include "config/scenario_config.h"
 #include "demand/demand_model.h"
+#include "policy/core_policies.h"
 #include "policy/greedy.h"
 #include "policy/registry.h"
 #include "policy/rollout.h"
@@ -30,7 +31,8 @@ GnnPolicy::GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel>
 }
 
 void GnnPolicy::set_model(std::shared_ptr<const GnnModel> gnn) {
-  check_model_fits(*gnn, model_->graph(), features_.shape().agents, gnn->info.map_name);
+  check_model_fits(*gnn, model_->graph(), features_.shape().agents,
+                   gnn->info.dir.empty() ? "model of " + gnn->info.map_name : gnn->info.dir);
   gnn_ = std::move(gnn);
 }
 
@@ -142,7 +144,7 @@ std::unique_ptr<Policy> make_gnn(const PolicyEnv& env, const std::string& model_
   if (env.agents <= 0) throw InputError("the gnn policy needs the fleet size when it is built");
   const std::string dir = resolve_gnn_model_dir(model_value, env.model->graph(), env.agents, env.demand->name);
   std::shared_ptr<const GnnModel> gnn = cached_model(dir);
-  check_model_fits(*gnn, env.model->graph(), env.agents, dir);
+  auto policy = std::make_unique<GnnPolicy>(*env.model, gnn, env.agents, batch);  // checks the fit
   // Another epoch length changes what a move and a request rate mean: usable, but said (once).
   if (std::abs(gnn->info.epoch_s - env.epoch_s) > 1e-9) {
     static std::mutex mutex;
@@ -152,7 +154,7 @@ std::unique_ptr<Policy> make_gnn(const PolicyEnv& env, const std::string& model_
       std::fprintf(stderr, "note: GNN model %s was trained with %g s epochs, this world decides every %g s\n", dir.c_str(),
                    gnn->info.epoch_s, env.epoch_s);
   }
-  return std::make_unique<GnnPolicy>(*env.model, gnn, env.agents, batch);
+  return policy;
 }
 
 }  // namespace
@@ -166,20 +168,14 @@ void register_learned_policies(PolicyRegistry& r) {
         [](const PolicyEnv& env) {
           return make_gnn(env, env.params.text("gnn.model"), env.params.integer("gnn.batch"));
         });
+  std::vector<PolicyParamInfo> online = lookahead_params(200, 10);
+  online.insert(online.begin(), model);
+  online.push_back(PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead trajectories per batched GNN forward"));
   r.add({"online-play", "one-agent-at-a-time rollout with the GNN as its base policy (online play, Sec. III-A2)",
-         {model, PolicyParamInfo::number("samples", 200, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
-          PolicyParamInfo::number("lookahead", 10, 0, 1000, "base-policy steps t before truncation"),
-          PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
-          PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead trajectories per batched GNN forward")},
-         false, ""},
+         online, false, ""},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
-          RolloutOptions o;
-          o.samples = env.params.integer("online-play.samples");
-          o.lookahead = env.params.integer("online-play.lookahead");
-          const int threads = env.params.integer("online-play.threads");
-          o.threads = threads > 0 ? threads : env.threads;
           BasePolicy base(make_gnn(env, env.params.text("online-play.model"), env.params.integer("online-play.batch")), "gnn");
-          return std::make_unique<RolloutPolicy>(env, o, base);
+          return std::make_unique<RolloutPolicy>(env, rollout_options(env, "online-play"), base);
         });
 }
 

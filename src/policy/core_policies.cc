@@ -11,28 +11,38 @@ namespace {
 
 // Rollout's parameters; `rollout-ce` is the same policy with other defaults.
 std::vector<PolicyParamInfo> rollout_params(double samples, const std::string& base, const std::string& futures) {
-  return {PolicyParamInfo::number("samples", samples, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
-          PolicyParamInfo::number("lookahead", 10, 0, 1000, "base-policy steps t before truncation"),
-          PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
-          PolicyParamInfo::base_policy("base", base, "the base policy of the lookahead and of the agents not yet decided"),
-          PolicyParamInfo::choice("futures", futures, {"stochastic", "certainty-equivalent"},
-                                  "sampled futures: independent demand draws, or certainty-equivalent (Sec. IV-H)")};
+  std::vector<PolicyParamInfo> p = lookahead_params(samples, 10);
+  p.push_back(PolicyParamInfo::base_policy("base", base, "the base policy of the lookahead and of the agents not yet decided"));
+  p.push_back(PolicyParamInfo::choice("futures", futures, {"stochastic", "certainty-equivalent"},
+                                      "sampled futures: independent demand draws, or certainty-equivalent (Sec. IV-H)"));
+  return p;
 }
 
 PolicyRegistry::Factory rollout_factory(const std::string& name) {
   return [name](const PolicyEnv& env) -> std::unique_ptr<Policy> {
-    RolloutOptions o;
-    o.samples = env.params.integer(name + ".samples");
-    o.lookahead = env.params.integer(name + ".lookahead");
-    const int threads = env.params.integer(name + ".threads");
-    o.threads = threads > 0 ? threads : env.threads;
-    o.certainty_equivalent = env.params.text(name + ".futures") == "certainty-equivalent";
     const std::string& base = env.params.text(name + ".base");
-    return std::make_unique<RolloutPolicy>(env, o, BasePolicy(env.registry->make(base, env), base));
+    return std::make_unique<RolloutPolicy>(env, rollout_options(env, name), BasePolicy(env.registry->make(base, env), base));
   };
 }
 
 }  // namespace
+
+std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) {
+  return {PolicyParamInfo::number("samples", samples, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
+          PolicyParamInfo::number("lookahead", lookahead, 0, 1000, "base-policy steps t before truncation"),
+          PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)")};
+}
+
+RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
+  RolloutOptions o;
+  o.samples = env.params.integer(name + ".samples");
+  o.lookahead = env.params.integer(name + ".lookahead");
+  const int threads = env.params.integer(name + ".threads");
+  o.threads = threads > 0 ? threads : env.threads;
+  o.certainty_equivalent =
+      env.params.has(name + ".futures") && env.params.text(name + ".futures") == "certainty-equivalent";
+  return o;
+}
 
 void register_core_policies(PolicyRegistry& r) {
   r.add({"greedy", "each free taxi heads for its nearest request, no coordination (the paper's base policy)", {}, true, ""},

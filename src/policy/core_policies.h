@@ -2,9 +2,20 @@
 // The planning core's policies: greedy, rollout (and its rollout-ce preset), auction, tss,
 // oracle. Registered by an explicit call; core_policies() is a registry holding just them
 // (tests, and tools that need no SUMO and no torch).
+#include <string>
+#include <vector>
+
 #include "policy/registry.h"
+#include "policy/rollout.h"
 
 namespace fleetplay {
+
+// The lookahead's parameters of every rollout-type policy (rollout, rollout-ce, online-play):
+// samples, lookahead, threads.
+std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead);
+// Their values for policy `name` (threads 0: env.threads); certainty-equivalent futures when
+// `name` declares "futures" and it says so.
+RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name);
 
 void register_core_policies(PolicyRegistry& registry);
 const PolicyRegistry& core_policies();

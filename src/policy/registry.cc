@@ -82,12 +82,18 @@ std::unique_ptr<Policy> PolicyRegistry::make(const std::string& name, const Poli
   while (infos_[i].name != name) ++i;
   PolicyEnv e = env;
   e.registry = this;
-  for (const auto& p : infos_[i].params) {
-    const std::string key = name + "." + p.key;
-    if (e.params.has(key)) check_param(name, p.key, e.params.text(key), "");
-    else e.params.set(key, p.default_value);
-  }
+  e.params = with_defaults(name, env.params);
   return factories_[i](e);
+}
+
+PolicyParams PolicyRegistry::with_defaults(const std::string& name, PolicyParams params) const {
+  check({name});
+  for (const auto& p : find(name)->params) {
+    const std::string key = name + "." + p.key;
+    if (params.has(key)) check_param(name, p.key, params.text(key), "");
+    else params.set(key, p.default_value);
+  }
+  return params;
 }
 
 std::string PolicyRegistry::help() const {

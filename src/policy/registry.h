@@ -34,6 +34,9 @@ class PolicyRegistry {
   // Builds `name` with `env`; the declared parameters the caller did not set get their
   // defaults, and every set value is checked (InputError). env.registry is set to this.
   std::unique_ptr<Policy> make(const std::string& name, const PolicyEnv& env) const;
+  // `params` with `name`'s declared keys that are not set filled in with their defaults, and
+  // the set ones checked (InputError): what make() hands the policy.
+  PolicyParams with_defaults(const std::string& name, PolicyParams params) const;
   // Checks "policy.key" = value against the declaration; throws InputError with `where`
   // ("FILE:LINE" or "--param") in front.
   void check_param(const std::string& policy, const std::string& key, const std::string& value,

@@ -8,8 +8,12 @@
 namespace fleetplay {
 
 PolicyEnv policy_env(const Scenario& scenario, const World& world, const DemandModel& demand, int threads) {
+  return policy_env(scenario, world.planning_model(), demand, threads);
+}
+
+PolicyEnv policy_env(const Scenario& scenario, const PlanningModel& model, const DemandModel& demand, int threads) {
   PolicyEnv env;
-  env.model = &world.planning_model();
+  env.model = &model;
   env.demand = &demand;
   env.horizon = scenario.horizon;
   env.epoch_s = scenario.epoch_s;

@@ -33,5 +33,7 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
 
 // The environment a policy is built with for `scenario` in `world`.
 PolicyEnv policy_env(const Scenario& scenario, const World& world, const DemandModel& demand, int threads);
+// The same for a planning model outside any world (training-data generation).
+PolicyEnv policy_env(const Scenario& scenario, const PlanningModel& model, const DemandModel& demand, int threads);
 
 }  // namespace fleetplay
