@@ -22,32 +22,14 @@ namespace {
 std::shared_ptr<const GnnModel> model_for(const Scenario& s, const std::string& level) {
   const std::string dir = default_gnn_model_dir(*s.graph, s.taxis, level);
   if (std::filesystem::exists(dir + "/model.toml")) return std::make_shared<const GnnModel>(load_gnn_model(dir));
-  GnnSamples none;
-  none.pickup.shape = none.move.shape = FeatureShape{s.graph->num_nodes(), s.taxis};
-  GnnTrainOptions o;
-  o.epochs = 0;
-  const GnnTrainResult r = train_gnn(none, gcn_adjacency(*s.graph), o);
-  GnnModel m;
-  m.info.map_name = map_name(*s.graph);
-  m.info.map_hash = map_hash(*s.graph);
-  m.info.nodes = s.graph->num_nodes();
-  m.info.agents = s.taxis;
-  m.pickup = r.pickup;
-  m.move = r.move;
-  return std::make_shared<const GnnModel>(m);
+  return std::make_shared<const GnnModel>(untrained_gnn_model(*s.graph, s.taxis));
 }
 
 void gnn_decisions(benchmark::State& bench, const Scenario& s) {
   const DemandModel& d = s.demand("high");
   const std::vector<State> states = decision_states(s, d, 7);
   GnnPolicy policy(*s.model, model_for(s, "high"), s.taxis);
-  Rng rng(1);
-  Controls u;
-  size_t i = 0;
-  for (auto _ : bench) {
-    policy.decide(states[i++ % states.size()], rng, u);
-    benchmark::DoNotOptimize(u.data());
-  }
+  time_decisions(bench, policy, states);
   bench.counters["states"] = static_cast<double>(states.size());
 }
 
@@ -84,13 +66,7 @@ void BM_OnlinePlayDefaultMap(benchmark::State& bench) {
   o.lookahead = static_cast<int>(bench.range(2));
   o.threads = static_cast<int>(bench.range(0));
   RolloutPolicy online(env, o, BasePolicy(std::make_unique<GnnPolicy>(*s.model, model_for(s, "high"), s.taxis), "gnn"));
-  Rng rng(1);
-  Controls u;
-  size_t i = 0;
-  for (auto _ : bench) {
-    online.decide(states[i++ % states.size()], rng, u);
-    benchmark::DoNotOptimize(u.data());
-  }
+  time_decisions(bench, online, states);
   bench.counters["traj_steps_per_s"] =
       benchmark::Counter(static_cast<double>(online.stats().steps), benchmark::Counter::kIsRate);
 }

@@ -27,13 +27,7 @@ void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel
   env.horizon = s.horizon;
   o.threads = static_cast<int>(bench.range(0));
   RolloutPolicy rollout(env, o, base);
-  Rng rng(1);
-  Controls u;
-  size_t i = 0;
-  for (auto _ : bench) {
-    rollout.decide(states[i++ % states.size()], rng, u);
-    benchmark::DoNotOptimize(u.data());
-  }
+  time_decisions(bench, rollout, states);
   bench.counters["traj_steps_per_s"] =
       benchmark::Counter(static_cast<double>(rollout.stats().steps), benchmark::Counter::kIsRate);
   bench.counters["states"] = static_cast<double>(states.size());

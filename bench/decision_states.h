@@ -1,6 +1,8 @@
 #pragma once
-// The states the decision benchmarks decide at: those of one greedy episode where a taxi is
+// The states the decision benchmarks decide at, and the timing loop over them: those of one greedy episode where a taxi is
 // free and a request waits (the expensive decisions).
+#include <benchmark/benchmark.h>
+
 #include <vector>
 
 #include "policy/greedy.h"
@@ -21,6 +23,17 @@ inline std::vector<State> decision_states(const Scenario& s, const DemandModel& 
     s.model->step(x, u, draw.arrivals[k]);
   }
   return out;
+}
+
+// One decision per benchmark iteration, cycling through `states`.
+inline void time_decisions(benchmark::State& bench, Policy& policy, const std::vector<State>& states) {
+  Rng rng(1);
+  Controls u;
+  size_t i = 0;
+  for (auto _ : bench) {
+    policy.decide(states[i++ % states.size()], rng, u);
+    benchmark::DoNotOptimize(u.data());
+  }
 }
 
 }  // namespace fleetplay

@@ -124,24 +124,11 @@ TEST(GnnNetwork, GraphConvolutionEqualsAHandComputation) {
   EXPECT_NEAR(torch_forward(net, a, node, global, 1)[0], std::sqrt(6.0f) + 1.0f, 1e-6);
 }
 
-// A model of untrained (libtorch-initialised) networks for `graph` and `agents`.
+// A model of untrained (libtorch-initialised) networks for `graph` and `agents`, the pickup
+// network given random weights too (its empty-data default is a constant).
 GnnModel untrained_model(const StreetGraph& graph, int agents) {
-  GnnSamples none;
-  none.pickup.shape = none.move.shape = FeatureShape{graph.num_nodes(), agents};
-  GnnTrainOptions o;
-  o.epochs = 0;
-  GnnTrainResult r = train_gnn(none, gcn_adjacency(graph), o);
-  GnnModel m;
-  m.info.map_name = map_name(graph);
-  m.info.map_hash = map_hash(graph);
-  m.info.nodes = graph.num_nodes();
-  m.info.agents = agents;
-  m.info.feature_layout = kFeatureLayoutVersion;
+  GnnModel m = untrained_gnn_model(graph, agents);
   m.info.demand_name = "test";
-  m.pickup = r.pickup;
-  m.move = r.move;
-  // Untrained move weights are libtorch's random initialisation; give the pickup network
-  // random weights too (its empty-data default is a constant).
   Rng rng(5);
   for (auto* layers : {&m.pickup.gcn_layers(), &m.pickup.mlp_layers()})
     for (DenseLayer& l : *layers)
@@ -252,7 +239,7 @@ TEST(GnnTraining, LearnsATriviallyLearnableRuleAndLowersTheValidationLoss) {
   o.batch = 32;
   const GnnTrainResult r = train_gnn(s, gcn_adjacency(grid.g), o);
   ASSERT_EQ(r.curve.size(), 30u);
-  EXPECT_GE(r.pickup_accuracy, 0.9);
+  EXPECT_GE(r.pickup.accuracy, 0.9);
   EXPECT_LT(r.curve.back().validation_loss, r.curve.front().validation_loss);
 }
 
@@ -293,7 +280,7 @@ TEST(GnnTraining, RolloutLabelsOfASmallGeneratedSetLowerTheValidationLoss) {
       best = std::min(best, e.validation_loss);
     }
   EXPECT_LT(best, first);
-  EXPECT_GT(r.move_accuracy, 0.3);  // better than choosing among ~4 legal controls at random
+  EXPECT_GT(r.move.accuracy, 0.3);  // better than choosing among ~4 legal controls at random
 }
 
 TEST(TrainingData, RecordsRoundTripAndForeignFilesAreRefused) {

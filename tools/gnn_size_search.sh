@@ -14,7 +14,8 @@ for cfg in "16,16 64,64,64" "8,8 32,32,32" "16,4 64,64,64" "32,32 128,64,64"; do
   dir="$out/gcn$1-mlp$2"
   "$bin" train --threads 1 --data "$data" --out "$dir" --epochs "$epochs" --move-gcn "$1" --move-mlp "$2" > "$dir.log" 2>&1
   acc=$(grep 'validation accuracy' "$dir.log" | sed 's/.*pickup \([0-9.]*\).*move \([0-9.]*\).*; \([0-9.]*\) s/\2 \1 \3/')
-  weights=$(grep '^model ->' "$dir.log" | sed 's/.*move [^,]*, \([0-9]*\) weights.*/\1/')
+  # the move network's weight count: the last "N weights" of the "model ->" line
+  weights=$(grep '^model ->' "$dir.log" | sed 's/.*, \([0-9]*\) weights, [0-9]* KiB)$/\1/')
   "$bin" eval --world model --policies greedy,gnn --demands "$level" --episodes 20 --param gnn.model="$dir" \
     --out "$dir-eval" > "$dir-eval.log" 2>&1
   waits=$(grep "^| $level | " "$dir-eval/table.md" | awk -F'|' '{print $5}' | awk '{print $1}' | tr '\n' ' ')

@@ -142,11 +142,11 @@ int train(TrainCommandOptions o) {
     << " seed=" << o.train.seed << " pickup=" << o.pickup_gcn << "/" << o.pickup_mlp << " move=" << o.move_gcn << "/"
     << o.move_mlp << " labeller=" << first.labeller << " seconds=" << static_cast<int>(secs);
   info.training = t.str();
-  info.pickup_accuracy = r.pickup_accuracy;
-  info.move_accuracy = r.move_accuracy;
+  info.pickup_accuracy = r.pickup.accuracy;
+  info.move_accuracy = r.move.accuracy;
   info.created = utc_now();
-  model.pickup = r.pickup;
-  model.move = r.move;
+  model.pickup = r.pickup.net;
+  model.move = r.move.net;
   save_gnn_model(o.out, model);
   write_curves(o.out, r.curve);
   const auto size = [&](const char* f) { return std::filesystem::file_size(o.out + "/" + f) / 1024.0; };
@@ -155,8 +155,8 @@ int train(TrainCommandOptions o) {
               o.out.c_str(), model.pickup.architecture().describe().c_str(),
               static_cast<long long>(model.pickup.parameter_count()), size("pickup.net"),
               model.move.architecture().describe().c_str(), static_cast<long long>(model.move.parameter_count()),
-              size("move.net"), r.pickup_accuracy, static_cast<long long>(r.pickup_validation), r.move_accuracy,
-              static_cast<long long>(r.move_validation), secs);
+              size("move.net"), r.pickup.accuracy, static_cast<long long>(r.pickup.validation), r.move.accuracy,
+              static_cast<long long>(r.move.validation), secs);
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "graph/street_graph.h"
 #include "learn/torch_runtime.h"
 #include "util/rng.h"
 
@@ -118,20 +119,14 @@ Split split_by_state(const SampleSet& set, double share, uint64_t seed) {
   return {torch::tensor(train, torch::kInt64), torch::tensor(validation, torch::kInt64)};
 }
 
-struct NetworkResult {
-  GnnNetwork net;
-  int64_t train = 0, validation = 0;
-  double accuracy = 0;
-};
-
-NetworkResult train_network(const std::string& name, const SampleSet& set, const GnnArchitecture& arch, double lr,
+TrainedNetwork train_network(const std::string& name, const SampleSet& set, const GnnArchitecture& arch, double lr,
                             const GnnTrainOptions& o, const TorchAdjacency& adj, std::vector<EpochStats>& curve,
                             const std::function<void(const EpochStats&)>& progress) {
   using Clock = std::chrono::steady_clock;
   const bool is_move = name == "move";
   torch::manual_seed(o.seed + (is_move ? 1 : 0));
   GcnNet model(arch);
-  NetworkResult result;
+  TrainedNetwork result;
   if (set.count() == 0) {  // nothing to learn from (no state where a board was possible): always board
     result.net = model->export_weights();
     std::fill(result.net.mlp_layers().back().bias.begin(), result.net.mlp_layers().back().bias.end(), 1.0f);
@@ -236,19 +231,28 @@ GnnTrainResult train_gnn(const GnnSamples& samples, const GcnAdjacency& adjacenc
   const TorchAdjacency adj(adjacency);
   const FeatureShape& s = samples.move.shape;
   GnnTrainResult r;
-  NetworkResult p = train_network("pickup", samples.pickup, architecture(s, o.pickup_gcn, o.pickup_mlp, 1), o.pickup_lr, o,
-                                  adj, r.curve, progress);
-  NetworkResult m = train_network("move", samples.move, architecture(s, o.move_gcn, o.move_mlp, s.nodes), o.move_lr, o, adj,
-                                  r.curve, progress);
-  r.pickup = std::move(p.net);
-  r.move = std::move(m.net);
-  r.pickup_train = p.train;
-  r.pickup_validation = p.validation;
-  r.move_train = m.train;
-  r.move_validation = m.validation;
-  r.pickup_accuracy = p.accuracy;
-  r.move_accuracy = m.accuracy;
+  r.pickup = train_network("pickup", samples.pickup, architecture(s, o.pickup_gcn, o.pickup_mlp, 1), o.pickup_lr, o, adj,
+                           r.curve, progress);
+  r.move = train_network("move", samples.move, architecture(s, o.move_gcn, o.move_mlp, s.nodes), o.move_lr, o, adj, r.curve,
+                         progress);
   return r;
+}
+
+GnnModel untrained_gnn_model(const StreetGraph& graph, int agents) {
+  GnnSamples none;
+  none.pickup.shape = none.move.shape = FeatureShape{graph.num_nodes(), agents};
+  GnnTrainOptions o;
+  o.epochs = 0;
+  GnnTrainResult r = train_gnn(none, gcn_adjacency(graph), o);
+  GnnModel m;
+  m.info.map_name = map_name(graph);
+  m.info.map_hash = map_hash(graph);
+  m.info.nodes = graph.num_nodes();
+  m.info.agents = agents;
+  m.info.feature_layout = kFeatureLayoutVersion;
+  m.pickup = std::move(r.pickup.net);
+  m.move = std::move(r.move.net);
+  return m;
 }
 
 std::vector<float> torch_forward(const GnnNetwork& net, const GcnAdjacency& adjacency, const float* node,

@@ -32,17 +32,25 @@ struct EpochStats {
   double seconds = 0;   // since training of this network began
 };
 
+struct TrainedNetwork {
+  GnnNetwork net;
+  int64_t train = 0, validation = 0;  // samples on each side of the split
+  double accuracy = 0;                // validation, at the best epoch
+};
+
 struct GnnTrainResult {
-  GnnNetwork pickup, move;
+  TrainedNetwork pickup, move;
   std::vector<EpochStats> curve;
-  int64_t pickup_train = 0, pickup_validation = 0, move_train = 0, move_validation = 0;
-  double pickup_accuracy = 0, move_accuracy = 0;  // validation, at the best epoch
 };
 
 // Trains both networks; each keeps the weights of its epoch with the lowest validation loss.
 // `progress` is called after every epoch.
 GnnTrainResult train_gnn(const GnnSamples& samples, const GcnAdjacency& adjacency, const GnnTrainOptions& options,
                          const std::function<void(const EpochStats&)>& progress = {});
+
+// A model of `graph` and `agents` with the default architecture and libtorch's initial
+// weights (benchmarks, tests; the pickup network's empty-data default is "always board").
+GnnModel untrained_gnn_model(const StreetGraph& graph, int agents);
 
 // The libtorch forward of `net` (for the agreement test with GnnNetwork::forward).
 std::vector<float> torch_forward(const GnnNetwork& net, const GcnAdjacency& adjacency, const float* node,

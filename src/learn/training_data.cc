@@ -139,7 +139,6 @@ TrainingData read_training_data(const std::string& path) {
       throw InputError(path, line_no, std::string("expected the header line '") + key + " ...', found '" + line + "'");
     return w;
   };
-  const LineReader r{path, 0};
   auto header_int = [&](const std::string& s, const char* what) { return to_int(s, LineReader{path, line_no}, what); };
   if (!next_line(line) || line != "fleetplay-training-data 1")
     throw InputError(path, 1, "not a fleetplay training-data file of version 1 (first line '" + line + "')");
@@ -158,7 +157,6 @@ TrainingData read_training_data(const std::string& path) {
   h.labeller = line.size() > 9 ? line.substr(9) : "";
   w = header_line("seed", 2);
   h.seed = std::stoull(w[1]);
-  (void)r;
   d.valid_bytes = static_cast<int64_t>(pos);
   while (next_line(line)) {
     const LineReader lr{path, line_no};
