@@ -41,6 +41,10 @@ add_library(fleetplay_core STATIC
   src/demand/demand_model.cc
   src/demand/cabspotting.cc
   src/demand/hourly_demand.cc
+  src/demand/wasserstein.cc
+  src/demand/recent_demand.cc
+  src/demand/demand_switcher.cc
+  src/demand/representative_demands.cc
   src/model/planning_model.cc
   src/policy/policy.cc
   src/policy/policy_params.cc
@@ -57,11 +61,13 @@ add_library(fleetplay_core STATIC
   src/util/thread_pool.cc
   src/run/scenario.cc
   src/run/episode.cc
+  src/run/demand_schedule.cc
   src/run/model_world.cc
   src/run/run_episode.cc
   src/run/evaluation.cc
   src/run/results_writer.cc
   src/run/requests_writer.cc
+  src/run/switches_writer.cc
   src/run/eval_failures.cc
   src/run/eval_store.cc
   src/run/chart.cc
@@ -103,6 +109,8 @@ add_library(fleetplay_learn_core STATIC
   src/learn/gnn_network.cc
   src/learn/gnn_model.cc
   src/learn/gnn_policy.cc
+  src/learn/model_library.cc
+  src/learn/switching_policy.cc
   src/learn/gnn_samples.cc
   src/learn/training_data.cc
 )
@@ -139,6 +147,7 @@ add_executable(fleetplay
   src/app/cmd_check_routes.cc
   src/app/cmd_gen_data.cc
   src/app/cmd_train.cc
+  src/app/cmd_models.cc
 )
 target_link_libraries(fleetplay PRIVATE fleetplay_registry fleetplay_learn CLI11::CLI11)
 

@@ -7,3 +7,6 @@ target_compile_definitions(bench_rollout PRIVATE FLEETPLAY_SOURCE_DIR="${CMAKE_S
 add_executable(bench_gnn bench_gnn.cc)
 target_link_libraries(bench_gnn PRIVATE fleetplay_learn benchmark::benchmark)
 target_compile_definitions(bench_gnn PRIVATE FLEETPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Not a timing benchmark: the switching rule's delays and false switches (BENCHMARKS.md).
+add_executable(switching_study switching_study.cc)
+target_link_libraries(switching_study PRIVATE fleetplay_core)

@@ -25,6 +25,7 @@ add_executable(core_tests
   eval_store_test.cc
   import_test.cc
   thread_pool_test.cc
+  adaptivity_test.cc
 )
 target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(core_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})

@@ -17,8 +17,14 @@ using testing::run_command;
 
 std::string bin() { return testing::fleetplay_bin(); }
 
+int count_of(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const std::string sub : {"", " run", " eval", " graph", " gen-data", " train"}) {
+  for (const std::string sub : {"", " run", " eval", " graph", " gen-data", " train", " models"}) {
     const auto r = run_command(bin() + sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub << r.output;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;
@@ -228,6 +234,41 @@ TEST(CliSumo, RunInSumoIsTheDefaultAndEvalIsTheSameForAnyJobs) {
 
 namespace fleetplay {
 namespace {
+
+// The switching done-when, with gnn for speed: in SUMO the low -> high schedule switches the
+// network once, says so, and writes switches.csv; eval writes its switches too.
+TEST(CliSumo, ScheduledDemandSwitchesTheNetworkOnceAndSaysSo) {
+  const std::string bin = testing::fleetplay_bin();
+  const std::string dir = testing::temp_dir("cli_switching");
+  const std::string library = " --param switching.library=" + testing::source_dir() + "/models/default";
+  auto r = testing::run_command(bin + " run --demand-schedule 0:low,30:high --policy gnn" + library + " --out " + dir + "/run");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("world sumo"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("demand     schedule low from minute 0"), std::string::npos) << r.output;
+  EXPECT_EQ(count_of(r.output, "switch at "), 1) << r.output;
+  EXPECT_NE(r.output.find("low -> high"), std::string::npos) << r.output;
+  const std::string csv = testing::read_file(dir + "/run/switches.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2) << csv;
+  EXPECT_NE(csv.find("0:low 30:high,gnn,0,"), std::string::npos) << csv;
+  // Eval: the schedule is a demand column and each episode's switches are kept.
+  r = testing::run_command(bin + " eval --world model --policies gnn,greedy --demand-schedule 0:low,30:high --episodes 3" +
+                           library + " --out " + dir + "/eval");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string results = testing::read_file(dir + "/eval/results.csv");
+  EXPECT_EQ(count_of(results, ",0:low 30:high,"), 6) << results;
+  const std::string switches = testing::read_file(dir + "/eval/switches.csv");
+  EXPECT_GE(count_of(switches, ",gnn,"), 1) << switches;
+  // A library that is not one, and a schedule that cannot be read, are refused by name.
+  r = testing::run_command(bin + " run --world model --policy gnn --param switching.library=" + dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("holds no model"), std::string::npos) << r.output;
+  r = testing::run_command(bin + " run --world model --demand-schedule 0:low,10:nope");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("piece '10:nope'"), std::string::npos) << r.output;
+  r = testing::run_command(bin + " models --library " + testing::source_dir() + "/models/downtown-3taxis");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("theta = 0.1113"), std::string::npos) << r.output;
+}
 
 TEST(CliSumo, GuiRunsInSumoGui) {
   if (testing::run_command("command -v xvfb-run && command -v sumo-gui").exit_code != 0)

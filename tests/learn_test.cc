@@ -14,8 +14,15 @@
 #include "learn/gnn_policy.h"
 #include "learn/gnn_samples.h"
 #include "learn/gnn_training.h"
+#include "learn/model_library.h"
+#include "learn/switching_policy.h"
 #include "learn/training_data.h"
+#include "config/scenario_config.h"
+#include "policy/core_policies.h"
 #include "policy/greedy.h"
+#include "run/demand_schedule.h"
+#include "run/model_world.h"
+#include "run/run_episode.h"
 #include "policy/rollout.h"
 #include "test_support.h"
 #include "util/input_error.h"
@@ -428,6 +435,85 @@ TEST(GnnPolicy, BatchedDecisionsEqualOneByOne) {
       EXPECT_TRUE(model.is_legal(states[i], l, one[l]));
     }
   }
+}
+
+// Every decision of the switching policy, beside what the library's plain GNNs decide there.
+struct DecisionLog : EpisodeObserver {
+  std::vector<State> states;
+  std::vector<Controls> controls;
+  void on_decision(const State& state, const Controls& c, double) override {
+    states.push_back(state);
+    controls.push_back(c);
+  }
+};
+
+struct SwitchingRun {
+  Scenario scenario = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  PolicyRegistry registry;
+  PolicyParams params;
+  SwitchingRun() {
+    register_core_policies(registry);
+    register_learned_policies(registry);
+  }
+  EpisodeResult run(const std::string& schedule_text, uint64_t seed, DecisionLog* log = nullptr) {
+    const DemandSchedule schedule = parse_demand_schedule(schedule_text, scenario);
+    ModelWorld world(scenario);
+    PolicyEnv env = policy_env(scenario, world, schedule.first(), 1);
+    for (const auto& [k, v] : params.values) env.params.set(k, v);
+    env.params.set("switching.library", testing::source_dir() + "/models/default");
+    const std::unique_ptr<Policy> p = registry.make("gnn", env);
+    EXPECT_NE(dynamic_cast<SwitchingPolicy*>(p.get()), nullptr);
+    EpisodeOptions o;
+    o.seed = seed;
+    if (log) o.observers.push_back(log);
+    return run_episode(world, *p, draw_episode(scenario, schedule, seed), o);
+  }
+};
+
+TEST(Switching, ALowToHighScheduleSwitchesOnceToHighAndDecidesAsEachModelsGnn) {
+  SwitchingRun r;
+  DecisionLog log;
+  const EpisodeResult result = r.run("0:low,30:high", 5296962133211991538ull, &log);
+  ASSERT_EQ(result.switches.size(), 1u);
+  const ModelSwitch& s = result.switches[0];
+  EXPECT_EQ(s.from, "low");
+  EXPECT_EQ(s.to, "high");
+  EXPECT_GT(s.epoch, 30);
+  EXPECT_NEAR(s.radius, 0.1113, 1e-4);
+  EXPECT_GE(s.distance_from, s.radius);
+  const ModelLibrary library = ModelLibrary::load(testing::source_dir() + "/models/default");
+  GnnPolicy low(*r.scenario.model, library.models()[library.find("low")].model, 3),
+      high(*r.scenario.model, library.models()[library.find("high")].model, 3);
+  Rng rng(0);
+  for (size_t k = 0; k < log.states.size(); ++k) {
+    Controls expected;
+    (static_cast<int>(k) < s.epoch ? low : high).decide(log.states[k], rng, expected);
+    EXPECT_EQ(log.controls[k], expected) << "epoch " << k;
+  }
+}
+
+TEST(Switching, StationaryDemandNeverSwitchesWithAnHourLongWindow) {
+  // The default window (30 min, 2 min confirmation) trades ~0.4 false switches an hour at
+  // high demand for a ~19 min delay (BENCHMARKS.md, "Switching"); an hour-long window with
+  // 5 min confirmation makes ~0.03 an hour: none in these episodes.
+  SwitchingRun r;
+  r.params.set("switching.window_min", "60");
+  r.params.set("switching.confirm_min", "5");
+  for (const char* level : {"low", "high"})
+    for (uint64_t seed = 1; seed <= 4; ++seed)
+      for (const ModelSwitch& s : r.run(level, seed).switches)
+        ADD_FAILURE() << level << " seed " << seed << ": switch at epoch " << s.epoch << " " << s.from << " -> " << s.to;
+}
+
+TEST(ModelLibrary, ListsModelsByRateAndRefusesWhatIsNotALibrary) {
+  const ModelLibrary library = ModelLibrary::load(testing::source_dir() + "/models/downtown-3taxis");
+  ASSERT_EQ(library.models().size(), 3u);
+  EXPECT_EQ(library.models()[0].name, "low");
+  EXPECT_EQ(library.models()[2].name, "high");
+  EXPECT_EQ(library.max_per_epoch(), 6);
+  EXPECT_EQ(library.epoch_s(), 60);
+  EXPECT_THROW(ModelLibrary::load(testing::source_dir() + "/models/downtown-3taxis/low"), InputError);
+  EXPECT_THROW(ModelLibrary::load(testing::source_dir() + "/nets"), InputError);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "app/eval_workers.h"
 #include "app/policies.h"
 #include "run/chart.h"
+#include "run/demand_schedule.h"
 #include "run/eval_store.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
@@ -33,6 +34,7 @@ Command add_eval_command(CLI::App& app) {
   auto opts = std::make_shared<ScenarioOptions>();
   auto policies = std::make_shared<std::string>();
   auto demands = std::make_shared<std::string>();
+  auto schedule = std::make_shared<std::string>();
   auto episodes = std::make_shared<int>(0);
   auto jobs = std::make_shared<int>(1);
   auto world = std::make_shared<std::string>("model");
@@ -46,6 +48,9 @@ Command add_eval_command(CLI::App& app) {
                   "comma-separated policies (default: the scenario's eval.policies); the sumo:* policies are "
                   "SUMO's own dispatchers (world sumo):" + policy_help());
   cmd->add_option("--demands", *demands, "comma-separated demand levels (default: all of the scenario's)");
+  cmd->add_option("--demand-schedule", *schedule,
+                  "demand that changes within each episode, \"MINUTE:LEVEL,...\" (e.g. \"0:low,30:high\"): the demand column "
+                  "(with --demands: one more, after theirs); adaptive policies write OUT/switches.csv");
   cmd->add_option("--episodes", *episodes, "episodes per (demand, policy) (default: eval.episodes)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--jobs", *jobs, "episodes run at once (threads; worker processes in world sumo); results do not depend on it")
       ->check(CLI::Range(1, 256));
@@ -68,7 +73,12 @@ Command add_eval_command(CLI::App& app) {
     const Scenario scenario = build_scenario(config);
     spec.demands = demands->empty() ? (config.eval_demands.empty() ? scenario.demand_names() : config.eval_demands)
                                     : split_list(*demands);
-    for (const auto& d : spec.demands) scenario.demand(d);
+    if (!schedule->empty()) {
+      const std::string label = parse_demand_schedule(*schedule, scenario).label;
+      if (demands->empty()) spec.demands.clear();  // the schedule alone unless --demands asks for more
+      spec.demands.push_back(label);
+    }
+    for (const auto& d : spec.demands) parse_demand_schedule(d, scenario);  // unknown levels fail here
     spec.episodes = *episodes > 0 ? *episodes : config.eval_episodes;
     spec.jobs = *jobs;
     spec.seed = config.seed;

@@ -7,11 +7,13 @@
 #include "app/policies.h"
 #include "demand/cabspotting.h"
 #include "demand/hourly_demand.h"
+#include "run/demand_schedule.h"
 #include "run/evaluation.h"
 #include "run/replay.h"
 #include "run/requests_writer.h"
 #include "run/results_writer.h"
 #include "run/run_episode.h"
+#include "run/switches_writer.h"
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
 #include "util/progress.h"
@@ -23,6 +25,7 @@ Command add_run_command(CLI::App& app) {
   auto opts = std::make_shared<ScenarioOptions>();
   auto policy = std::make_shared<std::string>();
   auto demand = std::make_shared<std::string>();
+  auto schedule = std::make_shared<std::string>();
   auto world = std::make_shared<std::string>();
   auto bridge = std::make_shared<std::string>();
   auto connect = std::make_shared<std::string>();
@@ -45,6 +48,9 @@ Command add_run_command(CLI::App& app) {
                   "dispatch policy (default: the scenario's run.policy); the sumo:* policies are SUMO's own "
                   "dispatchers (world sumo):" + policy_help());
   cmd->add_option("--demand", *demand, "demand level (default: medium if the scenario has it, else its first)");
+  cmd->add_option("--demand-schedule", *schedule,
+                  "demand that changes during the run, \"MINUTE:LEVEL,...\" (e.g. \"0:low,30:high\"); policies plan "
+                  "with the first piece's model");
   cmd->add_option("--world", *world, "what moves the taxis: sumo (SUMO) or model (the paper's DP); default: run.world")
       ->check(CLI::IsMember({"model", "sumo"}));
   cmd->add_option("--bridge", *bridge, "world sumo: libsumo (in-process) or traci (a separate sumo); default: sumo.bridge")
@@ -73,20 +79,25 @@ Command add_run_command(CLI::App& app) {
     refuse_unless(*gui || (!*gui_quit && gui_delay_option->count() == 0), "--gui-delay and --gui-quit go with --gui");
     refuse_unless(!replay->empty() || replay_start->empty(), "--replay-start goes with --replay");
     refuse_unless(replay->empty() || !replay_start->empty(), "--replay needs --replay-start \"YYYY-MM-DD HH:MM\"");
+    refuse_unless(schedule->empty() || demand->empty(), "--demand-schedule and --demand both choose the demand: give one");
+    refuse_unless(schedule->empty() || replay->empty(),
+                  "--demand-schedule samples requests, --replay replays real ones: give one");
     const ScenarioConfig config = for_world(loaded, world_name);
     const std::string policy_name = policy->empty() ? config.policy : *policy;
     const bool sumo_world = world_name == "sumo";
     const PolicyRegistry& registry = fleetplay_policies();
     registry.check({policy_name}, world_name);
     const Scenario scenario = build_scenario(config);
-    std::string level = *demand;
+    std::string level = !schedule->empty() ? *schedule : *demand;
     if (level.empty()) {
       const auto names = scenario.demand_names();
       level = std::find(names.begin(), names.end(), "medium") != names.end() ? "medium" : names.front();
     }
-    const DemandModel& d = scenario.demand(level);
+    const DemandSchedule demand_schedule = parse_demand_schedule(level, scenario);
+    level = demand_schedule.label;
+    const DemandModel& d = demand_schedule.first();
     const uint64_t seed = episode_seed(config.seed, 0);
-    EpisodeDraw draw = draw_episode(scenario, d, seed);
+    EpisodeDraw draw = draw_episode(scenario, demand_schedule, seed);
     if (!replay->empty()) {
       int y, mo, day, h, mi;
       if (std::sscanf(replay_start->c_str(), "%d-%d-%d %d:%d", &y, &mo, &day, &h, &mi) != 5)
@@ -127,7 +138,15 @@ Command add_run_command(CLI::App& app) {
                 scenario.graph->num_edges(), world_name.c_str(),
                 sumo_world ? (" through " + bridge_name + (*gui ? " + sumo-gui" : "")).c_str() : "");
     std::printf("fleet      %d taxis, horizon %d epochs of %.0f s\n", scenario.taxis, scenario.horizon, scenario.epoch_s);
-    std::printf("demand     %s: %.1f requests/hour expected\n", level.c_str(), d.requests_per_hour());
+    if (demand_schedule.changes()) {
+      std::printf("demand     schedule");
+      for (const auto& piece : demand_schedule.pieces)
+        std::printf(" %s from minute %g (%.1f requests/hour)", piece.demand->name.c_str(), piece.start_min,
+                    piece.demand->requests_per_hour());
+      std::printf("\n");
+    } else {
+      std::printf("demand     %s: %.1f requests/hour expected\n", level.c_str(), d.requests_per_hour());
+    }
     std::printf("policy     %s, seed %llu (episode seed %llu)\n", policy_name.c_str(),
                 static_cast<unsigned long long>(config.seed), static_cast<unsigned long long>(seed));
     std::printf("requests   %d, served %d (%.0f%%)%s\n", r.requests, r.served,
@@ -136,6 +155,7 @@ Command add_run_command(CLI::App& app) {
     std::printf("wait       total %.1f min, mean %.2f min, p90 %.2f min per request\n", row.total_wait_min,
                 row.mean_wait_min, row.p90_wait_min);
     std::printf("decisions  %.3f ms mean, %.3f ms max\n", r.decision_ms_mean, r.decision_ms_max);
+    for (const ModelSwitch& s : r.switches) std::printf("model      %s\n", describe_switch(s).c_str());
     if (r.teleports) std::printf("teleports  %d (SUMO moved a stuck taxi)\n", r.teleports);
     if (r.unhonoured_controls)
       std::printf("controls   %d not carried out as given (a street too short to park on, a refused dispatch; "
@@ -146,8 +166,11 @@ Command add_run_command(CLI::App& app) {
     if (!out->empty()) {
       write_results_csv(*out + "/results.csv", {row});
       write_requests_csv(*out + "/requests.csv", *scenario.graph, level, policy_name, 0, r.request_log);
-      std::printf("wrote      %s/results.csv, %s/requests.csv%s\n", out->c_str(), out->c_str(),
-                  sumo_world ? " and SUMO's tripinfo.xml" : "");
+      // An adaptive run writes the file even when it never switched: no file would read as "not asked".
+      const bool adaptive = !r.switches.empty() || policy_name == "switching" || config.params.has("switching.library");
+      if (adaptive) write_switches_csv(*out + "/switches.csv", level, policy_name, 0, r.switches);
+      std::printf("wrote      %s/results.csv, %s/requests.csv%s%s\n", out->c_str(), out->c_str(),
+                  adaptive ? (", " + *out + "/switches.csv").c_str() : "", sumo_world ? " and SUMO's tripinfo.xml" : "");
     }
     return exit_code;
   };

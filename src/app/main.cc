@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   const Command check_routes = add_check_routes_command(app);
   const Command gen_data = add_gen_data_command(app);
   const Command train = add_train_command(app);
+  const Command models = add_models_command(app);
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("check-routes")) return check_routes();
     if (app.got_subcommand("gen-data")) return gen_data();
     if (app.got_subcommand("train")) return train();
+    if (app.got_subcommand("models")) return models();
     return run();
   } catch (const InputError& e) {
     std::fprintf(stderr, "fleetplay: %s\n", e.what());

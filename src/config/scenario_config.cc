@@ -285,10 +285,9 @@ Scenario build_scenario(const ScenarioConfig& c) {
   s.model = std::make_shared<PlanningModel>(*graph);
   if (!c.demand_file.empty()) {
     std::vector<DemandModel> all = read_demand_file(c.demand_file, *graph);
+    // Every model of the file can be asked for by name (--demand h07); the levels are the
+    // ones run and eval use by default.
     for (auto& m : all) {
-      if (!c.demand_levels.empty() &&
-          std::find(c.demand_levels.begin(), c.demand_levels.end(), m.name) == c.demand_levels.end())
-        continue;
       try {
         s.demands.push_back(rescale_epoch(m, c.epoch_s));
       } catch (const std::invalid_argument& e) {
@@ -297,6 +296,7 @@ Scenario build_scenario(const ScenarioConfig& c) {
     }
     for (const auto& level : c.demand_levels)
       s.demand(level);  // throws for a level the file lacks
+    s.levels = c.demand_levels;
   }
   for (const auto& level : c.synthetic_order) {
     const double rate = c.synthetic_requests_per_hour.at(level);

@@ -25,7 +25,7 @@ struct ScenarioConfig {
   double min_kept_fraction = 0.5;
   // Demand: a demand file, or synthetic levels (requests per hour) on the graph.
   std::string demand_file;
-  std::vector<std::string> demand_levels;  // which models of the file; empty = all
+  std::vector<std::string> demand_levels;  // the file's default levels (run, eval); empty = all
   std::map<std::string, double> synthetic_requests_per_hour;
   std::vector<std::string> synthetic_order;
   int max_per_epoch = 6;

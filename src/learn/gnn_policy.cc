@@ -10,6 +10,7 @@
 
 #include "config/scenario_config.h"
 #include "demand/demand_model.h"
+#include "learn/switching_policy.h"
 #include "policy/core_policies.h"
 #include "policy/greedy.h"
 #include "policy/registry.h"
@@ -165,7 +166,8 @@ void register_learned_policies(PolicyRegistry& r) {
       "models/MAP-MTAXIS/LEVEL of the data folder");
   r.add({"gnn", "graph-convolution approximation of one-agent-at-a-time rollout, trained offline (Sec. III-B)",
          {model, PolicyParamInfo::number("batch", 32, 1, 4096, "states per batched forward in a lookahead")}, true, ""},
-        [](const PolicyEnv& env) {
+        [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
+          if (auto switching = make_switching_if_asked(env, "gnn")) return switching;
           return make_gnn(env, env.params.text("gnn.model"), env.params.integer("gnn.batch"));
         });
   std::vector<PolicyParamInfo> online = lookahead_params(200, 10);
@@ -174,9 +176,11 @@ void register_learned_policies(PolicyRegistry& r) {
   r.add({"online-play", "one-agent-at-a-time rollout with the GNN as its base policy (online play, Sec. III-A2)",
          online, false, ""},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
+          if (auto switching = make_switching_if_asked(env, "online-play")) return switching;
           BasePolicy base(make_gnn(env, env.params.text("online-play.model"), env.params.integer("online-play.batch")), "gnn");
           return std::make_unique<RolloutPolicy>(env, rollout_options(env, "online-play"), base);
         });
+  register_switching_policy(r);
 }
 
 }  // namespace fleetplay

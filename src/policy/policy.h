@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "demand/model_switch.h"
 #include "model/planning_model.h"
 #include "policy/policy_params.h"
 #include "util/rng.h"
@@ -46,6 +47,11 @@ class Policy {
   virtual void set_foresight(const EpisodeForesight& /*future*/) {}
   // Chooses one control per agent for `state`. `rng` is the policy's own stream.
   virtual void decide(const State& state, Rng& rng, Controls& out) = 0;
+  // The requests the world reported entering during epoch `epoch` (after its decision):
+  // what an adaptive policy estimates the current demand from.
+  virtual void observe_arrivals(int /*epoch*/, const std::vector<Request>& /*entered*/) {}
+  // The model switches of the episode so far (adaptive policies).
+  virtual std::vector<ModelSwitch> switches() const { return {}; }
 
   // As a base policy of the rollout lookahead: an independent copy for another thread, or
   // nullptr when this policy cannot be one (clairvoyant, or solving a program per step).

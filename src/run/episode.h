@@ -34,6 +34,7 @@ struct EpisodeResult {
   double wall_s = 0;               // the episode's wall time
   double simulator_s = 0;          // of which inside the simulator (SUMO: start, steps, close)
   std::vector<RequestRecord> request_log;  // every request in id order, rejected ones included
+  std::vector<ModelSwitch> switches;       // an adaptive policy's network changes
 };
 
 // The world's draws for one episode: initial taxi nodes and every epoch's requests.

@@ -9,6 +9,7 @@
 
 #include "run/requests_writer.h"
 #include "run/results_writer.h"
+#include "run/switches_writer.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -21,7 +22,9 @@ EvalStore::EvalStore(std::string dir, std::string scenario, std::string world, E
   results_ = dir_ + "/results.csv";
   failures_ = dir_ + "/failures.csv";
   requests_ = dir_ + "/requests.csv";
+  switches_ = dir_ + "/switches.csv";
   if (!resume && !worker) {
+    fs::remove(switches_);
     fs::remove(results_);
     fs::remove(failures_);
     fs::remove(requests_);
@@ -66,6 +69,11 @@ void EvalStore::add(const ResultRow& row, const EpisodeResult* result) {
     struct stat st;
     if (::stat(requests_.c_str(), &st) != 0 || st.st_size == 0) append_line(requests_, std::string(kRequestsHeader) + "\n");
     append_line(requests_, format_request_rows(*graph_, row.demand, row.policy, row.episode, result->request_log));
+  }
+  if (result && !result->switches.empty()) {
+    struct stat st;
+    if (::stat(switches_.c_str(), &st) != 0 || st.st_size == 0) append_line(switches_, std::string(kSwitchesHeader) + "\n");
+    append_line(switches_, format_switch_rows(row.demand, row.policy, row.episode, result->switches));
   }
   append_results_row(results_, row);
   rows_.push_back(row);

@@ -2,7 +2,8 @@
 // An evaluation's output folder as it fills: results.csv gets each episode's row as the
 // episode finishes (requests.csv its requests, when a graph is given to name them) and
 // failures.csv each failed episode, appended by whichever process ran
-// it, so a killed evaluation leaves every finished row. With `resume` the rows already
+// it, so a killed evaluation leaves every finished row (switches.csv: an adaptive policy's
+// model switches, appended the same way; an episode re-run after a kill may repeat its). With `resume` the rows already
 // there are kept and only the rest is run; at the end both files are rewritten in task
 // order.
 #include <set>
@@ -46,7 +47,7 @@ class EvalStore {
     return task_index(spec_, demand, policy, episode);
   }
   void finish_requests(const std::vector<const ResultRow*>& by_task);
-  std::string dir_, scenario_, world_, results_, failures_, requests_;
+  std::string dir_, scenario_, world_, results_, failures_, requests_, switches_;
   const StreetGraph* graph_;
   EvalSpec spec_;
   std::vector<ResultRow> rows_;  // as read

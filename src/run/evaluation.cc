@@ -11,6 +11,7 @@
 
 #include "policy/core_policies.h"
 #include "run/episode.h"
+#include "run/demand_schedule.h"
 #include "run/model_world.h"
 #include "run/run_episode.h"
 #include "util/progress.h"
@@ -67,12 +68,12 @@ std::vector<EvalTask> eval_tasks(const EvalSpec& spec) {
 EpisodeRunner episode_runner(const Scenario& scenario, const PolicyRegistry& registry, WorldFactory make_world) {
   return [&scenario, &registry, make_world](const std::string& demand, const std::string& policy, uint64_t seed,
                                             int threads) {
-    const DemandModel& d = scenario.demand(demand);
+    const DemandSchedule schedule = parse_demand_schedule(demand, scenario);
     const std::unique_ptr<World> world = make_world();
-    const std::unique_ptr<Policy> p = registry.make(policy, policy_env(scenario, *world, d, threads));
+    const std::unique_ptr<Policy> p = registry.make(policy, policy_env(scenario, *world, schedule.first(), threads));
     EpisodeOptions options;
     options.seed = seed;
-    return run_episode(*world, *p, draw_episode(scenario, d, seed), options);
+    return run_episode(*world, *p, draw_episode(scenario, schedule, seed), options);
   };
 }
 

@@ -37,6 +37,7 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
     r.decision_ms_mean = decisions ? decision_ms_total / decisions : 0;
     r.decision_ms_max = decision_ms_max;
     r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    if (delegated.empty()) r.switches = policy.switches();
     return r;
   };
   Progress progress("episode", horizon, options.progress);
@@ -61,6 +62,7 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
         world.apply(controls);
       }
       const std::vector<Request>& entered = world.advance();
+      if (delegated.empty()) policy.observe_arrivals(k, entered);
       for (EpisodeObserver* o : options.observers) o->on_arrivals(k, entered);
       progress.tick();
     }

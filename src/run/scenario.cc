@@ -14,6 +14,7 @@ const DemandModel& Scenario::demand(const std::string& level) const {
 }
 
 std::vector<std::string> Scenario::demand_names() const {
+  if (!levels.empty()) return levels;
   std::vector<std::string> names;
   for (const auto& d : demands) names.push_back(d.name);
   return names;

@@ -21,11 +21,13 @@ struct Scenario {
   int taxis = 3;
   int horizon = 60;  // N, decision epochs per episode
   double epoch_s = 60;
-  std::vector<DemandModel> demands;  // the levels, by name
+  std::vector<DemandModel> demands;  // every model of the demand file (or the synthetic levels)
+  std::vector<std::string> levels;   // demand.levels: the default ones (empty: all)
   PolicyParams params;
 
   // Throws InputError listing the known levels.
   const DemandModel& demand(const std::string& level) const;
+  // The default levels (demand.levels), else every model's name.
   std::vector<std::string> demand_names() const;
 };
 

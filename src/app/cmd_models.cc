@@ -1,0 +1,127 @@
+// `fleetplay models`: a model library as switching sees it (centres, distances, radius), and
+// the choice of representative demands to train a library on (Sec. III-C).
+#include <cstdio>
+#include <regex>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/policies.h"
+#include "demand/representative_demands.h"
+#include "demand/wasserstein.h"
+#include "learn/model_library.h"
+#include "run/scenario.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace {
+
+struct ModelsOptions {
+  ScenarioOptions scenario;
+  std::string library, among = "hours", log = "10";
+  int choose = 0;
+  double q = 0.54, x = 5000;
+  bool names_only = false;
+};
+
+double per_hour(const std::vector<double>& eta, double epoch_s) {
+  double mean = 0;
+  for (size_t k = 0; k < eta.size(); ++k) mean += k * eta[k];
+  return mean * 3600.0 / epoch_s;
+}
+
+int list_library(const ModelsOptions& o) {
+  const ModelLibrary library = ModelLibrary::load(o.library);
+  const LogBase base = parse_log_base(o.log);
+  const int b = library.max_per_epoch();
+  const double theta = q_valid_radius(b, o.q, o.x, base);
+  std::printf("library %s: %zu models, epochs of %g s, B = %d\n", library.dir().c_str(), library.models().size(),
+              library.epoch_s(), b);
+  std::printf("q-valid radius theta = %.4f  ((B + 0.75)(-%s(1-q)/X + 2 sqrt(-%s(1-q)/X)), q = %g, X = %g)\n\n", theta,
+              log_base_name(base), log_base_name(base), o.q, o.x);
+  std::printf("%-12s %-10s %9s %9s %9s %8s  %s\n", "model", "demand", "E[eta]*60", "req/hour", "pickup", "move", "map, taxis, trained");
+  for (const auto& m : library.models()) {
+    const GnnModelInfo& i = m.model->info;
+    std::printf("%-12s %-10s %9.3f %9.1f %9.3f %8.3f  %s, %d taxis, %s\n", m.name.c_str(), i.demand_name.c_str(),
+                per_hour(i.eta, 60.0), per_hour(i.eta, i.epoch_s), i.pickup_accuracy, i.move_accuracy, i.map_name.c_str(),
+                i.agents, i.created.c_str());
+  }
+  std::printf("\nW1 between centres (requests per epoch; * = farther apart than 2 theta: disjoint sets)\n%-12s", "");
+  for (const auto& m : library.models()) std::printf(" %10s", m.name.c_str());
+  std::printf("\n");
+  for (const auto& a : library.models()) {
+    std::printf("%-12s", a.name.c_str());
+    for (const auto& c : library.models()) {
+      const double d = wasserstein1(a.centre(), c.centre());
+      std::printf(" %9.4f%s", d, d > 2 * theta ? "*" : " ");
+    }
+    std::printf("\n");
+  }
+  return 0;
+}
+
+int choose(const ModelsOptions& o) {
+  const ScenarioConfig config = o.scenario.load();
+  const Scenario scenario = build_scenario(config);
+  std::vector<const DemandModel*> pool;
+  if (o.among == "hours") {
+    const std::regex hour("h[0-9][0-9]");
+    for (const auto& d : scenario.demands)
+      if (std::regex_match(d.name, hour)) pool.push_back(&d);
+    if (pool.empty())
+      throw InputError("--choose: scenario " + scenario.name + " has no per-hour demand models (h00..h23); name them with --among");
+  } else {
+    std::stringstream s(o.among);
+    for (std::string name; std::getline(s, name, ',');)
+      if (!name.empty()) pool.push_back(&scenario.demand(name));
+  }
+  if (o.choose > static_cast<int>(pool.size()))
+    throw InputError("--choose " + std::to_string(o.choose) + ": only " + std::to_string(pool.size()) + " demand models to choose from");
+  std::vector<std::vector<double>> etas;
+  for (const DemandModel* d : pool) {
+    // Compare requests per minute whatever the scenario's epoch (the etas are per epoch).
+    etas.push_back(d->eta.probabilities());
+  }
+  const std::vector<int> chosen = choose_representatives(etas, o.choose);
+  if (o.names_only) {
+    for (int i : chosen) std::printf("%s\n", pool[i]->name.c_str());
+    return 0;
+  }
+  std::printf("%d representative demands of %zu (%s), the W1 medoids of their p_eta:\n", o.choose, pool.size(),
+              scenario.name.c_str());
+  for (int c : chosen) {
+    std::string covers;
+    for (size_t i = 0; i < pool.size(); ++i) {
+      int nearest = chosen.front();
+      for (int r : chosen)
+        if (wasserstein1(etas[i], etas[r]) < wasserstein1(etas[i], etas[nearest])) nearest = r;
+      if (nearest == c) covers += (covers.empty() ? "" : " ") + pool[i]->name;
+    }
+    std::printf("  %-8s %6.1f requests/hour; nearest for: %s\n", pool[c]->name.c_str(), pool[c]->requests_per_hour(),
+                covers.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_models_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("models", "A model library as switching sees it (--library), or the representative "
+                                           "demands to train one on (--choose)");
+  auto o = std::make_shared<ModelsOptions>();
+  cmd->add_option("--library", o->library, "list a model library: each model's demand, E[eta]*60, the W1 distances "
+                                           "between their centres and the q-valid radius");
+  cmd->add_option("--choose", o->choose, "choose K representative demands among the scenario's models (W1 medoids)")
+      ->check(CLI::Range(1, 40));
+  cmd->add_option("--among", o->among, "with --choose: comma-separated demand models, or hours (every hNN model)");
+  cmd->add_flag("--names", o->names_only, "with --choose: print only the chosen names, one a line (for scripts)");
+  cmd->add_option("--q", o->q, "with --library: the radius's q")->check(CLI::Range(1e-6, 1 - 1e-6));
+  cmd->add_option("--x", o->x, "with --library: the radius's X (data points)")->check(CLI::PositiveNumber);
+  cmd->add_option("--log", o->log, "with --library: log base of the radius formula, 10 or e")->check(CLI::IsMember({"10", "e"}));
+  cmd->add_option("--config", o->scenario.config, "with --choose: scenario file (TOML); default: the embedded downtown grid");
+  return [o] {
+    if (o->library.empty() == (o->choose == 0)) throw InputError("models: give --library DIR or --choose K");
+    return o->library.empty() ? choose(*o) : list_library(*o);
+  };
+}
+
+}  // namespace fleetplay

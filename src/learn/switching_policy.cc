@@ -1,0 +1,178 @@
+#include "learn/switching_policy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+
+#include "config/scenario_config.h"
+#include "demand/demand_model.h"
+#include "graph/street_graph.h"
+#include "policy/registry.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace {
+
+const char kPrefix[] = "switching.";
+
+PolicyEnv without_switching_params(PolicyEnv env) {
+  for (auto it = env.params.values.begin(); it != env.params.values.end();)
+    it = it->first.rfind(kPrefix, 0) == 0 ? env.params.values.erase(it) : std::next(it);
+  return env;
+}
+
+int initial_model(const ModelLibrary& library, const DemandModel& planning, const std::string& initial) {
+  if (initial != "auto") {
+    const int i = library.find(initial);
+    if (i < 0) {
+      std::string names;
+      for (const auto& m : library.models()) names += (names.empty() ? "" : ", ") + m.name;
+      throw InputError("switching.initial: the library " + library.dir() + " has no model '" + initial +
+                       "' (it has " + names + ")");
+    }
+    return i;
+  }
+  // The model of the demand the policy plans with, by name, else by expected requests/hour.
+  const int named = library.find(planning.name);
+  if (named >= 0) return named;
+  int best = 0;
+  double best_gap = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < library.models().size(); ++i) {
+    const double gap = std::abs(library.models()[i].model->info.requests_per_hour - planning.requests_per_hour());
+    if (gap < best_gap) best_gap = gap, best = static_cast<int>(i);
+  }
+  return best;
+}
+
+std::vector<std::vector<double>> centres(const ModelLibrary& library) {
+  std::vector<std::vector<double>> c;
+  for (const auto& m : library.models()) c.push_back(m.centre());
+  return c;
+}
+std::vector<std::string> names(const ModelLibrary& library) {
+  std::vector<std::string> n;
+  for (const auto& m : library.models()) n.push_back(m.name);
+  return n;
+}
+SwitcherOptions switcher_options(const ModelLibrary& library, const SwitchingOptions& o) {
+  SwitcherOptions s;
+  s.window_epochs = o.window_epochs;
+  s.confirm_epochs = o.confirm_epochs;
+  s.radius = q_valid_radius(library.max_per_epoch(), o.q, o.data_points, o.log_base);
+  return s;
+}
+
+}  // namespace
+
+SwitchingPolicy::SwitchingPolicy(const PolicyEnv& env, std::shared_ptr<const ModelLibrary> library,
+                                 const SwitchingOptions& options)
+    : env_(without_switching_params(env)),
+      library_(std::move(library)),
+      options_(options),
+      initial_(initial_model(*library_, *env.demand, options.initial)),
+      switcher_(centres(*library_), names(*library_), library_->epoch_s(), switcher_options(*library_, options)) {
+  switcher_.reset(initial_);
+  inner(initial_);  // a model that does not fit the map fails here, not mid-episode
+}
+
+Policy& SwitchingPolicy::inner(int model) {
+  auto it = inner_.find(model);
+  if (it == inner_.end()) {
+    PolicyEnv env = env_;
+    env.params.set(options_.policy + ".model", library_->models()[model].dir);
+    it = inner_.emplace(model, env_.registry->make(options_.policy, env)).first;
+  }
+  return *it->second;
+}
+
+void SwitchingPolicy::begin_episode(const State& initial) {
+  switcher_.reset(initial_);
+  switches_.clear();
+  for (auto& [i, p] : inner_) p->begin_episode(initial);
+}
+
+void SwitchingPolicy::observe_arrivals(int epoch, const std::vector<Request>& entered) {
+  switcher_.observe(epoch * env_.epoch_s, static_cast<int>(entered.size()));
+  for (auto& [i, p] : inner_) p->observe_arrivals(epoch, entered);
+}
+
+void SwitchingPolicy::decide(const State& state, Rng& rng, Controls& out) {
+  if (auto s = switcher_.update(state.time, state.time * env_.epoch_s)) {
+    switches_.push_back(*s);
+    if (inner_.find(switcher_.active()) == inner_.end()) inner(switcher_.active()).begin_episode(state);
+  }
+  inner(switcher_.active()).decide(state, rng, out);
+}
+
+namespace {
+
+std::string auto_library(const PolicyEnv& env) {
+  return (std::filesystem::path(data_dir()) / "models" /
+          (map_name(env.model->graph()) + "-" + std::to_string(env.agents) + "taxis"))
+      .string();
+}
+
+// Libraries are read once per folder and shared by every policy built from them.
+std::shared_ptr<const ModelLibrary> cached_library(const std::string& dir) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const ModelLibrary>> cache;
+  const std::string key = std::filesystem::weakly_canonical(dir).string();
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, std::make_shared<const ModelLibrary>(ModelLibrary::load(dir))).first;
+  return it->second;
+}
+
+std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& inner) {
+  const PolicyParams p = env.registry->with_defaults("switching", env.params);
+  SwitchingOptions o;
+  o.policy = inner.empty() ? p.text("switching.policy") : inner;
+  o.window_epochs = p.integer("switching.window_min");
+  o.q = p.number("switching.q");
+  o.data_points = p.number("switching.x");
+  o.log_base = parse_log_base(p.text("switching.log"));
+  o.confirm_epochs = p.number("switching.confirm_min");
+  o.initial = p.text("switching.initial");
+  const std::string value = p.text("switching.library");
+  const std::string dir = value == "auto" ? auto_library(env) : value;
+  std::shared_ptr<const ModelLibrary> library = cached_library(dir);
+  if (std::abs(library->epoch_s() - 60.0) > 1e-9 && o.window_epochs > 0) {
+    // window_min counts minutes; the estimate bins by the library's epoch.
+    o.window_epochs = std::max(1, static_cast<int>(std::lround(o.window_epochs * 60.0 / library->epoch_s())));
+    o.confirm_epochs *= 60.0 / library->epoch_s();
+  }
+  return std::make_unique<SwitchingPolicy>(env, library, o);
+}
+
+}  // namespace
+
+std::unique_ptr<Policy> make_switching_if_asked(const PolicyEnv& env, const std::string& inner) {
+  if (!env.params.has("switching.library")) return nullptr;
+  return make_switching(env, inner);
+}
+
+void register_switching_policy(PolicyRegistry& r) {
+  r.add({"switching",
+         "gnn or online play that changes its network to the library model nearest to the current demand when the "
+         "demand leaves the active model's Wasserstein ambiguity set (Sec. III-C); also --policy gnn/online-play "
+         "with switching.library set",
+         {PolicyParamInfo::choice("policy", "online-play", {"gnn", "online-play"}, "what decides with the active model"),
+          PolicyParamInfo::text("library", "auto",
+                                "folder of trained models, one per representative demand (DIR/NAME/model.toml), or "
+                                "auto: models/MAP-MTAXIS of the data folder"),
+          PolicyParamInfo::number("window_min", 30, 1, 100000, "minutes of arrivals the demand estimate counts (W)"),
+          PolicyParamInfo::number("q", 0.54, 1e-6, 1 - 1e-6, "probability the q-valid radius holds the demand"),
+          PolicyParamInfo::number("x", 5000, 1, 1e12, "data points X of the radius formula"),
+          PolicyParamInfo::choice("log", "10", {"10", "e"}, "log base of the radius formula"),
+          PolicyParamInfo::number("confirm_min", 2, 0, 100000,
+                                  "minutes the estimate must call for the same new model before it is switched to"),
+          PolicyParamInfo::text("initial", "auto",
+                                "the model of the first decision: a library model's name, or auto: the one of the "
+                                "planning demand (same name, else nearest in requests per hour)")},
+         false, ""},
+        [](const PolicyEnv& env) { return make_switching(env, ""); });
+}
+
+}  // namespace fleetplay

@@ -1,0 +1,64 @@
+#pragma once
+// Switching between trained GNNs while an episode runs (Sec. III-C): the policy decides with
+// one model of a library (gnn, or online play over it) and keeps it while the current demand
+// estimate p~_eta,c stays inside the model's Wasserstein ambiguity set,
+//   d_W(p~_eta,c, centre) < theta (the q-valid radius);
+// once outside, it changes to the library model whose centre is nearest to the estimate
+// (DemandSwitcher has the rule). The estimate counts the requests the world reports
+// (observe_arrivals) over the last W epochs of the library's length (a minute), whatever
+// the world's decision epoch. Each model's inner policy is built on first use and kept.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "demand/demand_switcher.h"
+#include "demand/wasserstein.h"
+#include "learn/model_library.h"
+#include "policy/policy.h"
+
+namespace fleetplay {
+
+struct SwitchingOptions {
+  std::string policy = "online-play";  // what decides with the active model: gnn or online-play
+  int window_epochs = 30;              // W (BENCHMARKS.md, "Switching": why 30 and 2)
+  double q = 0.54, data_points = 5000;  // the radius's q and X
+  LogBase log_base = LogBase::kTen;
+  double confirm_epochs = 2;  // hysteresis (DemandSwitcher), in library epochs
+  std::string initial = "auto";  // a model's name, or auto: the one of the planning demand
+};
+
+class SwitchingPolicy : public Policy {
+ public:
+  // `env.registry` builds the inner policies; throws InputError for an unknown initial model.
+  SwitchingPolicy(const PolicyEnv& env, std::shared_ptr<const ModelLibrary> library, const SwitchingOptions& options);
+  void begin_episode(const State& initial) override;
+  void decide(const State& state, Rng& rng, Controls& out) override;
+  void observe_arrivals(int epoch, const std::vector<Request>& entered) override;
+  std::vector<ModelSwitch> switches() const override { return switches_; }
+
+  double radius() const { return switcher_.radius(); }
+  const ModelLibrary& library() const { return *library_; }
+  int active() const { return switcher_.active(); }
+
+ private:
+  Policy& inner(int model);
+
+  PolicyEnv env_;  // what the inner policies are built with (no switching.* keys)
+  std::shared_ptr<const ModelLibrary> library_;
+  SwitchingOptions options_;
+  int initial_;
+  DemandSwitcher switcher_;
+  std::map<int, std::unique_ptr<Policy>> inner_;
+  std::vector<ModelSwitch> switches_;
+};
+
+// The `switching` policy and its parameters (switching.policy, library, window_min, q, x,
+// log, confirm_min, initial). gnn and online-play become switching policies when
+// switching.library is set.
+void register_switching_policy(PolicyRegistry& registry);
+// For the gnn and online-play factories: the switching policy over `inner` when the user set
+// switching.library, else nullptr.
+std::unique_ptr<Policy> make_switching_if_asked(const PolicyEnv& env, const std::string& inner);
+
+}  // namespace fleetplay
