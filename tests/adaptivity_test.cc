@@ -180,6 +180,40 @@ TEST(DemandSwitcher, ConfirmationDelaysTheSwitchByThatManyMinutes) {
   EXPECT_GE(c[0].epoch, a[0].epoch + 4);
 }
 
+TEST(RecentDemand, AForecastFillsTheLastLeadEpochsOfTheWindow) {
+  RecentDemand r(60, 2, 4);
+  r.reset({1, 0, 0});
+  // The coming minutes are forecast at two requests each from minute 3 on, none before.
+  r.set_forecast([](double t) { return t >= 180 ? std::vector<double>{0, 0, 1} : std::vector<double>{1, 0, 0}; }, 2);
+  r.add(0, 1);
+  r.add(60, 1);
+  // At 120 s: seen minutes 0, 1 (one request each), forecast minutes 2 (none) and 3 (two).
+  const auto p = r.estimate(120);
+  EXPECT_NEAR(p[0], (1 + 1.0 / 3) / 5, 1e-12);
+  EXPECT_NEAR(p[1], (2 + 1.0 / 3) / 5, 1e-12);
+  EXPECT_NEAR(p[2], (1 + 1.0 / 3) / 5, 1e-12);
+  EXPECT_THROW(r.set_forecast(nullptr, 1), std::invalid_argument);
+  EXPECT_THROW(r.set_forecast([](double) { return std::vector<double>{1}; }, 4), std::invalid_argument);
+}
+
+TEST(DemandSwitcher, AForecastOfTheComingHourSwitchesBeforeTheEstimateCouldSeeIt) {
+  const Levels l;
+  const double theta = q_valid_radius(6, 0.54, 5000, LogBase::kTen);
+  std::vector<const std::vector<double>*> day(60, &l.low);
+  day.resize(120, &l.high);  // the historical model says the same: high from minute 60
+  DemandSwitcher reactive({l.low, l.high}, {"low", "high"}, 60, {30, 2, theta});
+  DemandSwitcher proactive({l.low, l.high}, {"low", "high"}, 60, {30, 2, theta});
+  proactive.set_forecast([&](double t) { return t >= 3600 ? l.high : l.low; }, 20);
+  reactive.reset(0);
+  proactive.reset(0);
+  const auto a = drive(reactive, day, 8), b = drive(proactive, day, 8);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_GT(a[0].epoch, 60);
+  EXPECT_LE(b[0].epoch, 60);  // switched on the forecast, before the first high minute
+  EXPECT_GT(b[0].epoch, 40);  // but not before the coming hour came within reach
+}
+
 TEST(Representatives, AreTheWassersteinMedoids) {
   // Point masses at 0, 1, 2, 10, 11 requests: two groups; their medoids are 1 and 10
   // (10 and 11 tie: the smaller index wins).

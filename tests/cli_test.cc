@@ -262,6 +262,9 @@ TEST(CliSumo, ScheduledDemandSwitchesTheNetworkOnceAndSaysSo) {
   r = testing::run_command(bin + " run --world model --policy gnn --param switching.library=" + dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("holds no model"), std::string::npos) << r.output;
+  r = testing::run_command(bin + " run --world model --policy greedy" + library);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("greedy would ignore it"), std::string::npos) << r.output;
   r = testing::run_command(bin + " run --world model --demand-schedule 0:low,10:nope");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("piece '10:nope'"), std::string::npos) << r.output;

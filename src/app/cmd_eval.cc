@@ -70,6 +70,7 @@ Command add_eval_command(CLI::App& app) {
     spec.policies = policies->empty() ? config.eval_policies : split_list(*policies);
     const PolicyRegistry& registry = fleetplay_policies();
     registry.check(spec.policies, *world);
+    refuse_unused_switching_params(config.params, spec.policies);
     const Scenario scenario = build_scenario(config);
     spec.demands = demands->empty() ? (config.eval_demands.empty() ? scenario.demand_names() : config.eval_demands)
                                     : split_list(*demands);

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -37,10 +38,14 @@ Command add_run_command(CLI::App& app) {
   auto replay = std::make_shared<std::string>();
   auto replay_start = std::make_shared<std::string>();
   auto utc_offset = std::make_shared<double>(-7);
+  auto replay_hours = std::make_shared<double>(0);
   auto routes = std::make_shared<std::string>();
   opts->add_to(*cmd);
   cmd->add_option("--replay", *replay, "replay real trips (trips.csv of import-trips) as the requests instead of sampling");
   cmd->add_option("--replay-start", *replay_start, "local start of the replayed window, \"YYYY-MM-DD HH:MM\"");
+  cmd->add_option("--replay-hours", *replay_hours,
+                  "with --replay: how long to replay, in hours (e.g. 24 for a whole day; default: the scenario's horizon)")
+      ->check(CLI::Range(1.0 / 60, 24.0 * 366));
   cmd->add_option("--utc-offset", *utc_offset, "local time minus UTC in hours for --replay-start (San Francisco 2008: -7)");
   cmd->add_option("--write-routes", *routes,
                   "also write the episode's taxis and requests as a SUMO route file, for SUMO alone to serve");
@@ -63,7 +68,7 @@ Command add_run_command(CLI::App& app) {
   cmd->add_flag("--verbose", *verbose, "log SUMO warnings and teleports");
   cmd->add_option("--out", *out, "folder for results.csv (one row) and SUMO's outputs (tripinfo.xml)");
   return [=] {
-    const ScenarioConfig loaded = opts->load();
+    ScenarioConfig loaded = opts->load();
     // An option that would do nothing is refused: the run must be what the user asked for.
     const bool needs_sumo = *gui || !connect->empty();
     const std::string world_name = !world->empty() ? *world : needs_sumo ? "sumo" : loaded.world;
@@ -78,6 +83,9 @@ Command add_run_command(CLI::App& app) {
     }
     refuse_unless(*gui || (!*gui_quit && gui_delay_option->count() == 0), "--gui-delay and --gui-quit go with --gui");
     refuse_unless(!replay->empty() || replay_start->empty(), "--replay-start goes with --replay");
+    refuse_unless(!replay->empty() || *replay_hours == 0, "--replay-hours goes with --replay");
+    refuse_unless(*replay_hours == 0 || opts->horizon == 0, "--replay-hours and --horizon both set the length: give one");
+    if (*replay_hours > 0) loaded.horizon = std::max(1, static_cast<int>(std::lround(*replay_hours * 3600.0 / loaded.epoch_s)));
     refuse_unless(replay->empty() || !replay_start->empty(), "--replay needs --replay-start \"YYYY-MM-DD HH:MM\"");
     refuse_unless(schedule->empty() || demand->empty(), "--demand-schedule and --demand both choose the demand: give one");
     refuse_unless(schedule->empty() || replay->empty(),
@@ -87,6 +95,7 @@ Command add_run_command(CLI::App& app) {
     const bool sumo_world = world_name == "sumo";
     const PolicyRegistry& registry = fleetplay_policies();
     registry.check({policy_name}, world_name);
+    refuse_unused_switching_params(config.params, {policy_name});
     const Scenario scenario = build_scenario(config);
     std::string level = !schedule->empty() ? *schedule : *demand;
     if (level.empty()) {

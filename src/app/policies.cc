@@ -18,6 +18,19 @@ const PolicyRegistry& fleetplay_policies() {
   return registry;
 }
 
+void refuse_unused_switching_params(const PolicyParams& params, const std::vector<std::string>& policies) {
+  std::string key;
+  for (const auto& [k, v] : params.values)
+    if (k.rfind("switching.", 0) == 0) key = k;
+  if (key.empty()) return;
+  for (const auto& p : policies)
+    if (p == "gnn" || p == "online-play" || p == "switching") return;
+  std::string list;
+  for (const auto& p : policies) list += (list.empty() ? "" : ", ") + p;
+  throw InputError(key + " switches the network of gnn, online-play or switching; " + list +
+                   " would ignore it (choose one of those policies, or drop the parameter)");
+}
+
 std::unique_ptr<World> make_world(const std::string& name, const Scenario& scenario, const SumoWorldOptions& sumo) {
   if (name == "model") return std::make_unique<ModelWorld>(scenario);
   if (name == "sumo") return std::make_unique<SumoWorld>(scenario, sumo);

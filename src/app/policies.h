@@ -12,6 +12,10 @@ namespace fleetplay {
 
 const PolicyRegistry& fleetplay_policies();
 
+// switching.* parameters make gnn and online-play adaptive; for runs of other policies only
+// they would do nothing: InputError then (a user asking for switching must get it).
+void refuse_unused_switching_params(const PolicyParams& params, const std::vector<std::string>& policies);
+
 // The world `name` ("model" or "sumo") of `scenario`; throws InputError for another name.
 std::unique_ptr<World> make_world(const std::string& name, const Scenario& scenario, const SumoWorldOptions& sumo);
 

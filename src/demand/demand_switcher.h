@@ -30,6 +30,11 @@ class DemandSwitcher {
 
   // A new episode on model `initial`: the estimate starts at its centre.
   void reset(int initial);
+  // Proactive switching: the estimate reaches lead_epochs ahead, counted with forecast(t)
+  // (RecentDemand::set_forecast). Kept over reset().
+  void set_forecast(std::function<std::vector<double>(double time_s)> forecast, int lead_epochs) {
+    recent_.set_forecast(std::move(forecast), lead_epochs);
+  }
   // `count` requests entered at time_s.
   void observe(double time_s, int count) { recent_.add(time_s, count); }
   // Re-estimates at now_s (decision epoch `epoch`); returns the switch when one is made.

@@ -29,6 +29,13 @@ void RecentDemand::reset(const std::vector<double>& prior) {
   arrivals_.clear();
 }
 
+void RecentDemand::set_forecast(std::function<std::vector<double>(double)> forecast, int lead_epochs) {
+  if (lead_epochs < 0 || lead_epochs >= window_ || (lead_epochs > 0 && !forecast))
+    throw std::invalid_argument("demand estimate: the forecast lead must be in [0, W) epochs, with a forecast");
+  forecast_ = std::move(forecast);
+  lead_ = lead_epochs;
+}
+
 void RecentDemand::add(double time_s, int count) {
   if (!arrivals_.empty() && time_s < arrivals_.back().first)
     throw std::invalid_argument("demand estimate: arrivals out of time order");
@@ -42,20 +49,25 @@ std::vector<double> RecentDemand::estimate(double now_s) const {
   // Whole epochs of the clock only: the estimate moves once an epoch, not with every
   // decision of a world that decides more often (sliding bins made it flicker).
   const double end = std::floor(now_s / epoch_s_ + 1e-9) * epoch_s_;
-  const double start = end - window_ * epoch_s_;
-  std::vector<int> per_epoch(window_, 0);  // [i] = epoch [start + i*E, start + (i+1)*E)
+  const int seen = window_ - lead_;  // observed epochs; the last lead_ are forecast
+  const double start = end - seen * epoch_s_;
+  std::vector<int> per_epoch(seen, 0);  // [i] = epoch [start + i*E, start + (i+1)*E)
   for (const auto& [t, c] : arrivals_) {
     if (t < start || t >= end) continue;
-    const int i = std::min(window_ - 1, static_cast<int>(std::floor((t - start) / epoch_s_)));
+    const int i = std::min(seen - 1, static_cast<int>(std::floor((t - start) / epoch_s_)));
     per_epoch[i] += c;
   }
   std::vector<double> hist(max_ + 1, 0.0);
-  for (int i = 0; i < window_; ++i) {
+  for (int i = 0; i < seen; ++i) {
     if (start + i * epoch_s_ < -1e-9) {  // begins before time 0: not seen whole, the prior's share
       for (int y = 0; y <= max_; ++y) hist[y] += prior_[y];
     } else {
       hist[std::min(per_epoch[i], max_)] += 1;
     }
+  }
+  for (int i = 0; i < lead_; ++i) {
+    const std::vector<double> f = fit(forecast_(end + i * epoch_s_));
+    for (int y = 0; y <= max_; ++y) hist[y] += f[y];
   }
   const double v = max_ + 1.0;
   for (double& s : hist) s = (s + 1.0 / v) / (1.0 + window_);

@@ -7,7 +7,12 @@
 // Before W epochs have been observed, the missing epochs count with the prior's expected
 // histogram (W * prior): the estimate starts at what the controller believed and moves
 // away from it as fast as a change of demand in mid-run would.
+//
+// Proactive estimates (the paper's future work): with a forecast, the window reaches
+// `lead` epochs past now, those epochs counted with the forecast's p_eta for their time (the
+// historical model of the coming hour), so the estimate anticipates a change it has not seen.
 #include <deque>
+#include <functional>
 #include <vector>
 
 namespace fleetplay {
@@ -25,6 +30,10 @@ class RecentDemand {
   // The estimate at now_s from the W whole epochs of the clock before it:
   // [e - W*epoch_s, e), e = now_s rounded down to a multiple of epoch_s.
   std::vector<double> estimate(double now_s) const;
+  // The forecast p_eta for the epoch starting at time_s, and how many epochs ahead the
+  // window reaches (0: reactive, the default). lead_epochs must be < W.
+  void set_forecast(std::function<std::vector<double>(double time_s)> forecast, int lead_epochs);
+  int lead_epochs() const { return lead_; }
   // `p` smoothed the way estimate() smooths a window whose histogram is W * p: so that a
   // distance to a representative demand does not count the smoothing as a change.
   std::vector<double> smoothed(const std::vector<double>& p) const;
@@ -38,6 +47,8 @@ class RecentDemand {
 
   double epoch_s_;
   int max_, window_;
+  int lead_ = 0;
+  std::function<std::vector<double>(double)> forecast_;
   std::vector<double> prior_;
   std::deque<std::pair<double, int>> arrivals_;  // (time, count), within the window
 };

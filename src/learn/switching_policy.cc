@@ -1,6 +1,7 @@
 #include "learn/switching_policy.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -73,6 +74,16 @@ SwitchingPolicy::SwitchingPolicy(const PolicyEnv& env, std::shared_ptr<const Mod
       options_(options),
       initial_(initial_model(*library_, *env.demand, options.initial)),
       switcher_(centres(*library_), names(*library_), library_->epoch_s(), switcher_options(*library_, options)) {
+  if (!options.hourly_eta.empty()) {
+    const std::vector<std::vector<double>> hourly = options.hourly_eta;
+    const double clock = options.clock_s;
+    switcher_.set_forecast(
+        [hourly, clock](double t) {
+          const long hour = static_cast<long>(std::floor((clock + t) / 3600.0));
+          return hourly[static_cast<size_t>(((hour % 24) + 24) % 24)];
+        },
+        options.lead_epochs);
+  }
   switcher_.reset(initial_);
   inner(initial_);  // a model that does not fit the map fails here, not mid-episode
 }
@@ -125,6 +136,29 @@ std::shared_ptr<const ModelLibrary> cached_library(const std::string& dir) {
   return it->second;
 }
 
+// p_eta of every hour of the day from a demand file's per-hour models h00..h23.
+std::vector<std::vector<double>> hourly_eta(const std::string& path, const StreetGraph& graph) {
+  const std::vector<DemandModel> models = read_demand_file(path, graph);
+  std::vector<std::vector<double>> hourly(24);
+  for (const auto& m : models) {
+    if (m.name.size() != 3 || m.name[0] != 'h' || !std::isdigit(static_cast<unsigned char>(m.name[1])) ||
+        !std::isdigit(static_cast<unsigned char>(m.name[2])))
+      continue;
+    const int h = std::stoi(m.name.substr(1));
+    if (h >= 24) continue;
+    if (std::abs(m.epoch_s - 60.0) > 1e-9)
+      throw InputError(path, 0, "switching.forecast: model " + m.name + " counts requests per " + std::to_string(m.epoch_s) +
+                                    " s; the forecast needs per-minute models");
+    hourly[h] = m.eta.probabilities();
+  }
+  std::string missing;
+  for (int h = 0; h < 24; ++h)
+    if (hourly[h].empty()) missing += (missing.empty() ? "h" : ", h") + std::string(h < 10 ? "0" : "") + std::to_string(h);
+  if (!missing.empty())
+    throw InputError(path, 0, "switching.forecast needs a demand model per hour of the day (import-trips --hours); missing " + missing);
+  return hourly;
+}
+
 std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& inner) {
   const PolicyParams p = env.registry->with_defaults("switching", env.params);
   SwitchingOptions o;
@@ -135,13 +169,26 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
   o.log_base = parse_log_base(p.text("switching.log"));
   o.confirm_epochs = p.number("switching.confirm_min");
   o.initial = p.text("switching.initial");
+  const std::string forecast = p.text("switching.forecast");
+  if (forecast != "none") {
+    o.hourly_eta = hourly_eta(forecast, env.model->graph());
+    o.clock_s = p.number("switching.clock_h") * 3600.0;
+    o.lead_epochs = p.integer("switching.lead_min");
+    if (o.lead_epochs >= o.window_epochs)
+      throw InputError("switching.lead_min (" + std::to_string(o.lead_epochs) + ") must be shorter than switching.window_min (" +
+                       std::to_string(o.window_epochs) + "): the estimate must see some arrivals");
+  }
   const std::string value = p.text("switching.library");
   const std::string dir = value == "auto" ? auto_library(env) : value;
   std::shared_ptr<const ModelLibrary> library = cached_library(dir);
-  if (std::abs(library->epoch_s() - 60.0) > 1e-9 && o.window_epochs > 0) {
-    // window_min counts minutes; the estimate bins by the library's epoch.
-    o.window_epochs = std::max(1, static_cast<int>(std::lround(o.window_epochs * 60.0 / library->epoch_s())));
-    o.confirm_epochs *= 60.0 / library->epoch_s();
+  if (std::abs(library->epoch_s() - 60.0) > 1e-9) {
+    // The options count minutes; the estimate bins by the library's epoch.
+    if (!o.hourly_eta.empty())
+      throw InputError("switching.forecast: the library " + dir + " counts requests per " +
+                       std::to_string(library->epoch_s()) + " s, the forecast's hourly models per minute");
+    const double per_minute = 60.0 / library->epoch_s();
+    o.window_epochs = std::max(1, static_cast<int>(std::lround(o.window_epochs * per_minute)));
+    o.confirm_epochs *= per_minute;
   }
   return std::make_unique<SwitchingPolicy>(env, library, o);
 }
@@ -170,7 +217,12 @@ void register_switching_policy(PolicyRegistry& r) {
                                   "minutes the estimate must call for the same new model before it is switched to"),
           PolicyParamInfo::text("initial", "auto",
                                 "the model of the first decision: a library model's name, or auto: the one of the "
-                                "planning demand (same name, else nearest in requests per hour)")},
+                                "planning demand (same name, else nearest in requests per hour)"),
+          PolicyParamInfo::text("forecast", "none",
+                                "proactive switching: a demand file with a model per hour of the day (h00..h23) whose "
+                                "coming hours fill the last lead_min minutes of the estimate's window; none: reactive"),
+          PolicyParamInfo::number("lead_min", 15, 0, 100000, "with forecast: minutes the estimate reaches ahead"),
+          PolicyParamInfo::number("clock_h", 0, 0, 24, "with forecast: the time of day at time 0, in hours (a replay's start)")},
          false, ""},
         [](const PolicyEnv& env) { return make_switching(env, ""); });
 }
