@@ -271,6 +271,10 @@ TEST(CliSumo, ScheduledDemandSwitchesTheNetworkOnceAndSaysSo) {
   r = testing::run_command(bin + " models --library " + testing::source_dir() + "/models/downtown-3taxis");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("theta = 0.1113"), std::string::npos) << r.output;
+  r = testing::run_command(bin + " models --from low");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("high               25.0     0.3667  outside"), std::string::npos) << r.output;
+  EXPECT_EQ(testing::run_command(bin + " models").exit_code, 2);
 }
 
 TEST(CliSumo, GuiRunsInSumoGui) {

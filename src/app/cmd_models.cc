@@ -17,7 +17,7 @@ namespace {
 
 struct ModelsOptions {
   ScenarioOptions scenario;
-  std::string library, among = "hours", log = "10";
+  std::string library, among = "hours", log = "10", from;
   int choose = 0;
   double q = 0.54, x = 5000;
   bool names_only = false;
@@ -102,6 +102,22 @@ int choose(const ModelsOptions& o) {
   return 0;
 }
 
+// W1 from one demand model of the scenario to each of its default levels (Table II's columns).
+int distances(const ModelsOptions& o) {
+  const Scenario scenario = build_scenario(o.scenario.load());
+  const DemandModel& reference = scenario.demand(o.from);
+  const double theta = q_valid_radius(reference.max_per_epoch(), o.q, o.x, parse_log_base(o.log));
+  std::printf("W1 from %s (%s) to each demand level of %s; theta = %.4f (%s, q = %g, X = %g)\n", o.from.c_str(),
+              scenario.name.c_str(), scenario.name.c_str(), theta, log_base_name(parse_log_base(o.log)), o.q, o.x);
+  std::printf("%-12s %10s %10s  %s\n", "demand", "req/hour", "W1", "");
+  for (const std::string& name : scenario.demand_names()) {
+    const DemandModel& d = scenario.demand(name);
+    const double w = wasserstein1(reference.eta.probabilities(), d.eta.probabilities());
+    std::printf("%-12s %10.1f %10.4f  %s\n", name.c_str(), d.requests_per_hour(), w, w < theta ? "inside" : "outside");
+  }
+  return 0;
+}
+
 }  // namespace
 
 Command add_models_command(CLI::App& app) {
@@ -112,14 +128,17 @@ Command add_models_command(CLI::App& app) {
                                            "between their centres and the q-valid radius");
   cmd->add_option("--choose", o->choose, "choose K representative demands among the scenario's models (W1 medoids)")
       ->check(CLI::Range(1, 40));
+  cmd->add_option("--from", o->from, "W1 from this demand model of the scenario (--config) to each of its levels");
   cmd->add_option("--among", o->among, "with --choose: comma-separated demand models, or hours (every hNN model)");
   cmd->add_flag("--names", o->names_only, "with --choose: print only the chosen names, one a line (for scripts)");
-  cmd->add_option("--q", o->q, "with --library: the radius's q")->check(CLI::Range(1e-6, 1 - 1e-6));
-  cmd->add_option("--x", o->x, "with --library: the radius's X (data points)")->check(CLI::PositiveNumber);
-  cmd->add_option("--log", o->log, "with --library: log base of the radius formula, 10 or e")->check(CLI::IsMember({"10", "e"}));
-  cmd->add_option("--config", o->scenario.config, "with --choose: scenario file (TOML); default: the embedded downtown grid");
+  cmd->add_option("--q", o->q, "with --library or --from: the radius's q")->check(CLI::Range(1e-6, 1 - 1e-6));
+  cmd->add_option("--x", o->x, "with --library or --from: the radius's X (data points)")->check(CLI::PositiveNumber);
+  cmd->add_option("--log", o->log, "with --library or --from: log base of the radius formula, 10 or e")->check(CLI::IsMember({"10", "e"}));
+  cmd->add_option("--config", o->scenario.config, "with --choose or --from: scenario file (TOML); default: the embedded downtown grid");
   return [o] {
-    if (o->library.empty() == (o->choose == 0)) throw InputError("models: give --library DIR or --choose K");
+    const int modes = !o->library.empty() + (o->choose > 0) + !o->from.empty();
+    if (modes != 1) throw InputError("models: give one of --library DIR, --choose K or --from LEVEL");
+    if (!o->from.empty()) return distances(*o);
     return o->library.empty() ? choose(*o) : list_library(*o);
   };
 }
