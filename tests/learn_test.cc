@@ -505,6 +505,20 @@ TEST(Switching, StationaryDemandNeverSwitchesWithAnHourLongWindow) {
         ADD_FAILURE() << level << " seed " << seed << ": switch at epoch " << s.epoch << " " << s.from << " -> " << s.to;
 }
 
+TEST(Switching, OffKeepsTheNetworkBesideTheSwitchingPolicy) {
+  SwitchingRun r;
+  ModelWorld world(r.scenario);
+  PolicyEnv env = policy_env(r.scenario, world, r.scenario.demand("low"), 1);
+  env.params.set("switching.library", testing::source_dir() + "/models/default");
+  env.params.set("online-play.samples", "10");
+  EXPECT_NE(dynamic_cast<SwitchingPolicy*>(r.registry.make("online-play", env).get()), nullptr);
+  EXPECT_NE(dynamic_cast<SwitchingPolicy*>(r.registry.make("switching", env).get()), nullptr);
+  env.params.set("online-play.switching", "off");
+  EXPECT_EQ(dynamic_cast<SwitchingPolicy*>(r.registry.make("online-play", env).get()), nullptr);
+  env.params.set("gnn.switching", "off");
+  EXPECT_EQ(dynamic_cast<SwitchingPolicy*>(r.registry.make("gnn", env).get()), nullptr);
+}
+
 TEST(ModelLibrary, ListsModelsByRateAndRefusesWhatIsNotALibrary) {
   const ModelLibrary library = ModelLibrary::load(testing::source_dir() + "/models/downtown-3taxis");
   ASSERT_EQ(library.models().size(), 3u);

@@ -23,8 +23,10 @@ void refuse_unused_switching_params(const PolicyParams& params, const std::vecto
   for (const auto& [k, v] : params.values)
     if (k.rfind("switching.", 0) == 0) key = k;
   if (key.empty()) return;
-  for (const auto& p : policies)
-    if (p == "gnn" || p == "online-play" || p == "switching") return;
+  for (const auto& p : policies) {
+    const bool off = params.has(p + ".switching") && params.text(p + ".switching") == "off";
+    if (p == "switching" || ((p == "gnn" || p == "online-play") && !off)) return;
+  }
   std::string list;
   for (const auto& p : policies) list += (list.empty() ? "" : ", ") + p;
   throw InputError(key + " switches the network of gnn, online-play or switching; " + list +

@@ -164,8 +164,13 @@ void register_learned_policies(PolicyRegistry& r) {
   const PolicyParamInfo model = PolicyParamInfo::text(
       "model", "auto", "model directory (fleetplay train --out), a folder of them by level (DIR/LEVEL), or auto: "
       "models/MAP-MTAXIS/LEVEL of the data folder");
+  const PolicyParamInfo switching = PolicyParamInfo::choice(
+      "switching", "auto", {"auto", "off"},
+      "auto: change networks by Wasserstein distance when switching.library is set (Sec. III-C); off: keep this "
+      "one (a fixed-network baseline beside the switching policy)");
   r.add({"gnn", "graph-convolution approximation of one-agent-at-a-time rollout, trained offline (Sec. III-B)",
-         {model, PolicyParamInfo::number("batch", 32, 1, 4096, "states per batched forward in a lookahead")}, true, ""},
+         {model, PolicyParamInfo::number("batch", 32, 1, 4096, "states per batched forward in a lookahead"), switching},
+         true, ""},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
           if (auto switching = make_switching_if_asked(env, "gnn")) return switching;
           return make_gnn(env, env.params.text("gnn.model"), env.params.integer("gnn.batch"));
@@ -173,6 +178,7 @@ void register_learned_policies(PolicyRegistry& r) {
   std::vector<PolicyParamInfo> online = lookahead_params(200, 10);
   online.insert(online.begin(), model);
   online.push_back(PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead trajectories per batched GNN forward"));
+  online.push_back(switching);
   r.add({"online-play", "one-agent-at-a-time rollout with the GNN as its base policy (online play, Sec. III-A2)",
          online, false, ""},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {

@@ -196,7 +196,7 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
 }  // namespace
 
 std::unique_ptr<Policy> make_switching_if_asked(const PolicyEnv& env, const std::string& inner) {
-  if (!env.params.has("switching.library")) return nullptr;
+  if (!env.params.has("switching.library") || env.params.text(inner + ".switching") == "off") return nullptr;
   return make_switching(env, inner);
 }
 
