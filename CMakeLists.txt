@@ -68,6 +68,7 @@ add_library(fleetplay_core STATIC
   src/run/results_writer.cc
   src/run/requests_writer.cc
   src/run/switches_writer.cc
+  src/run/hourly_report.cc
   src/run/eval_failures.cc
   src/run/eval_store.cc
   src/run/chart.cc

@@ -10,6 +10,7 @@
 #include "demand/hourly_demand.h"
 #include "run/demand_schedule.h"
 #include "run/evaluation.h"
+#include "run/hourly_report.h"
 #include "run/replay.h"
 #include "run/requests_writer.h"
 #include "run/results_writer.h"
@@ -107,6 +108,7 @@ Command add_run_command(CLI::App& app) {
     const DemandModel& d = demand_schedule.first();
     const uint64_t seed = episode_seed(config.seed, 0);
     EpisodeDraw draw = draw_episode(scenario, demand_schedule, seed);
+    double replay_clock_s = 0;  // a replay's local time of day at time 0
     if (!replay->empty()) {
       int y, mo, day, h, mi;
       if (std::sscanf(replay_start->c_str(), "%d-%d-%d %d:%d", &y, &mo, &day, &h, &mi) != 5)
@@ -114,6 +116,7 @@ Command add_run_command(CLI::App& app) {
       char date[16];
       std::snprintf(date, sizeof date, "%04d-%02d-%02d", y, mo, day);
       const double start = local_midnight(date, *utc_offset) + h * 3600.0 + mi * 60.0;
+      replay_clock_s = h * 3600.0 + mi * 60.0;
       draw = replay_draw(scenario, read_trips_csv(*replay, scenario.graph->num_nodes()), start, seed);
     }
     if (!routes->empty()) write_sumo_routes(*routes, scenario, draw, config.sumo.vtype);
@@ -133,6 +136,11 @@ Command add_run_command(CLI::App& app) {
     const std::unique_ptr<Policy> p = registry.make(policy_name, policy_env(scenario, *world_impl, d, threads));
     EpisodeOptions episode;
     episode.seed = seed;
+    // Runs over two simulated hours report every hour (requests, memory, wall time).
+    double clock_s = -1;
+    if (!replay->empty()) clock_s = std::fmod(replay_clock_s, 86400.0);
+    HourlyReport hourly(scenario.epoch_s, clock_s, stdout);
+    if (scenario.horizon * scenario.epoch_s > 2 * 3600.0) episode.observers.push_back(&hourly);
     episode.progress = Progress::stderr_is_terminal();  // an epoch counter for long runs
     EpisodeResult r;
     int exit_code = 0;
