@@ -65,18 +65,28 @@ int main(int argc, char** argv) {
     std::vector<int> members;  // into `all`
   };
   const std::vector<Library> libraries = {{"low,high", {0, 2}}, {"low,medium,high", {0, 1, 2}}};
-  std::printf("| library | log | theta | W min | confirm min | false switches/h low | medium | high | "
+  std::printf("| library | log | theta | W min | confirm min | hold min | false switches/h low | medium | high | "
               "low->high: leaves low (min, mean) | first switch (mean) | p90 | switches in the hour after |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& lib : libraries) {
     std::vector<std::vector<double>> centres;
     std::vector<std::string> names;
     for (int i : lib.members) centres.push_back(all[i].eta), names.push_back(all[i].name);
     for (LogBase base : {LogBase::kTen, LogBase::kE}) {
       const double theta = q_valid_radius(b, 0.54, 5000, base);
-      for (int window : {10, 20, 30, 45, 60}) {
-        for (double confirm : {0.0, 2.0, 5.0}) {
-          DemandSwitcher switcher(centres, names, 60.0, {window, confirm, theta});
+      struct Setting {
+        int window;
+        double confirm, hold;
+      };
+      std::vector<Setting> settings;
+      for (int window : {10, 20, 30, 45, 60})
+        for (double confirm : {0.0, 2.0, 5.0}) settings.push_back({window, confirm, 0});
+      for (double hold : {15.0, 30.0}) settings.push_back({30, 2, hold});
+      for (const Setting& st : settings) {
+        const int window = st.window;
+        const double confirm = st.confirm;
+        {
+          DemandSwitcher switcher(centres, names, 60.0, {window, confirm, theta, st.hold});
           Rng rng(mix_seed(1, static_cast<uint64_t>(window * 100 + confirm)));
           double per_hour[3];
           for (int level = 0; level < 3; ++level) {
@@ -104,8 +114,8 @@ int main(int argc, char** argv) {
             switch_sum += first < 0 ? 60 : first;
           }
           std::sort(firsts.begin(), firsts.end());
-          std::printf("| %s | %s | %.4f | %d | %g | %.3f | %.3f | %.3f | %.1f | %.1f | %d | %.2f |\n", lib.name.c_str(),
-                      log_base_name(base), theta, window, confirm, per_hour[0], per_hour[1], per_hour[2],
+          std::printf("| %s | %s | %.4f | %d | %g | %g | %.3f | %.3f | %.3f | %.1f | %.1f | %d | %.2f |\n", lib.name.c_str(),
+                      log_base_name(base), theta, window, confirm, st.hold, per_hour[0], per_hour[1], per_hour[2],
                       left ? leave_sum / left : -1.0, switch_sum / changes, firsts[firsts.size() * 9 / 10],
                       count_sum / changes);
         }

@@ -180,6 +180,25 @@ TEST(DemandSwitcher, ConfirmationDelaysTheSwitchByThatManyMinutes) {
   EXPECT_GE(c[0].epoch, a[0].epoch + 4);
 }
 
+TEST(DemandSwitcher, HoldKeepsANewModelForThatLongWhateverTheEstimateDoes) {
+  const Levels l;
+  // A short window: a burst of high demand, then low again, switches there and back...
+  std::vector<const std::vector<double>*> burst(30, &l.low);
+  burst.resize(45, &l.high);
+  burst.resize(120, &l.low);
+  const double theta = q_valid_radius(6, 0.54, 5000, LogBase::kTen);
+  DemandSwitcher free_to_flap({l.low, l.high}, {"low", "high"}, 60, {10, 0, theta, 0});
+  DemandSwitcher holding({l.low, l.high}, {"low", "high"}, 60, {10, 0, theta, 120});
+  free_to_flap.reset(0);
+  holding.reset(0);
+  const auto a = drive(free_to_flap, burst, 9), b = drive(holding, burst, 9);
+  ASSERT_GE(a.size(), 2u);
+  EXPECT_EQ(a[1].to, "low");
+  // ... unless the model is held: the first switch is the same, the way back waits.
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0].epoch, a[0].epoch);
+}
+
 TEST(RecentDemand, AForecastFillsTheLastLeadEpochsOfTheWindow) {
   RecentDemand r(60, 2, 4);
   r.reset({1, 0, 0});

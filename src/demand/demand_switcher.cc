@@ -35,6 +35,7 @@ void DemandSwitcher::reset(int initial) {
   recent_.reset(raw_[initial]);
   estimate_ = centres_[initial];
   pending_ = -1;
+  last_switch_s_ = -1e300;
 }
 
 double DemandSwitcher::distance(int i) const { return wasserstein1(estimate_, centres_[i]); }
@@ -50,7 +51,8 @@ std::optional<ModelSwitch> DemandSwitcher::update(int epoch, double now_s) {
       if (d < best - 1e-12) best = d, wanted = i;
     }
   }
-  if (wanted == active_) {
+  const bool holding = now_s - last_switch_s_ < options_.hold_epochs * recent_.epoch_s() - 1e-9;
+  if (wanted == active_ || holding) {
     pending_ = -1;
     return std::nullopt;
   }
@@ -59,6 +61,7 @@ std::optional<ModelSwitch> DemandSwitcher::update(int epoch, double now_s) {
   ModelSwitch s{epoch, now_s, names_[active_], names_[wanted], d_active, distance(wanted), options_.radius};
   active_ = wanted;
   pending_ = -1;
+  last_switch_s_ = now_s;
   return s;
 }
 

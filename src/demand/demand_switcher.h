@@ -4,7 +4,9 @@
 // observed arrivals (RecentDemand). The active model is kept while
 //   d_W(estimate, active centre) < theta;
 // outside, the model with the nearest centre is called for, and switched to once it has been
-// called for `confirm_epochs` epochs in a row (hysteresis; 0: at once). Centres are compared
+// called for `confirm_epochs` epochs in a row (hysteresis; 0: at once), and no sooner than
+// `hold_epochs` after the previous switch (against flapping between overlapping sets when
+// the estimate hovers at a boundary). Centres are compared
 // smoothed like the estimate, so the smoothing itself is never a change of demand.
 #include <optional>
 #include <string>
@@ -19,6 +21,7 @@ struct SwitcherOptions {
   int window_epochs = 30;      // W, in epochs of the centres' length
   double confirm_epochs = 0;   // hysteresis
   double radius = 0.111;       // theta
+  double hold_epochs = 0;      // the least time on a model after a switch
 };
 
 class DemandSwitcher {
@@ -55,6 +58,7 @@ class DemandSwitcher {
   int active_ = 0;
   std::vector<double> estimate_;
   int pending_ = -1;  // the model called for, not yet switched to
+  double last_switch_s_ = -1e300;
   double pending_since_s_ = 0;
 };
 

@@ -61,6 +61,7 @@ SwitcherOptions switcher_options(const ModelLibrary& library, const SwitchingOpt
   SwitcherOptions s;
   s.window_epochs = o.window_epochs;
   s.confirm_epochs = o.confirm_epochs;
+  s.hold_epochs = o.hold_epochs;
   s.radius = q_valid_radius(library.max_per_epoch(), o.q, o.data_points, o.log_base);
   return s;
 }
@@ -168,6 +169,7 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
   o.data_points = p.number("switching.x");
   o.log_base = parse_log_base(p.text("switching.log"));
   o.confirm_epochs = p.number("switching.confirm_min");
+  o.hold_epochs = p.number("switching.hold_min");
   o.initial = p.text("switching.initial");
   const std::string forecast = p.text("switching.forecast");
   if (forecast != "none") {
@@ -189,6 +191,7 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
     const double per_minute = 60.0 / library->epoch_s();
     o.window_epochs = std::max(1, static_cast<int>(std::lround(o.window_epochs * per_minute)));
     o.confirm_epochs *= per_minute;
+    o.hold_epochs *= per_minute;
   }
   return std::make_unique<SwitchingPolicy>(env, library, o);
 }
@@ -213,6 +216,8 @@ void register_switching_policy(PolicyRegistry& r) {
           PolicyParamInfo::number("q", 0.54, 1e-6, 1 - 1e-6, "probability the q-valid radius holds the demand"),
           PolicyParamInfo::number("x", 5000, 1, 1e12, "data points X of the radius formula"),
           PolicyParamInfo::choice("log", "10", {"10", "e"}, "log base of the radius formula"),
+          PolicyParamInfo::number("hold_min", 15, 0, 100000,
+                                  "minutes on a model after a switch before the next may come (against flapping)"),
           PolicyParamInfo::number("confirm_min", 2, 0, 100000,
                                   "minutes the estimate must call for the same new model before it is switched to"),
           PolicyParamInfo::text("initial", "auto",

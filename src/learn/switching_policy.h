@@ -25,6 +25,7 @@ struct SwitchingOptions {
   double q = 0.54, data_points = 5000;  // the radius's q and X
   LogBase log_base = LogBase::kTen;
   double confirm_epochs = 2;  // hysteresis (DemandSwitcher), in library epochs
+  double hold_epochs = 15;
   std::string initial = "auto";  // a model's name, or auto: the one of the planning demand
   // Proactive switching: p_eta of each hour of the day (24, empty: reactive), the time of
   // day at time 0 (seconds after midnight) and how far ahead the estimate reaches.
@@ -59,7 +60,7 @@ class SwitchingPolicy : public Policy {
 };
 
 // The `switching` policy and its parameters (switching.policy, library, window_min, q, x,
-// log, confirm_min, initial; forecast, lead_min, clock_h for proactive switching). gnn and online-play become switching policies when
+// log, confirm_min, hold_min, initial; forecast, lead_min, clock_h for proactive switching). gnn and online-play become switching policies when
 // switching.library is set.
 void register_switching_policy(PolicyRegistry& registry);
 // For the gnn and online-play factories: the switching policy over `inner` when the user set
