@@ -74,14 +74,15 @@ def main():
     marks = []
     for i, (label, _, sw) in enumerate(runs):
         for m, a, b in sw:
-            marks.append("set arrow from %.3f, graph 0 to %.3f, graph 0.08 nohead lc %d lw 2" % (m / 60.0, m / 60.0, i + 1))
+            marks.append("set arrow from %.3f, graph %.3f to %.3f, graph %.3f nohead lc %d lw 2" %
+                         (m / 60.0, 0.02 * i, m / 60.0, 0.02 * i + 0.05, i + 1))
     xt = ", ".join('"%02d" %d' % ((start + h) % 24, h) for h in range(0, len(hours) + 1, 2))
     plots = ", ".join("'day.dat' using ($1+0.5):%d with linespoints lc %d title '%s'" % (i + 2, i + 1, label)
                       for i, (label, _, _) in enumerate(runs))
     with open(os.path.join(out, "day.gp"), "w") as g:
         g.write("set terminal pngcairo size 1100,500\nset output 'chart.png'\n")
-        g.write("set xlabel 'hour of day (switches marked at the bottom, in the run\\'s colour)'\n")
-        g.write("set ylabel 'mean wait per request (min)'\nset key top left\nset grid\n")
+        g.write('set xlabel "hour of day (switches marked at the bottom in the colour of their run)"\n')
+        g.write("set ylabel 'mean wait per request (min, log scale)'\nset logscale y\nset key outside right\nset grid\n")
         g.write("set xtics (%s)\n" % xt)
         g.write("\n".join(marks) + "\n")
         g.write("plot " + plots + "\n")
