@@ -91,6 +91,11 @@ Command add_run_command(CLI::App& app) {
     refuse_unless(schedule->empty() || demand->empty(), "--demand-schedule and --demand both choose the demand: give one");
     refuse_unless(schedule->empty() || replay->empty(),
                   "--demand-schedule samples requests, --replay replays real ones: give one");
+    // Proactive switching on a replay: the forecast's clock is the replay's, unless given.
+    int start_h = 0, start_mi = 0;
+    if (!replay->empty() && std::sscanf(replay_start->c_str(), "%*d-%*d-%*d %d:%d", &start_h, &start_mi) == 2 &&
+        loaded.params.has("switching.forecast") && !loaded.params.has("switching.clock_h"))
+      loaded.params.set("switching.clock_h", start_h + start_mi / 60.0);
     const ScenarioConfig config = for_world(loaded, world_name);
     const std::string policy_name = policy->empty() ? config.policy : *policy;
     const bool sumo_world = world_name == "sumo";

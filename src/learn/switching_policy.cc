@@ -227,7 +227,7 @@ void register_switching_policy(PolicyRegistry& r) {
                                 "proactive switching: a demand file with a model per hour of the day (h00..h23) whose "
                                 "coming hours fill the last lead_min minutes of the estimate's window; none: reactive"),
           PolicyParamInfo::number("lead_min", 15, 0, 100000, "with forecast: minutes the estimate reaches ahead"),
-          PolicyParamInfo::number("clock_h", 0, 0, 24, "with forecast: the time of day at time 0, in hours (a replay's start)")},
+          PolicyParamInfo::number("clock_h", 0, 0, 24, "with forecast: the time of day at time 0, in hours (run --replay sets it from --replay-start)")},
          false, ""},
         [](const PolicyEnv& env) { return make_switching(env, ""); });
 }
