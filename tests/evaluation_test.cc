@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "config/scenario_config.h"
+#include <filesystem>
+
+#include "run/chart.h"
 #include "run/episode.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
@@ -11,6 +14,29 @@ namespace {
 
 Scenario default_scenario() {
   return build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+}
+
+// The chart goes through gnuplot without a shell: quotes in the folder or the title are text.
+TEST(Chart, AFolderAndTitleWithQuotesStillGetTheirChart) {
+  const std::string dir = testing::temp_dir("chart") + "/it's \"quoted\"";
+  std::filesystem::create_directories(dir);
+  std::vector<ResultRow> rows;
+  for (const char* policy : {"greedy", "rollout"})
+    for (int e = 0; e < 2; ++e) {
+      ResultRow r;
+      r.scenario = "s";
+      r.world = "model";
+      r.demand = "low";
+      r.policy = policy;
+      r.episode = e;
+      r.total_wait_min = policy[0] == 'g' ? 10 + e : 5 + e;
+      rows.push_back(r);
+    }
+  std::string message;
+  const bool ok = write_chart(rows, dir, "a \"title\" with 'quotes' and a \\", &message);
+  if (message.find("gnuplot not found") != std::string::npos) GTEST_SKIP() << message;
+  EXPECT_TRUE(ok) << message;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/chart.png")) << message;
 }
 
 TEST(Episode, WaitsAddUpToTheTotalCost) {

@@ -7,8 +7,27 @@
 #include <fstream>
 
 #include "run/results_writer.h"
+#include "util/subprocess.h"
 
 namespace fleetplay {
+namespace {
+
+// Gnuplot string literals: '' inside '...'; \\ and \" inside "...".
+std::string gp_single(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+std::string gp_double(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
 
 bool write_chart(const std::vector<ResultRow>& rows, const std::string& dir, const std::string& title,
                  std::string* message) {
@@ -38,22 +57,23 @@ bool write_chart(const std::vector<ResultRow>& rows, const std::string& dir, con
   dat.close();
   std::ofstream gp(dir + "/chart.gp");
   gp << "set terminal pngcairo size 900,520 font 'sans,11'\n"
-     << "set output '" << dir << "/chart.png'\n"
-     << "set title \"" << title << "\" noenhanced\n"
+     << "set output " << gp_single(dir + "/chart.png") << "\n"
+     << "set title " << gp_double(title) << " noenhanced\n"
      << "set ylabel 'normalised total wait (0 = best, 1 = worst)'\n"
      << "set xlabel 'demand level (min / max mean total wait)'\n"
      << "set yrange [0:1.15]\nset style data histograms\nset style histogram clustered gap 1\n"
      << "set style fill solid 0.85 border -1\nset boxwidth 0.9\nset key outside right top noenhanced\n"
      << "set grid ytics\nset xtics noenhanced\n"
-     << "plot for [i=2:" << policies.size() + 1 << "] '" << dir << "/chart.dat' using i:xtic(1) title columnheader(i)\n";
+     << "plot for [i=2:" << policies.size() + 1 << "] " << gp_single(dir + "/chart.dat") << " using i:xtic(1) title columnheader(i)\n";
   gp.close();
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+  // posix_spawn (util/subprocess), never a shell: the folder's name is not quoted for one.
+  const SubprocessResult r = run_subprocess({"gnuplot", dir + "/chart.gp"});
+  if (!r.started) {
     if (message) *message = "gnuplot not found: wrote chart.dat and chart.gp but no chart.png";
     return false;
   }
-  const std::string cmd = "gnuplot '" + dir + "/chart.gp' 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    if (message) *message = "gnuplot failed on " + dir + "/chart.gp";
+  if (r.exit_code != 0) {
+    if (message) *message = "gnuplot failed on " + dir + "/chart.gp: " + r.output;
     return false;
   }
   return true;

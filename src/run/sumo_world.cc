@@ -94,7 +94,10 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   dropoff_s_ = 0;
   try {
     dropoff_s_ = std::atof(sumo_->vtype_parameter(options_.vtype, "device.taxi.dropOffDuration").c_str());
-  } catch (const SumoError&) {
+  } catch (const SumoError& e) {
+    // Said, not swallowed: trip times would then leave out the drop-off.
+    std::fprintf(stderr, "fleetplay: warning: cannot read vType %s's device.taxi.dropOffDuration (%s); planning "
+                 "with a drop-off of 0 s\n", options_.vtype.c_str(), e.what());
   }
   // The hub: a street of the busiest junction. SUMO can drive between two streets when both
   // reach it and are reached from it (its strongly connected part, turn restrictions and
