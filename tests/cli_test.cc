@@ -277,6 +277,23 @@ TEST(CliSumo, ScheduledDemandSwitchesTheNetworkOnceAndSaysSo) {
   EXPECT_EQ(testing::run_command(bin + " models").exit_code, 2);
 }
 
+// --write-routes: a well-formed route file (ids escaped by pugixml) that SUMO alone serves.
+TEST(CliSumo, WrittenRoutesAreServedBySumoAlone) {
+  const std::string dir = testing::temp_dir("cli_routes");
+  auto r = testing::run_command(testing::fleetplay_bin() + " run --world model --demand high --horizon 20 --write-routes " +
+                                dir + "/episode.rou.xml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string xml = testing::read_file(dir + "/episode.rou.xml");
+  EXPECT_EQ(count_of(xml, "<vehicle "), 3) << xml;
+  EXPECT_NE(xml.find("<ride from="), std::string::npos) << xml;
+  const std::string src = testing::source_dir();
+  r = testing::run_command("sumo --no-step-log -n " + src + "/nets/downtown.net.xml -a " + src +
+                           "/sumo_scenarios/taxi.vtype.xml -r " + dir + "/episode.rou.xml --device.taxi.dispatch-algorithm "
+                           "greedyClosest --end 3600 --tripinfo-output " + dir + "/tripinfo.xml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GE(count_of(testing::read_file(dir + "/tripinfo.xml"), "<personinfo "), 1);
+}
+
 TEST(CliSumo, GuiRunsInSumoGui) {
   if (testing::run_command("command -v xvfb-run && command -v sumo-gui").exit_code != 0)
     GTEST_SKIP() << "xvfb-run or sumo-gui is not installed (tools/setup.sh installs them)";

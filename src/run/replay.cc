@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
+
+#include <pugixml.hpp>
 
 #include "graph/projection.h"
 #include "run/ride_edges.h"
@@ -43,27 +46,40 @@ void write_sumo_routes(const std::string& path, const Scenario& scenario, const 
                        const std::string& vtype) {
   const StreetGraph& g = *scenario.graph;
   const std::vector<int> in_edge = parking_edges(g);
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "cannot write the route file");
-  out << "<routes>\n";
+  auto number = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  // pugixml escapes ids and types (a SUMO id may hold '&' or '"'); numbers as before.
+  pugi::xml_document doc;
+  pugi::xml_node routes = doc.append_child("routes");
   for (size_t l = 0; l < draw.taxi_nodes.size(); ++l) {
     const GraphEdge& e = g.edge(in_edge[draw.taxi_nodes[l]]);
-    out << "    <vehicle id=\"taxi" << l << "\" type=\"" << vtype << "\" depart=\"0\">\n"
-        << "        <route edges=\"" << e.id << "\"/>\n"
-        << "        <stop lane=\"" << e.id << "_0\" endPos=\"" << parking_position(e)
-        << "\" parking=\"true\" duration=\"1000000\"/>\n    </vehicle>\n";
+    pugi::xml_node v = routes.append_child("vehicle");
+    v.append_attribute("id") = ("taxi" + std::to_string(l)).c_str();
+    v.append_attribute("type") = vtype.c_str();
+    v.append_attribute("depart") = "0";
+    v.append_child("route").append_attribute("edges") = e.id.c_str();
+    pugi::xml_node stop = v.append_child("stop");
+    stop.append_attribute("lane") = (e.id + "_0").c_str();
+    stop.append_attribute("endPos") = number(parking_position(e)).c_str();
+    stop.append_attribute("parking") = "true";
+    stop.append_attribute("duration") = "1000000";
   }
   for (size_t k = 0; k < draw.arrivals.size(); ++k)
     for (const Request& r : draw.arrivals[k]) {
       const RideEdges edges = ride_edges(g, r.pickup, r.dropoff, in_edge);
-      const GraphEdge& from = g.edge(edges.pickup_edge);
-      const GraphEdge& to = g.edge(edges.dropoff_edge);
-      out << "    <person id=\"req" << r.id << "\" depart=\"" << k * scenario.epoch_s << "\" departPos=\""
-          << edges.pickup_pos << "\">\n"
-          << "        <ride from=\"" << from.id << "\" to=\"" << to.id << "\" lines=\"taxi\"/>\n"
-          << "    </person>\n";
+      pugi::xml_node p = routes.append_child("person");
+      p.append_attribute("id") = ("req" + std::to_string(r.id)).c_str();
+      p.append_attribute("depart") = number(k * scenario.epoch_s).c_str();
+      p.append_attribute("departPos") = number(edges.pickup_pos).c_str();
+      pugi::xml_node ride = p.append_child("ride");
+      ride.append_attribute("from") = g.edge(edges.pickup_edge).id.c_str();
+      ride.append_attribute("to") = g.edge(edges.dropoff_edge).id.c_str();
+      ride.append_attribute("lines") = "taxi";
     }
-  out << "</routes>\n";
+  if (!doc.save_file(path.c_str(), "    ")) throw InputError(path, 0, "cannot write the route file");
 }
 
 }  // namespace fleetplay
