@@ -22,6 +22,22 @@ class ModelTest : public ::testing::Test {
   }
 };
 
+TEST_F(ModelTest, IllegalControlsAreCountedAsStepWouldDropThem) {
+  State x = initial_state({0, 0, 4});
+  Request r;
+  r.id = x.next_request_id++;
+  r.pickup = 0, r.dropoff = 8;
+  x.outstanding.push_back(r);
+  // Legal: taxi 0 boards the only request, taxi 2 moves to a neighbour.
+  EXPECT_EQ(model.illegal_controls(x, {Control::pickup(), Control::stay(), Control::move(5)}), 0);
+  // Taxi 1 boards the same request after taxi 0: nothing left. Taxi 2 moves to a non-neighbour.
+  EXPECT_EQ(model.illegal_controls(x, {Control::pickup(), Control::pickup(), Control::move(0)}), 2);
+  // A busy taxi's control is ignored, not illegal.
+  x.agents[2].tau = 3;
+  x.agents[2].dropoff = 8;
+  EXPECT_EQ(model.illegal_controls(x, {Control::stay(), Control::stay(), Control::move(0)}), 0);
+}
+
 TEST_F(ModelTest, ArrivalCountsInTheStepItArrives) {
   State s = initial_state({0});
   EXPECT_EQ(model.step(s, {Control::stay()}, {req(8, 0)}), 1);

@@ -77,6 +77,24 @@ bool PlanningModel::is_legal(const State& state, int l, const Control& c) const 
   return false;
 }
 
+int PlanningModel::illegal_controls(const State& state, const Controls& controls) const {
+  State left;  // the requests still waiting as the agents board in order, as step() does
+  left.outstanding = state.outstanding;
+  int illegal = 0;
+  for (size_t l = 0; l < state.agents.size() && l < controls.size(); ++l) {
+    const Agent& a = state.agents[l];
+    if (!a.available()) continue;
+    const Control& c = controls[l];
+    if (c.type == ControlType::kMove && graph_->edge_between(a.node, c.target) < 0) ++illegal;
+    if (c.type == ControlType::kPickup) {
+      const int i = pickup_index(left, a.node, c.target);
+      if (i < 0) ++illegal;
+      else left.outstanding.erase(left.outstanding.begin() + i);
+    }
+  }
+  return illegal;
+}
+
 void PlanningModel::legal_controls(const State& state, int l, bool pickup_allowed,
                                    Controls& out) const {
   out.clear();

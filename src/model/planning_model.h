@@ -43,6 +43,10 @@ class PlanningModel {
 
   // Whether `c` is a legal control for agent `l` in `state` (Sec. II-C).
   bool is_legal(const State& state, int l, const Control& c) const;
+  // How many available agents' controls step() could not carry out (no such street, no
+  // request left to board after the earlier agents' pickups): a policy bug, which step()
+  // turns into "stay". The worlds count them into EpisodeResult::illegal_controls.
+  int illegal_controls(const State& state, const Controls& controls) const;
   // U^l(x): stay, a move to each neighbour, and pickup (oldest request) when one waits at
   // the agent's node and `pickup_allowed`. An unavailable agent gets {stay} (its forced
   // move needs no decision).

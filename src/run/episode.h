@@ -28,6 +28,8 @@ struct EpisodeResult {
   int teleports = 0;               // taxis the world moved on its own (SUMO's teleports)
   int unhonoured_controls = 0;     // controls the world could not carry out as given (SUMO:
                                    // moves parked elsewhere, dispatches it refused)
+  int illegal_controls = 0;        // controls the planning model does not allow (a policy bug;
+                                   // the taxi stays): tests require 0
   double total_wait_min = 0;       // the paper's cost, in minutes
   std::vector<double> waits_min;   // per accepted request (unserved: until the horizon)
   double decision_ms_mean = 0, decision_ms_max = 0;

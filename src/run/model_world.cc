@@ -17,12 +17,14 @@ void ModelWorld::reset(const EpisodeDraw& draw, uint64_t /*seed*/) {
   waits_.clear();
   log_.clear();
   requests_ = 0;
+  illegal_ = 0;
   total_wait_epochs_ = 0;
 }
 
 void ModelWorld::apply(const Controls& controls) {
   controls_ = controls;
   controls_.resize(state_.agents.size());
+  illegal_ += scenario_->model->illegal_controls(state_, controls_);
 }
 
 const std::vector<Request>& ModelWorld::advance() {
@@ -60,6 +62,7 @@ EpisodeResult ModelWorld::finish() {
   EpisodeResult r;
   r.requests = requests_;
   r.served = static_cast<int>(waits_.size());
+  r.illegal_controls = illegal_;
   std::vector<int> waits = waits_;
   for (const auto& q : state_.outstanding) waits.push_back(state_.time - q.arrival);
   const double minutes = scenario_->epoch_s / 60.0;

@@ -27,7 +27,7 @@ class ModelWorld : public World {
   std::vector<Request> entered_;
   std::vector<int> waits_;  // epochs, per request picked up
   std::vector<RequestRecord> log_;
-  int requests_ = 0;
+  int requests_ = 0, illegal_ = 0;
   int64_t total_wait_epochs_ = 0;
 };
 

@@ -138,6 +138,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   synced_epoch_ = -1;
   teleports_ = 0;
   unhonoured_ = 0;
+  illegal_ = 0;
   next_refresh_s_ = options_.refresh_edge_times_s;
   state_ = State();
 }
@@ -243,6 +244,7 @@ void SumoWorld::read_taxis() {
 void SumoWorld::apply(const Controls& controls) {
   const StreetGraph& g = graph();
   const int m = static_cast<int>(state_.agents.size());
+  illegal_ += planning_model().illegal_controls(state_, controls);
   for (int l = 0; l < m && l < static_cast<int>(controls.size()); ++l) {
     const Agent& a = state_.agents[l];
     if (!a.available()) continue;
@@ -323,6 +325,7 @@ EpisodeResult SumoWorld::finish() {
   if (!out_dir_.empty()) measure_waits(requests_, out_dir_ + "/tripinfo.xml", scenario_->horizon * scenario_->epoch_s, r);
   r.teleports = teleports_;
   r.unhonoured_controls = unhonoured_;
+  r.illegal_controls = illegal_;
   r.simulator_s = simulator_s_;
   if (temporary_out_ && !out_dir_.empty()) fs::remove_all(out_dir_);
   out_dir_.clear();

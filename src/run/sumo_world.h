@@ -92,7 +92,7 @@ class SumoWorld : public World {
   SumoRequests requests_;
   std::string hub_edge_;
   std::unordered_map<std::string, bool> reachable_;
-  int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0;
+  int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0, illegal_ = 0;
   State state_;
   std::vector<Request> entered_;
 };
