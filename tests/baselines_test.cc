@@ -7,6 +7,7 @@
 #include "config/scenario_config.h"
 #include "policy/auction.h"
 #include "policy/oracle.h"
+#include "policy/greedy.h"
 #include "policy/tss.h"
 #include "run/episode.h"
 #include "run/evaluation.h"
@@ -94,6 +95,26 @@ TEST(Tss, WithoutSamplesIsTheInstantaneousAssignment) {
     EXPECT_EQ(tss.last_matched(), auction_matched) << trial;
     EXPECT_EQ(tss.last_first_stage_cost(), auction_cost) << trial;
   }
+}
+
+TEST(Tss, WithoutASolutionInItsTimeLimitGreedyDecidesAndItIsCounted) {
+  const Scenario sc = default_scenario();
+  PolicyEnv env;
+  env.model = sc.model.get();
+  env.demand = &sc.demand("high");
+  TssPolicy tss(env, 3000, 1e-4);  // no solver finds a 3000-sample program in 0.1 ms
+  GreedyPolicy greedy(*sc.model);
+  State s = initial_state({0, 10, 20});
+  sc.model->step(s, Controls(3), {Request{-1, 5, 30, 0}, Request{-1, 41, 2, 0}});
+  Rng rng(1);
+  Controls u, g;
+  tss.begin_episode(s);
+  tss.decide(s, rng, u);
+  greedy.decide(s, rng, g);
+  EXPECT_EQ(tss.fallbacks(), 1);
+  EXPECT_EQ(u, g);
+  tss.begin_episode(s);
+  EXPECT_EQ(tss.fallbacks(), 0);  // per episode
 }
 
 TEST(Tss, KeepsTheTaxiNearLikelyDemandFree) {

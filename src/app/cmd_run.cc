@@ -178,6 +178,9 @@ Command add_run_command(CLI::App& app) {
                 row.mean_wait_min, row.p90_wait_min);
     std::printf("decisions  %.3f ms mean, %.3f ms max\n", r.decision_ms_mean, r.decision_ms_max);
     for (const ModelSwitch& s : r.switches) std::printf("model      %s\n", describe_switch(s).c_str());
+    if (r.policy_fallbacks)
+      std::printf("fallbacks  %d decisions made by %s's fallback rule (see the warning above)\n", r.policy_fallbacks,
+                  policy_name.c_str());
     if (r.illegal_controls)
       std::printf("illegal    %d controls the planning model does not allow (a bug of policy %s: the taxis stayed)\n",
                   r.illegal_controls, policy_name.c_str());

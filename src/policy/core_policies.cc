@@ -56,8 +56,13 @@ void register_core_policies(PolicyRegistry& r) {
   r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)", {}, true, ""},
         [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });
   r.add({"tss", "two-step stochastic assignment over sampled next-epoch requests (Lowalekar et al. 2018)",
-         {PolicyParamInfo::number("samples", 1000, 0, 1e6, "sampled next-epoch request sets")}, false, ""},
-        [](const PolicyEnv& env) { return std::make_unique<TssPolicy>(env, env.params.integer("tss.samples")); });
+         {PolicyParamInfo::number("samples", 1000, 0, 1e6, "sampled next-epoch request sets"),
+          PolicyParamInfo::number("time_limit_s", 30, 0.01, 1e6,
+                                  "CBC's time per decision; without a solution by then greedy decides (counted)")},
+         false, ""},
+        [](const PolicyEnv& env) {
+          return std::make_unique<TssPolicy>(env, env.params.integer("tss.samples"), env.params.number("tss.time_limit_s"));
+        });
   r.add({"oracle", "the minimum total wait knowing every future request (MILP, a lower bound)",
          {PolicyParamInfo::number("time_limit_s", 120, 0.1, 1e6,
                                   "CBC time limit per episode; past it the gap is reported")},

@@ -52,6 +52,9 @@ class Policy {
   virtual void observe_arrivals(int /*epoch*/, const std::vector<Request>& /*entered*/) {}
   // The model switches of the episode so far (adaptive policies).
   virtual std::vector<ModelSwitch> switches() const { return {}; }
+  // Decisions of the episode so far that the policy could not make its own way and made by a
+  // simpler rule instead (TSS without a solution in its time limit: greedy). Said and counted.
+  virtual int fallbacks() const { return 0; }
 
   // As a base policy of the rollout lookahead: an independent copy for another thread, or
   // nullptr when this policy cannot be one (clairvoyant, or solving a program per step).

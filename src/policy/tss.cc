@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "model/arrivals.h"
 #include "policy/milp.h"
 
 namespace fleetplay {
 
-TssPolicy::TssPolicy(const PolicyEnv& env, int samples) : model_(env.model), demand_(env.demand), samples_(samples) {
+TssPolicy::TssPolicy(const PolicyEnv& env, int samples, double time_limit_s)
+    : model_(env.model), demand_(env.demand), samples_(samples), time_limit_s_(time_limit_s), greedy_(*env.model) {
   const StreetGraph& g = model_->graph();
   int32_t diameter = 0;
   for (int i = 0; i < g.num_nodes(); ++i)
@@ -69,8 +71,18 @@ void TssPolicy::decide(const State& state, Rng& rng, Controls& out) {
     }
   }
   for (int t = 0; t < f; ++t) milp.add_row(taxi_rows[t], std::vector<double>(r, 1.0), 0, 1);
-  const Milp::Result result = milp.minimize(30);
-  if (!result.feasible) return;
+  const Milp::Result result = milp.minimize(time_limit_s_);
+  if (!result.feasible) {
+    ++fallbacks_;
+    if (!warned_) {
+      std::fprintf(stderr, "fleetplay: warning: tss found no assignment within %g s at epoch %d (%d requests, %d free "
+                   "taxis, %d samples); greedy decides such epochs instead (counted as fallbacks)\n", time_limit_s_,
+                   state.time, r, f, samples_);
+      warned_ = true;
+    }
+    greedy_.decide(state, rng, out);
+    return;
+  }
   for (int t = 0; t < f; ++t)
     for (int q = 0; q < r; ++q)
       if (result.values[x[t][q]] > 0.5) {

@@ -7,15 +7,20 @@
 // epoch for next-epoch requests); a request left unassigned costs P = (m + 1)(D + 1), D the
 // graph's diameter, so no current request is left while a taxi is free and the samples
 // decide which taxis serve now and which stay for where demand is likely next. The
-// program is an exact MILP (CBC); with S = 0 it is the instantaneous assignment.
+// program is an exact MILP (CBC); with S = 0 it is the instantaneous assignment. CBC gets
+// tss.time_limit_s per decision; a decision without any solution by then is made by greedy
+// instead, said once on stderr and counted (fallbacks()).
 #include "policy/policy.h"
+#include "policy/greedy.h"
 
 namespace fleetplay {
 
 class TssPolicy : public Policy {
  public:
-  TssPolicy(const PolicyEnv& env, int samples);
+  TssPolicy(const PolicyEnv& env, int samples, double time_limit_s = 30);
+  void begin_episode(const State& initial) override { fallbacks_ = 0; }
   void decide(const State& state, Rng& rng, Controls& out) override;
+  int fallbacks() const override { return fallbacks_; }
   // Travel-time total of the last first-stage assignment and how many requests it served.
   int64_t last_first_stage_cost() const { return last_cost_; }
   int last_matched() const { return last_matched_; }
@@ -24,7 +29,11 @@ class TssPolicy : public Policy {
   const PlanningModel* model_;
   const DemandModel* demand_;
   int samples_;
+  double time_limit_s_;
   int64_t penalty_;
+  int fallbacks_ = 0;
+  bool warned_ = false;
+  GreedyPolicy greedy_;
   int64_t last_cost_ = 0;
   int last_matched_ = 0;
 };

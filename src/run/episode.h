@@ -37,6 +37,7 @@ struct EpisodeResult {
   double simulator_s = 0;          // of which inside the simulator (SUMO: start, steps, close)
   std::vector<RequestRecord> request_log;  // every request in id order, rejected ones included
   std::vector<ModelSwitch> switches;       // an adaptive policy's network changes
+  int policy_fallbacks = 0;                // decisions made by a policy's fallback rule
 };
 
 // The world's draws for one episode: initial taxi nodes and every epoch's requests.

@@ -37,7 +37,10 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
     r.decision_ms_mean = decisions ? decision_ms_total / decisions : 0;
     r.decision_ms_max = decision_ms_max;
     r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    if (delegated.empty()) r.switches = policy.switches();
+    if (delegated.empty()) {
+      r.switches = policy.switches();
+      r.policy_fallbacks = policy.fallbacks();
+    }
     return r;
   };
   Progress progress("episode", horizon, options.progress);
