@@ -1,5 +1,7 @@
 #include "run/sumo_request.h"
 
+#include <cstdio>
+
 #include <pugixml.hpp>
 
 namespace fleetplay {
@@ -14,7 +16,14 @@ struct Boarding {
 // boarded).
 void read_boardings(const std::string& path, std::unordered_map<std::string, Boarding>& boarded) {
   pugi::xml_document doc;
-  if (!doc.load_file(path.c_str())) return;
+  const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
+  if (!parsed) {
+    // Said, not swallowed: the waits then come from the epochs the controller saw boardings in.
+    std::fprintf(stderr, "fleetplay: warning: cannot read SUMO's %s (%s at byte %lld); waits are measured at the "
+                 "controller's epoch resolution instead\n", path.c_str(), parsed.description(),
+                 static_cast<long long>(parsed.offset));
+    return;
+  }
   for (const pugi::xml_node p : doc.child("tripinfos").children("personinfo"))
     for (const pugi::xml_node ride : p.children("ride")) {
       const double depart = ride.attribute("depart").as_double(-1);
