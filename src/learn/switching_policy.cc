@@ -182,6 +182,11 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
   }
   const std::string value = p.text("switching.library");
   const std::string dir = value == "auto" ? auto_library(env) : value;
+  if (value == "auto" && !std::filesystem::is_directory(dir))
+    throw InputError("switching.library=auto: no model library for map " + map_name(env.model->graph()) + " with " +
+                     std::to_string(env.agents) + " taxis (looked in " + dir +
+                     "); build one (tools/build_model_library.sh CONFIG K STATES DIR) and pass --param "
+                     "switching.library=DIR");
   std::shared_ptr<const ModelLibrary> library = cached_library(dir);
   if (std::abs(library->epoch_s() - 60.0) > 1e-9) {
     // The options count minutes; the estimate bins by the library's epoch.
