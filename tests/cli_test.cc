@@ -297,9 +297,21 @@ TEST(CliSumo, WrittenRoutesAreServedBySumoAlone) {
 TEST(CliSumo, GuiRunsInSumoGui) {
   if (testing::run_command("command -v xvfb-run && command -v sumo-gui").exit_code != 0)
     GTEST_SKIP() << "xvfb-run or sumo-gui is not installed (tools/setup.sh installs them)";
-  const auto r = testing::run_command("xvfb-run -a " + testing::fleetplay_bin() + " run --gui --gui-quit --gui-delay 0 --demand high --horizon 10");
+  const std::string dir = testing::temp_dir("cli_gui");
+  const auto r = testing::run_command("xvfb-run -a -s '-screen 0 1280x900x24' " + testing::fleetplay_bin() +
+                                      " run --gui --gui-quit --gui-delay 0 --demand high --horizon 10 --gui-screenshot " +
+                                      dir + "/view.png --gui-screenshot-at 5 --out " + dir + "/run");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("through traci + sumo-gui"), std::string::npos) << r.output;
+  // The view settings loaded (for a bad file SUMO only logs an error) and the screenshot was
+  // written: a PNG.
+  const std::string log = testing::read_file(dir + "/run/sumo-log.txt");
+  EXPECT_EQ(log.find("Error"), std::string::npos) << log;
+  const std::string png = testing::read_file(dir + "/view.png");
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  // The screenshot needs sumo-gui.
+  EXPECT_EQ(testing::run_command(testing::fleetplay_bin() + " run --gui-screenshot x.png").exit_code, 2);
 }
 
 }  // namespace

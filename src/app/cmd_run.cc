@@ -34,6 +34,8 @@ Command add_run_command(CLI::App& app) {
   auto gui = std::make_shared<bool>(false);
   auto gui_delay = std::make_shared<int>(50);
   auto gui_quit = std::make_shared<bool>(false);
+  auto screenshot = std::make_shared<std::string>();
+  auto screenshot_min = std::make_shared<double>(-1);
   auto verbose = std::make_shared<bool>(false);
   auto out = std::make_shared<std::string>();
   auto replay = std::make_shared<std::string>();
@@ -65,6 +67,9 @@ Command add_run_command(CLI::App& app) {
   CLI::Option* gui_delay_option = cmd->add_option("--gui-delay", *gui_delay, "with --gui: milliseconds per simulated second (default 50: 20x real time)")
       ->check(CLI::Range(0, 100000));
   cmd->add_flag("--gui-quit", *gui_quit, "with --gui: close sumo-gui at the end (default: it stays open until closed)");
+  cmd->add_option("--gui-screenshot", *screenshot, "with --gui: save a PNG of sumo-gui's view (TraCI's gui.screenshot)");
+  cmd->add_option("--gui-screenshot-at", *screenshot_min, "with --gui-screenshot: the simulated minute (default: half way)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--connect", *connect, "use a running SUMO server at host:port (TraCI; implies world sumo)");
   cmd->add_flag("--verbose", *verbose, "log SUMO warnings and teleports");
   cmd->add_option("--out", *out, "folder for results.csv (one row) and SUMO's outputs (tripinfo.xml)");
@@ -82,7 +87,9 @@ Command add_run_command(CLI::App& app) {
       refuse_unless(bridge->empty(), "--bridge chooses how to talk to SUMO: it needs world sumo, not --world model");
       refuse_unless(!*verbose, "--verbose logs SUMO's warnings and teleports: it needs world sumo, not --world model");
     }
-    refuse_unless(*gui || (!*gui_quit && gui_delay_option->count() == 0), "--gui-delay and --gui-quit go with --gui");
+    refuse_unless(*gui || (!*gui_quit && gui_delay_option->count() == 0 && screenshot->empty()),
+                  "--gui-delay, --gui-quit and --gui-screenshot go with --gui");
+    refuse_unless(!screenshot->empty() || *screenshot_min < 0, "--gui-screenshot-at goes with --gui-screenshot");
     refuse_unless(!replay->empty() || replay_start->empty(), "--replay-start goes with --replay");
     refuse_unless(!replay->empty() || *replay_hours == 0, "--replay-hours goes with --replay");
     refuse_unless(*replay_hours == 0 || opts->horizon == 0, "--replay-hours and --horizon both set the length: give one");
@@ -133,6 +140,11 @@ Command add_run_command(CLI::App& app) {
     so.gui = *gui;
     so.gui_delay_ms = *gui_delay;
     so.gui_quit = *gui_quit;
+    if (*gui) so.gui_settings = (std::filesystem::path(data_dir()) / "sumo_scenarios" / "fleetplay.view.xml").string();
+    if (!screenshot->empty()) {
+      so.screenshot = std::filesystem::absolute(*screenshot).string();
+      so.screenshot_s = *screenshot_min >= 0 ? *screenshot_min * 60.0 : scenario.horizon * scenario.epoch_s / 2;
+    }
     so.connect = *connect;
     so.out_dir = *out;
     so.verbose = *verbose;

@@ -74,6 +74,7 @@ SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options
   launch.gui = options.gui;
   launch.gui_delay_ms = options.gui_delay_ms;
   launch.gui_quit = options.gui_quit;
+  launch.gui_settings = options.gui_settings;
   launch.connect = options.connect;
   if (!options.sumocfg.empty()) launch.args = user_config_args(options, out_dir);
   else launch.args = {"-n", scenario.net_path, "-a", options.vtype_file};

@@ -139,6 +139,8 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   teleports_ = 0;
   unhonoured_ = 0;
   illegal_ = 0;
+  shown_colour_.assign(scenario_->taxis, -1);
+  screenshot_taken_ = false;
   next_refresh_s_ = options_.refresh_edge_times_s;
   state_ = State();
 }
@@ -238,7 +240,18 @@ void SumoWorld::read_taxis() {
       carrying_[l] = -1;
     }
     last_node_[l] = a.node;
+    if (options_.gui || !options_.connect.empty()) show_state(l, s);
   }
+}
+
+// What a viewer of sumo-gui sees of a taxi: green driving empty, grey parked empty, orange
+// on the way to a pickup, red carrying a passenger. Sent only when it changes.
+void SumoWorld::show_state(int l, const TaxiSnapshot& s) {
+  static const int kColours[4][3] = {{40, 170, 60}, {150, 150, 150}, {245, 140, 0}, {215, 30, 30}};
+  const int c = s.taxi_state >= 2 ? 3 : s.taxi_state == 1 ? 2 : s.stopped ? 1 : 0;
+  if (shown_colour_[l] == c) return;
+  sumo_->set_colour(taxi_id_[l], kColours[c][0], kColours[c][1], kColours[c][2]);
+  shown_colour_[l] = c;
 }
 
 void SumoWorld::apply(const Controls& controls) {
@@ -315,6 +328,10 @@ const std::vector<Request>& SumoWorld::advance() {
   sync_epoch();
   inject(draw_->arrivals[k_]);
   ++k_;
+  if (!options_.screenshot.empty() && !screenshot_taken_ && k_ * scenario_->epoch_s >= options_.screenshot_s) {
+    sumo_->screenshot(options_.screenshot);  // written at the end of the coming step
+    screenshot_taken_ = true;
+  }
   timed(simulator_s_, [&] { sumo_->step_to(k_ * scenario_->epoch_s); });
   return entered_;
 }

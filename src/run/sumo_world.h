@@ -24,12 +24,16 @@
 namespace fleetplay {
 
 class SumoBridge;
+struct TaxiSnapshot;
 
 struct SumoWorldOptions {
   std::string bridge = "libsumo";  // or "traci"
   bool gui = false;                // sumo-gui through TraCI
   int gui_delay_ms = 50;           // per simulated second: 20x real time
   bool gui_quit = false;           // close sumo-gui at the end (else it stays open until closed)
+  std::string gui_settings;        // sumo-gui view settings (sumo_scenarios/fleetplay.view.xml)
+  std::string screenshot;          // with gui: a PNG of the view at screenshot_s
+  double screenshot_s = 0;
   std::string connect;             // host:port of a running SUMO server (TraCI)
   std::string sumocfg;             // SUMO configuration to load; else -n net -a vtype_file
   std::string vtype_file;          // additional file defining `vtype`
@@ -67,6 +71,7 @@ class SumoWorld : public World {
   bool delegated() const { return dispatcher_ != "traci"; }
   void sync_epoch();       // edge times, reservations and teleports, once per epoch
   void read_taxis();       // (a)
+  void show_state(int l, const TaxiSnapshot& s);  // taxi colours in sumo-gui
   void inject(const std::vector<Request>& arrivals);  // (d)
   void close_simulation();
   // Whether SUMO can drive from the hub to `edge` and back (cached per episode).
@@ -93,6 +98,8 @@ class SumoWorld : public World {
   std::string hub_edge_;
   std::unordered_map<std::string, bool> reachable_;
   int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0, illegal_ = 0;
+  std::vector<int> shown_colour_;  // per taxi, what sumo-gui draws (-1: not set yet)
+  bool screenshot_taken_ = false;
   State state_;
   std::vector<Request> entered_;
 };

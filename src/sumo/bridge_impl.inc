@@ -187,6 +187,12 @@ class BRIDGE_CLASS : public SumoBridge {
   double edge_travel_time(const std::string& edge) override {
     return guarded("reading an edge travel time", [&] { return API::Edge::getTraveltime(edge); });
   }
+  void set_colour(const std::string& vehicle, int r, int g, int b) override {
+    guarded("colouring a vehicle", [&] { API::Vehicle::setColor(vehicle, libsumo::TraCIColor(r, g, b, 255)); });
+  }
+  void screenshot(const std::string& path) override {
+    guarded("taking a screenshot", [&] { API::GUI::screenshot("View #0", path); });
+  }
   std::string vtype_parameter(const std::string& vtype, const std::string& key) override {
     return guarded("reading a vehicle type parameter", [&] { return API::VehicleType::getParameter(vtype, key); });
   }

@@ -21,6 +21,7 @@ struct SumoLaunch {
   std::vector<std::string> args;  // sumo's options (no program name)
   bool gui = false;               // sumo-gui instead of sumo (TraCI only)
   int gui_delay_ms = 50;          // sumo-gui: milliseconds per simulation step
+  std::string gui_settings;       // sumo-gui: a view settings file ("" = SUMO's default view)
   bool gui_quit = false;          // sumo-gui: close at the end; else wait until the user closes it
   std::string connect;            // "host:port" of a running SUMO (TraCI only): args unused
 };
@@ -78,6 +79,11 @@ class SumoBridge {
                              const std::vector<std::string>& same_junction = {}) = 0;
   // Vehicles that began a teleport in the last step.
   virtual std::vector<std::string> teleporting() = 0;
+  // sumo-gui: draws `vehicle` in this colour (what the viewer sees of a taxi's state).
+  virtual void set_colour(const std::string& vehicle, int r, int g, int b) = 0;
+  // sumo-gui: a PNG of the main view at the end of the current step (TraCI to sumo-gui only;
+  // SumoError elsewhere).
+  virtual void screenshot(const std::string& path) = 0;
   virtual std::string vtype_parameter(const std::string& vtype, const std::string& key) = 0;
   // SUMO's current travel time estimate of an edge (s), from the vehicles on it now.
   virtual double edge_travel_time(const std::string& edge) = 0;

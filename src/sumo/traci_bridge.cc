@@ -61,6 +61,8 @@ void TraciBridge::start(const SumoLaunch& launch) {
     std::vector<std::string> argv = {launch.gui ? "sumo-gui" : "sumo", "--remote-port", std::to_string(port)};
     if (launch.gui) {
       argv.insert(argv.end(), {"--start", "true", "--delay", std::to_string(launch.gui_delay_ms)});
+      if (!launch.gui_settings.empty()) argv.insert(argv.end(), {"--gui-settings-file", launch.gui_settings});
+      argv.insert(argv.end(), {"--window-size", "1100,800"});
       if (launch.gui_quit) argv.insert(argv.end(), {"--quit-on-end", "true"});
       wait_for_window_ = !launch.gui_quit;
     }
