@@ -7,6 +7,6 @@
     <scheme name="fleetplay">
         <background backgroundColor="240,240,230" showGrid="0"/>
         <vehicles vehicleMode="0" vehicleQuality="2" vehicle_minSize="1.00" vehicle_exaggeration="6.00" vehicle_constantSize="0" showBlinker="0"/>
-        <persons personMode="0" personQuality="2" person_minSize="1.00" person_exaggeration="8.00" person_constantSize="0"/>
+        <persons personMode="0" personQuality="2" person_minSize="1.00" person_exaggeration="25.00" person_constantSize="0"/>
     </scheme>
 </viewsettings>
