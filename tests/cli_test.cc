@@ -66,6 +66,31 @@ TEST(Cli, GenDataResumesToTheSameFileAndTrainWritesAUsableModel) {
   EXPECT_NE(r.output.find("trained for 3 taxis"), std::string::npos) << r.output;
 }
 
+// Every fleetplay command the README shows (outside shell loops) still parses: no renamed or
+// removed option, no value out of range. FLEETPLAY_PARSE_ONLY stops each after the parse.
+TEST(Cli, TheReadmesCommandsParse) {
+  const std::string readme = testing::read_file(testing::source_dir() + "/README.md");
+  std::vector<std::string> commands;
+  for (size_t at = readme.find("```sh\n"); at != std::string::npos; at = readme.find("```sh\n", at)) {
+    const size_t end = readme.find("```", at + 6);
+    std::string block = readme.substr(at + 6, end - at - 6);
+    for (size_t c = block.find("\\\n"); c != std::string::npos; c = block.find("\\\n")) block.replace(c, 2, " ");
+    std::istringstream lines(block);
+    for (std::string line; std::getline(lines, line);) {
+      const size_t first = line.find_first_not_of(' ');
+      if (first == std::string::npos || line.compare(first, 15, "build/fleetplay") != 0) continue;
+      if (line.find('$') != std::string::npos) continue;  // inside a shell loop
+      commands.push_back(line.substr(first + 15));
+    }
+    at = end + 3;
+  }
+  ASSERT_GE(commands.size(), 10u);
+  for (const std::string& c : commands) {
+    const auto r = run_command("cd " + testing::source_dir() + " && FLEETPLAY_PARSE_ONLY=1 " + bin() + c);
+    EXPECT_EQ(r.exit_code, 0) << "README: build/fleetplay" << c << "\n" << r.output;
+  }
+}
+
 TEST(Cli, RunWithoutArgumentsRunsTheDefault) {
   const auto r = run_command(bin());
   EXPECT_EQ(r.exit_code, 0) << r.output;

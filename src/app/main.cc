@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/commands.h"
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  // For the test that keeps the README's commands valid: options checked, nothing run.
+  if (std::getenv("FLEETPLAY_PARSE_ONLY")) return 0;
   try {
     if (version) {
       std::printf("fleetplay 0.1\n%s\n%s\n", linked_sumo_version().c_str(), init_torch_runtime(0).c_str());
