@@ -20,6 +20,7 @@
 #include "run/run_episode.h"
 #include "run/scenario.h"
 #include "util/input_error.h"
+#include "util/thread_pool.h"
 #include "util/progress.h"
 
 namespace fleetplay {
@@ -124,23 +125,24 @@ int gen_data(const GenDataOptions& o) {
       ready.notify_one();
     }
   };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  // Records are written in index order as soon as they are contiguous, each flushed whole.
+  // Worker 0 writes the records in index order as soon as they are contiguous, each flushed
+  // whole; the others label.
   int64_t written = have;
-  {
-    std::unique_lock<std::mutex> lock(mutex);
-    while (written < o.states && failure.empty()) {
-      ready.wait(lock, [&] { return !failure.empty() || done.count(written); });
-      while (done.count(written)) {
-        out << done[written];
-        done.erase(written++);
-        out.flush();
-        progress.tick();
+  auto writer = [&] {
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (written < o.states && failure.empty()) {
+        ready.wait(lock, [&] { return !failure.empty() || done.count(written); });
+        while (done.count(written)) {
+          out << done[written];
+          done.erase(written++);
+          out.flush();
+          progress.tick();
+        }
       }
     }
-  }
-  for (auto& t : threads) t.join();
+  };
+  ThreadPool(jobs + 1).run_on_all([&](int w) { w == 0 ? writer() : worker(); });
   progress.finish();
   if (!out) throw InputError(o.out + ": write failed");
   if (!failure.empty()) throw std::runtime_error("labelling failed: " + failure);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "util/input_error.h"
+#include "util/thread_pool.h"
 #include "util/progress.h"
 
 namespace fleetplay {
@@ -177,10 +178,7 @@ std::vector<Trip> import_cabspotting(const StreetGraph& graph, const NetProjecti
       progress.tick();
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, options.threads); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  ThreadPool(std::max(1, options.threads)).run_on_all([&](int) { worker(); });
   progress.finish();
   for (const auto& e : errors)
     if (!e.empty()) throw InputError(e);
