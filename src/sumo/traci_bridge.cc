@@ -6,9 +6,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,8 +16,8 @@
 #include <thread>
 
 #include "sumo/sumo_bridge.h"
+#include "util/subprocess.h"
 
-extern char** environ;
 
 namespace API = libtraci;
 #define BRIDGE_CLASS TraciBridge
@@ -67,21 +65,16 @@ void TraciBridge::start(const SumoLaunch& launch) {
       wait_for_window_ = !launch.gui_quit;
     }
     argv.insert(argv.end(), launch.args.begin(), launch.args.end());
-    std::vector<char*> cargs;
-    for (auto& s : argv) cargs.push_back(const_cast<char*>(s.c_str()));
-    cargs.push_back(nullptr);
-    pid_t pid;
-    if (posix_spawnp(&pid, cargs[0], nullptr, nullptr, cargs.data(), environ) != 0)
-      throw SumoError(std::string("cannot run ") + cargs[0] + ": is SUMO installed?");
+    const int pid = spawn_subprocess(argv);  // posix_spawn: never fork a threaded process
+    if (pid < 0) throw SumoError("cannot run " + argv[0] + ": is SUMO installed?");
     server_pid_ = pid;
     // Wait for the server to listen, or to die on bad input.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     for (;;) {
-      int status = 0;
-      if (waitpid(pid, &status, WNOHANG) == pid) {
+      int code = 0;
+      if (poll_subprocess(pid, &code)) {
         server_pid_ = -1;
-        throw SumoError("sumo exited before accepting TraCI (exit code " +
-                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "); see its message above");
+        throw SumoError("sumo exited before accepting TraCI (exit code " + std::to_string(code) + "); see its message above");
       }
       if (port_listening(port)) break;
       if (std::chrono::steady_clock::now() > deadline) throw SumoError("sumo did not open TraCI port " + std::to_string(port));
@@ -96,18 +89,11 @@ void TraciBridge::after_close() {
   if (server_pid_ > 0 && wait_for_window_) {
     // sumo-gui stays open for a look at the end state until the user closes it.
     std::fprintf(stderr, "fleetplay: the episode is over; close the sumo-gui window to finish\n");
-    int status = 0;
-    waitpid(server_pid_, &status, 0);
+    wait_subprocess(server_pid_);
     server_pid_ = -1;
   }
   if (server_pid_ > 0) {
-    int status = 0;
-    for (int i = 0; i < 200 && waitpid(server_pid_, &status, WNOHANG) == 0; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (waitpid(server_pid_, &status, WNOHANG) == 0) {
-      kill(server_pid_, SIGTERM);
-      waitpid(server_pid_, &status, 0);
-    }
+    stop_subprocess(server_pid_, 2000);  // it ends on its own after the close; else SIGTERM
     server_pid_ = -1;
   }
 }

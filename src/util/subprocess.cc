@@ -1,5 +1,6 @@
 #include "util/subprocess.h"
 
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -59,6 +60,23 @@ int wait_subprocess(int pid) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool poll_subprocess(int pid, int* exit_code) {
+  int status = 0;
+  if (waitpid(pid, &status, WNOHANG) != pid) return false;
+  if (exit_code) *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return true;
+}
+
+void stop_subprocess(int pid, int grace_ms) {
+  for (int waited = 0; waited < grace_ms; waited += 10) {
+    if (poll_subprocess(pid, nullptr)) return;
+    usleep(10000);
+  }
+  if (poll_subprocess(pid, nullptr)) return;
+  kill(pid, SIGTERM);
+  wait_subprocess(pid);
 }
 
 std::string self_executable() {

@@ -19,6 +19,10 @@ SubprocessResult run_subprocess(const std::vector<std::string>& argv);
 int spawn_subprocess(const std::vector<std::string>& argv);
 // Waits for a spawned process; its exit code, -1 when killed by a signal.
 int wait_subprocess(int pid);
+// Without waiting: true (and the exit code, -1 when killed by a signal) once it has ended.
+bool poll_subprocess(int pid, int* exit_code);
+// Asks it to stop (SIGTERM), waits up to grace_ms for it to end, and reaps it.
+void stop_subprocess(int pid, int grace_ms);
 // This program's own path (for worker processes).
 std::string self_executable();
 
