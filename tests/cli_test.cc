@@ -430,7 +430,10 @@ TEST(CliOptions, OptionsThatWouldDoNothingAreRefused) {
   for (const std::string opts : {"--world model --gui", "--world model --connect 127.0.0.1:1",
                                  "--world model --bridge traci", "--world model --verbose", "--gui-quit",
                                  "--gui-delay 10", "--replay-start \"2008-05-20 21:00\"",
-                                 "--replay trips.csv"}) {
+                                 "--replay trips.csv", "--gui-screenshot x.png", "--world model --gui-screenshot x.png",
+                                 "--replay-hours 24", "--demand-schedule 0:low,30:high --demand high",
+                                 "--demand-schedule 0:low --replay t.csv --replay-start \"2008-05-20 21:00\"",
+                                 "--policy greedy --param switching.library=models/default"}) {
     const auto r = testing::run_command(bin + " run " + opts);
     EXPECT_EQ(r.exit_code, 2) << opts << "\n" << r.output;
     EXPECT_NE(r.output.find("fleetplay: "), std::string::npos) << opts << "\n" << r.output;
