@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
-#include <map>
 #include <mutex>
 
 #include "config/scenario_config.h"
 #include "demand/demand_model.h"
+#include "learn/load_once.h"
 #include "learn/switching_policy.h"
 #include "policy/core_policies.h"
 #include "policy/greedy.h"
@@ -128,23 +128,16 @@ std::string resolve_gnn_model_dir(const std::string& value, const StreetGraph& g
   return dir;
 }
 
-namespace {
-
-// Models are read once per directory and shared by every policy built from them.
-std::shared_ptr<const GnnModel> cached_model(const std::string& dir) {
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const GnnModel>> cache;
-  const std::string key = std::filesystem::weakly_canonical(dir).string();
-  std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, std::make_shared<const GnnModel>(load_gnn_model(dir))).first;
-  return it->second;
+std::shared_ptr<const GnnModel> shared_gnn_model(const std::string& dir) {
+  return load_once<GnnModel>(dir, load_gnn_model);
 }
+
+namespace {
 
 std::unique_ptr<Policy> make_gnn(const PolicyEnv& env, const std::string& model_value, int batch) {
   if (env.agents <= 0) throw InputError("the gnn policy needs the fleet size when it is built");
   const std::string dir = resolve_gnn_model_dir(model_value, env.model->graph(), env.agents, env.demand->name);
-  std::shared_ptr<const GnnModel> gnn = cached_model(dir);
+  std::shared_ptr<const GnnModel> gnn = shared_gnn_model(dir);
   auto policy = std::make_unique<GnnPolicy>(*env.model, gnn, env.agents, batch);  // checks the fit
   // Another epoch length changes what a move and a request rate mean: usable, but said (once).
   if (std::abs(gnn->info.epoch_s - env.epoch_s) > 1e-9) {

@@ -54,6 +54,8 @@ class GnnPolicy : public Policy {
 std::string resolve_gnn_model_dir(const std::string& value, const StreetGraph& graph, int agents,
                                   const std::string& demand_name);
 std::string default_gnn_model_dir(const StreetGraph& graph, int agents, const std::string& demand_name);
+// The model of `dir`, read once per process and shared by every policy (and library) using it.
+std::shared_ptr<const GnnModel> shared_gnn_model(const std::string& dir);
 
 // `gnn` and `online-play` (rollout with gnn as its base policy, Sec. III-A2).
 void register_learned_policies(PolicyRegistry& registry);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "learn/gnn_policy.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -20,7 +21,7 @@ ModelLibrary ModelLibrary::load(const std::string& dir) {
     if (fs::is_directory(entry.path()) && fs::exists(entry.path() / "model.toml")) dirs.push_back(entry.path());
   std::sort(dirs.begin(), dirs.end());
   for (const auto& d : dirs)
-    library.models_.push_back({d.filename().string(), d.string(), std::make_shared<const GnnModel>(load_gnn_model(d.string()))});
+    library.models_.push_back({d.filename().string(), d.string(), shared_gnn_model(d.string())});
   if (library.models_.empty()) throw InputError(dir + ": the model library holds no model (DIR/NAME/model.toml)");
   const LibraryModel& first = library.models_.front();
   for (const auto& m : library.models_)

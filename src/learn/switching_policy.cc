@@ -5,11 +5,11 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <mutex>
 
 #include "config/scenario_config.h"
 #include "demand/demand_model.h"
 #include "graph/street_graph.h"
+#include "learn/load_once.h"
 #include "policy/registry.h"
 #include "util/input_error.h"
 
@@ -126,17 +126,6 @@ std::string auto_library(const PolicyEnv& env) {
       .string();
 }
 
-// Libraries are read once per folder and shared by every policy built from them.
-std::shared_ptr<const ModelLibrary> cached_library(const std::string& dir) {
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const ModelLibrary>> cache;
-  const std::string key = std::filesystem::weakly_canonical(dir).string();
-  std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, std::make_shared<const ModelLibrary>(ModelLibrary::load(dir))).first;
-  return it->second;
-}
-
 // p_eta of every hour of the day from a demand file's per-hour models h00..h23.
 std::vector<std::vector<double>> hourly_eta(const std::string& path, const StreetGraph& graph) {
   const std::vector<DemandModel> models = read_demand_file(path, graph);
@@ -187,7 +176,7 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
                      std::to_string(env.agents) + " taxis (looked in " + dir +
                      "); build one (tools/build_model_library.sh CONFIG K STATES DIR) and pass --param "
                      "switching.library=DIR");
-  std::shared_ptr<const ModelLibrary> library = cached_library(dir);
+  std::shared_ptr<const ModelLibrary> library = load_once<ModelLibrary>(dir, ModelLibrary::load);
   if (std::abs(library->epoch_s() - 60.0) > 1e-9) {
     // The options count minutes; the estimate bins by the library's epoch.
     if (!o.hourly_eta.empty())
