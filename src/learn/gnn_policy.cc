@@ -105,10 +105,13 @@ void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
   }
 }
 
-std::string default_gnn_model_dir(const StreetGraph& graph, int agents, const std::string& demand_name) {
-  return (std::filesystem::path(data_dir()) / "models" / (map_name(graph) + "-" + std::to_string(agents) + "taxis") /
-          demand_name)
+std::string default_model_library(const StreetGraph& graph, int agents) {
+  return (std::filesystem::path(data_dir()) / "models" / (map_name(graph) + "-" + std::to_string(agents) + "taxis"))
       .string();
+}
+
+std::string default_gnn_model_dir(const StreetGraph& graph, int agents, const std::string& demand_name) {
+  return (std::filesystem::path(default_model_library(graph, agents)) / demand_name).string();
 }
 
 std::string resolve_gnn_model_dir(const std::string& value, const StreetGraph& graph, int agents,

@@ -54,6 +54,9 @@ class GnnPolicy : public Policy {
 std::string resolve_gnn_model_dir(const std::string& value, const StreetGraph& graph, int agents,
                                   const std::string& demand_name);
 std::string default_gnn_model_dir(const StreetGraph& graph, int agents, const std::string& demand_name);
+// Where the committed models of a map and fleet size live, one per level: models/MAP-MTAXIS
+// of the data folder (also switching.library=auto).
+std::string default_model_library(const StreetGraph& graph, int agents);
 // The model of `dir`, read once per process and shared by every policy (and library) using it.
 std::shared_ptr<const GnnModel> shared_gnn_model(const std::string& dir);
 

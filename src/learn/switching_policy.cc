@@ -9,6 +9,7 @@
 #include "config/scenario_config.h"
 #include "demand/demand_model.h"
 #include "graph/street_graph.h"
+#include "learn/gnn_policy.h"
 #include "learn/load_once.h"
 #include "policy/registry.h"
 #include "util/input_error.h"
@@ -120,12 +121,6 @@ void SwitchingPolicy::decide(const State& state, Rng& rng, Controls& out) {
 
 namespace {
 
-std::string auto_library(const PolicyEnv& env) {
-  return (std::filesystem::path(data_dir()) / "models" /
-          (map_name(env.model->graph()) + "-" + std::to_string(env.agents) + "taxis"))
-      .string();
-}
-
 // p_eta of every hour of the day from a demand file's per-hour models h00..h23.
 std::vector<std::vector<double>> hourly_eta(const std::string& path, const StreetGraph& graph) {
   const std::vector<DemandModel> models = read_demand_file(path, graph);
@@ -170,7 +165,7 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
                        std::to_string(o.window_epochs) + "): the estimate must see some arrivals");
   }
   const std::string value = p.text("switching.library");
-  const std::string dir = value == "auto" ? auto_library(env) : value;
+  const std::string dir = value == "auto" ? default_model_library(env.model->graph(), env.agents) : value;
   if (value == "auto" && !std::filesystem::is_directory(dir))
     throw InputError("switching.library=auto: no model library for map " + map_name(env.model->graph()) + " with " +
                      std::to_string(env.agents) + " taxis (looked in " + dir +
