@@ -27,7 +27,8 @@ struct DemandModel {
   double requests_per_hour() const { return eta.mean() * 3600.0 / epoch_s; }
 };
 
-// The paper's smoothing over |V| = counts.size() nodes.
+// The paper's smoothing over |V| = counts.size() categories (graph nodes; also the values
+// 0..B of p_eta, for the current demand estimate).
 std::vector<double> smoothed_node_distribution(const std::vector<double>& counts);
 
 // p_eta from the number of requests in each epoch of `windows` ([start, end) in seconds,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "demand/demand_model.h"
+
 namespace fleetplay {
 
 RecentDemand::RecentDemand(double epoch_s, int max_per_epoch, int window_epochs)
@@ -69,16 +71,13 @@ std::vector<double> RecentDemand::estimate(double now_s) const {
     const std::vector<double> f = fit(forecast_(end + i * epoch_s_));
     for (int y = 0; y <= max_; ++y) hist[y] += f[y];
   }
-  const double v = max_ + 1.0;
-  for (double& s : hist) s = (s + 1.0 / v) / (1.0 + window_);
-  return hist;
+  return smoothed_node_distribution(hist);  // the histogram holds W epochs
 }
 
 std::vector<double> RecentDemand::smoothed(const std::vector<double>& p) const {
-  std::vector<double> out = fit(p);
-  const double v = max_ + 1.0;
-  for (double& x : out) x = (window_ * x + 1.0 / v) / (1.0 + window_);
-  return out;
+  std::vector<double> counts = fit(p);
+  for (double& x : counts) x *= window_;
+  return smoothed_node_distribution(counts);
 }
 
 }  // namespace fleetplay
