@@ -283,6 +283,11 @@ TEST(CliSumo, ScheduledDemandSwitchesTheNetworkOnceAndSaysSo) {
   EXPECT_EQ(count_of(results, ",0:low 30:high,"), 6) << results;
   const std::string switches = testing::read_file(dir + "/eval/switches.csv");
   EXPECT_GE(count_of(switches, ",gnn,"), 1) << switches;
+  // In task order whatever order the episodes finished in: the same file for any --jobs.
+  r = testing::run_command(bin + " eval --world model --policies gnn,greedy --demand-schedule 0:low,30:high --episodes 3" +
+                           library + " --jobs 2 --out " + dir + "/eval2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(testing::read_file(dir + "/eval2/switches.csv"), switches);
   // A library that is not one, and a schedule that cannot be read, are refused by name.
   r = testing::run_command(bin + " run --world model --policy gnn --param switching.library=" + dir);
   EXPECT_EQ(r.exit_code, 2) << r.output;

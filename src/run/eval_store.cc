@@ -107,7 +107,8 @@ EvalOutcome EvalStore::finish() {
   std::vector<ResultRow> all = outcome.rows;
   all.insert(all.end(), others.begin(), others.end());
   write_results_csv(results_, all);
-  if (graph_) finish_requests(by_task);
+  if (graph_) finish_episode_rows(requests_, kRequestsHeader, by_task);
+  finish_episode_rows(switches_, kSwitchesHeader, by_task);
   std::set<long> reported;
   for (const EvalFailure& f : failed_) {
     const long i = index_of(f.demand, f.policy, f.episode);
@@ -120,17 +121,20 @@ EvalOutcome EvalStore::finish() {
   return outcome;
 }
 
-// requests.csv in task order, one block per episode with a row; rows of an episode that
-// ran twice (a kill between its requests and its row) kept once.
-void EvalStore::finish_requests(const std::vector<const ResultRow*>& by_task) {
-  std::ifstream in(requests_);
+// requests.csv and switches.csv in task order (as the episodes finished, they came in any
+// order), one block per episode with a row; rows of an episode that ran twice (a kill
+// between its rows there and its results row) kept once, by their 4th field (the request id,
+// the switch's epoch).
+void EvalStore::finish_episode_rows(const std::string& path, const char* header,
+                                    const std::vector<const ResultRow*>& by_task) {
+  std::ifstream in(path);
   if (!in) return;
   std::vector<std::vector<std::string>> lines(by_task.size());
   std::vector<std::set<std::string>> seen(by_task.size());
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
-    // demand,policy,episode,request,...
+    // demand,policy,episode,KEY,...
     size_t comma[4], at = 0;
     bool ok = true;
     for (int k = 0; k < 4 && ok; ++k) {
@@ -142,21 +146,21 @@ void EvalStore::finish_requests(const std::vector<const ResultRow*>& by_task) {
     const std::string demand = line.substr(0, comma[0]);
     const std::string policy = line.substr(comma[0] + 1, comma[1] - comma[0] - 1);
     const int episode = std::atoi(line.substr(comma[1] + 1, comma[2] - comma[1] - 1).c_str());
-    const std::string request = line.substr(comma[2] + 1, comma[3] - comma[2] - 1);
+    const std::string key = line.substr(comma[2] + 1, comma[3] - comma[2] - 1);
     const long i = index_of(demand, policy, episode);
-    if (i < 0 || !by_task[i] || !seen[i].insert(request).second) continue;
+    if (i < 0 || !by_task[i] || !seen[i].insert(key).second) continue;
     lines[i].push_back(line);
   }
   in.close();
-  const std::string tmp = requests_ + ".tmp";
+  const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
-    out << kRequestsHeader << '\n';
+    out << header << '\n';
     for (const auto& block : lines)
       for (const auto& l : block) out << l << '\n';
-    if (!out) throw InputError(requests_, 0, "error while writing requests");
+    if (!out) throw InputError(path, 0, "error while writing the rows");
   }
-  fs::rename(tmp, requests_);
+  fs::rename(tmp, path);
 }
 
 }  // namespace fleetplay

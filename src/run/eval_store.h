@@ -3,7 +3,7 @@
 // episode finishes (requests.csv its requests, when a graph is given to name them) and
 // failures.csv each failed episode, appended by whichever process ran
 // it, so a killed evaluation leaves every finished row (switches.csv: an adaptive policy's
-// model switches, appended the same way; an episode re-run after a kill may repeat its). With `resume` the rows already
+// model switches, the same way). With `resume` the rows already
 // there are kept and only the rest is run; at the end both files are rewritten in task
 // order.
 #include <set>
@@ -46,7 +46,7 @@ class EvalStore {
   long index_of(const std::string& demand, const std::string& policy, int episode) const {
     return task_index(spec_, demand, policy, episode);
   }
-  void finish_requests(const std::vector<const ResultRow*>& by_task);
+  void finish_episode_rows(const std::string& path, const char* header, const std::vector<const ResultRow*>& by_task);
   std::string dir_, scenario_, world_, results_, failures_, requests_, switches_;
   const StreetGraph* graph_;
   EvalSpec spec_;
