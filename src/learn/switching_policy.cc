@@ -59,10 +59,7 @@ std::vector<std::string> names(const ModelLibrary& library) {
   return n;
 }
 SwitcherOptions switcher_options(const ModelLibrary& library, const SwitchingOptions& o) {
-  SwitcherOptions s;
-  s.window_epochs = o.window_epochs;
-  s.confirm_epochs = o.confirm_epochs;
-  s.hold_epochs = o.hold_epochs;
+  SwitcherOptions s = o.rule;
   s.radius = q_valid_radius(library.max_per_epoch(), o.q, o.data_points, o.log_base);
   return s;
 }
@@ -148,21 +145,21 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
   const PolicyParams p = env.registry->with_defaults("switching", env.params);
   SwitchingOptions o;
   o.policy = inner.empty() ? p.text("switching.policy") : inner;
-  o.window_epochs = p.integer("switching.window_min");
+  o.rule.window_epochs = p.integer("switching.window_min");
   o.q = p.number("switching.q");
   o.data_points = p.number("switching.x");
   o.log_base = parse_log_base(p.text("switching.log"));
-  o.confirm_epochs = p.number("switching.confirm_min");
-  o.hold_epochs = p.number("switching.hold_min");
+  o.rule.confirm_epochs = p.number("switching.confirm_min");
+  o.rule.hold_epochs = p.number("switching.hold_min");
   o.initial = p.text("switching.initial");
   const std::string forecast = p.text("switching.forecast");
   if (forecast != "none") {
     o.hourly_eta = hourly_eta(forecast, env.model->graph());
     o.clock_s = p.number("switching.clock_h") * 3600.0;
     o.lead_epochs = p.integer("switching.lead_min");
-    if (o.lead_epochs >= o.window_epochs)
+    if (o.lead_epochs >= o.rule.window_epochs)
       throw InputError("switching.lead_min (" + std::to_string(o.lead_epochs) + ") must be shorter than switching.window_min (" +
-                       std::to_string(o.window_epochs) + "): the estimate must see some arrivals");
+                       std::to_string(o.rule.window_epochs) + "): the estimate must see some arrivals");
   }
   const std::string value = p.text("switching.library");
   const std::string dir = value == "auto" ? default_model_library(env.model->graph(), env.agents) : value;
@@ -178,9 +175,9 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
       throw InputError("switching.forecast: the library " + dir + " counts requests per " +
                        std::to_string(library->epoch_s()) + " s, the forecast's hourly models per minute");
     const double per_minute = 60.0 / library->epoch_s();
-    o.window_epochs = std::max(1, static_cast<int>(std::lround(o.window_epochs * per_minute)));
-    o.confirm_epochs *= per_minute;
-    o.hold_epochs *= per_minute;
+    o.rule.window_epochs = std::max(1, static_cast<int>(std::lround(o.rule.window_epochs * per_minute)));
+    o.rule.confirm_epochs *= per_minute;
+    o.rule.hold_epochs *= per_minute;
   }
   return std::make_unique<SwitchingPolicy>(env, library, o);
 }

@@ -21,11 +21,11 @@ namespace fleetplay {
 
 struct SwitchingOptions {
   std::string policy = "online-play";  // what decides with the active model: gnn or online-play
-  int window_epochs = 30;              // W (BENCHMARKS.md, "Switching": why 30 and 2)
+  // Window, confirmation and hold, in library epochs (BENCHMARKS.md, "Switching": why 30, 2
+  // and 15); the radius is computed from q, X and the log base.
+  SwitcherOptions rule{30, 2, 0, 15};
   double q = 0.54, data_points = 5000;  // the radius's q and X
   LogBase log_base = LogBase::kTen;
-  double confirm_epochs = 2;  // hysteresis (DemandSwitcher), in library epochs
-  double hold_epochs = 15;
   std::string initial = "auto";  // a model's name, or auto: the one of the planning demand
   // Proactive switching: p_eta of each hour of the day (24, empty: reactive), the time of
   // day at time 0 (seconds after midnight) and how far ahead the estimate reaches.
