@@ -23,12 +23,6 @@ struct ModelsOptions {
   bool names_only = false;
 };
 
-double per_hour(const std::vector<double>& eta, double epoch_s) {
-  double mean = 0;
-  for (size_t k = 0; k < eta.size(); ++k) mean += k * eta[k];
-  return mean * 3600.0 / epoch_s;
-}
-
 int list_library(const ModelsOptions& o) {
   const ModelLibrary library = ModelLibrary::load(o.library);
   const LogBase base = parse_log_base(o.log);
@@ -42,8 +36,8 @@ int list_library(const ModelsOptions& o) {
   for (const auto& m : library.models()) {
     const GnnModelInfo& i = m.model->info;
     std::printf("%-12s %-10s %9.3f %9.1f %9.3f %8.3f  %s, %d taxis, %s\n", m.name.c_str(), i.demand_name.c_str(),
-                per_hour(i.eta, 60.0), per_hour(i.eta, i.epoch_s), i.pickup_accuracy, i.move_accuracy, i.map_name.c_str(),
-                i.agents, i.created.c_str());
+                i.requests_per_hour * i.epoch_s / 60.0, i.requests_per_hour, i.pickup_accuracy, i.move_accuracy,
+                i.map_name.c_str(), i.agents, i.created.c_str());
   }
   std::printf("\nW1 between centres (requests per epoch; * = farther apart than 2 theta: disjoint sets)\n%-12s", "");
   for (const auto& m : library.models()) std::printf(" %10s", m.name.c_str());
@@ -76,11 +70,8 @@ int choose(const ModelsOptions& o) {
   }
   if (o.choose > static_cast<int>(pool.size()))
     throw InputError("--choose " + std::to_string(o.choose) + ": only " + std::to_string(pool.size()) + " demand models to choose from");
-  std::vector<std::vector<double>> etas;
-  for (const DemandModel* d : pool) {
-    // Compare requests per minute whatever the scenario's epoch (the etas are per epoch).
-    etas.push_back(d->eta.probabilities());
-  }
+  std::vector<std::vector<double>> etas;  // per the scenario's epoch, all alike
+  for (const DemandModel* d : pool) etas.push_back(d->eta.probabilities());
   const std::vector<int> chosen = choose_representatives(etas, o.choose);
   if (o.names_only) {
     for (int i : chosen) std::printf("%s\n", pool[i]->name.c_str());

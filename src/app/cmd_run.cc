@@ -98,11 +98,14 @@ Command add_run_command(CLI::App& app) {
     refuse_unless(schedule->empty() || demand->empty(), "--demand-schedule and --demand both choose the demand: give one");
     refuse_unless(schedule->empty() || replay->empty(),
                   "--demand-schedule samples requests, --replay replays real ones: give one");
-    // Proactive switching on a replay: the forecast's clock is the replay's, unless given.
-    int start_h = 0, start_mi = 0;
-    if (!replay->empty() && std::sscanf(replay_start->c_str(), "%*d-%*d-%*d %d:%d", &start_h, &start_mi) == 2 &&
-        loaded.params.has("switching.forecast") && !loaded.params.has("switching.clock_h"))
-      loaded.params.set("switching.clock_h", start_h + start_mi / 60.0);
+    // The replayed window's local start, and its time of day (the clock of proactive
+    // switching's forecast, unless given).
+    int y = 0, mo = 0, day = 0, h = 0, mi = 0;
+    if (!replay->empty() && std::sscanf(replay_start->c_str(), "%d-%d-%d %d:%d", &y, &mo, &day, &h, &mi) != 5)
+      throw InputError("--replay-start expects \"YYYY-MM-DD HH:MM\", got '" + *replay_start + "'");
+    const double replay_clock_s = h * 3600.0 + mi * 60.0;
+    if (!replay->empty() && loaded.params.has("switching.forecast") && !loaded.params.has("switching.clock_h"))
+      loaded.params.set("switching.clock_h", replay_clock_s / 3600.0);
     const ScenarioConfig config = for_world(loaded, world_name);
     const std::string policy_name = policy->empty() ? config.policy : *policy;
     const bool sumo_world = world_name == "sumo";
@@ -120,15 +123,10 @@ Command add_run_command(CLI::App& app) {
     const DemandModel& d = demand_schedule.first();
     const uint64_t seed = episode_seed(config.seed, 0);
     EpisodeDraw draw = draw_episode(scenario, demand_schedule, seed);
-    double replay_clock_s = 0;  // a replay's local time of day at time 0
     if (!replay->empty()) {
-      int y, mo, day, h, mi;
-      if (std::sscanf(replay_start->c_str(), "%d-%d-%d %d:%d", &y, &mo, &day, &h, &mi) != 5)
-        throw InputError("--replay-start expects \"YYYY-MM-DD HH:MM\", got '" + *replay_start + "'");
       char date[16];
       std::snprintf(date, sizeof date, "%04d-%02d-%02d", y, mo, day);
-      const double start = local_midnight(date, *utc_offset) + h * 3600.0 + mi * 60.0;
-      replay_clock_s = h * 3600.0 + mi * 60.0;
+      const double start = local_midnight(date, *utc_offset) + replay_clock_s;
       draw = replay_draw(scenario, read_trips_csv(*replay, scenario.graph->num_nodes()), start, seed);
     }
     if (!routes->empty()) write_sumo_routes(*routes, scenario, draw, config.sumo.vtype);
@@ -154,9 +152,7 @@ Command add_run_command(CLI::App& app) {
     EpisodeOptions episode;
     episode.seed = seed;
     // Runs over two simulated hours report every hour (requests, memory, wall time).
-    double clock_s = -1;
-    if (!replay->empty()) clock_s = std::fmod(replay_clock_s, 86400.0);
-    HourlyReport hourly(scenario.epoch_s, clock_s, stdout);
+    HourlyReport hourly(scenario.epoch_s, replay->empty() ? -1 : replay_clock_s, stdout);
     if (scenario.horizon * scenario.epoch_s > 2 * 3600.0) episode.observers.push_back(&hourly);
     episode.progress = Progress::stderr_is_terminal();  // an epoch counter for long runs
     EpisodeResult r;
