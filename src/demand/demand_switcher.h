@@ -45,8 +45,6 @@ class DemandSwitcher {
 
   int active() const { return active_; }
   double radius() const { return options_.radius; }
-  int max_per_epoch() const { return recent_.max_per_epoch(); }
-  const std::vector<double>& estimate() const { return estimate_; }
   // W1 of the last estimate to centre i (smoothed like it).
   double distance(int i) const;
 

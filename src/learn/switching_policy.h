@@ -43,10 +43,6 @@ class SwitchingPolicy : public Policy {
   void observe_arrivals(int epoch, const std::vector<Request>& entered) override;
   std::vector<ModelSwitch> switches() const override { return switches_; }
 
-  double radius() const { return switcher_.radius(); }
-  const ModelLibrary& library() const { return *library_; }
-  int active() const { return switcher_.active(); }
-
  private:
   Policy& inner(int model);
 
