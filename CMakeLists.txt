@@ -15,20 +15,41 @@ endif()
 
 option(FLEETPLAY_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FLEETPLAY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The sanitizer/fuzz build (tools/sanitize_and_fuzz.sh): the planning core, the learned
+# policies' Eigen half, their tests and the fuzz targets; no SUMO, no libtorch (neither is
+# built with sanitizers, and libtorch would triple the build time).
+option(FLEETPLAY_CORE_ONLY "build only the planning core, its tests and the fuzz targets" OFF)
+set(FLEETPLAY_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined")
+option(FLEETPLAY_FUZZ "build the libFuzzer targets in tests/fuzz/ (needs clang)" OFF)
+option(FLEETPLAY_WERROR "treat compiler warnings in fleetplay's code as errors" ON)
 
 find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
-list(APPEND CMAKE_PREFIX_PATH /usr/share/sumo)
-find_package(SUMO CONFIG REQUIRED)
-find_package(Torch REQUIRED)
+if(NOT FLEETPLAY_CORE_ONLY)
+  list(APPEND CMAKE_PREFIX_PATH /usr/share/sumo)
+  find_package(SUMO CONFIG REQUIRED)
+  find_package(Torch REQUIRED)
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(FLEETPLAY_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FLEETPLAY_SANITIZE)
+  # Stop at the first undefined behaviour instead of printing and going on: a test fails.
+  add_compile_options(-fsanitize=${FLEETPLAY_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FLEETPLAY_SANITIZE})
+endif()
+if(FLEETPLAY_FUZZ)
+  # Coverage feedback from every library the fuzz targets call (the targets add the driver).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # The planning core: graph, demand, model, policies, runners, config. No SUMO, no torch.
 add_library(fleetplay_core STATIC
@@ -77,31 +98,12 @@ add_library(fleetplay_core STATIC
   src/config/scenario_config.cc
   src/util/progress.cc
   src/util/subprocess.cc
+  src/util/interrupt.cc
 )
 target_include_directories(fleetplay_core PUBLIC src)
 target_compile_definitions(fleetplay_core PRIVATE FLEETPLAY_DATA_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlplusplus Threads::Threads ZLIB::ZLIB
   PRIVATE PkgConfig::CBC)
-
-# The only code that includes SUMO headers.
-add_library(fleetplay_sumo STATIC
-  src/sumo/sumo_version.cc
-  src/sumo/libsumo_bridge.cc
-  src/sumo/traci_bridge.cc
-  src/sumo/make_bridge.cc
-)
-target_include_directories(fleetplay_sumo PUBLIC src)
-target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO::libtracicpp)
-
-# The co-simulation controller: the planning core driven by SUMO through the bridge.
-add_library(fleetplay_cosim STATIC
-  src/run/sumo_world.cc
-  src/run/sumo_launch.cc
-  src/run/sumo_request.cc
-  src/run/sumo_dispatchers.cc
-)
-target_include_directories(fleetplay_cosim PUBLIC src)
-target_link_libraries(fleetplay_cosim PUBLIC fleetplay_core fleetplay_sumo)
 
 # The learned policies as they run: features, Eigen inference, model files, training data.
 # No torch: the lookahead calls the networks from here.
@@ -126,6 +128,31 @@ check_cxx_compiler_flag(-march=native FLEETPLAY_HAS_MARCH_NATIVE)
 if(FLEETPLAY_NATIVE_INFERENCE AND FLEETPLAY_HAS_MARCH_NATIVE)
   target_compile_options(fleetplay_learn_core PRIVATE -march=native)
 endif()
+# GCC 12 warns inside its own AVX-512 intrinsics as Eigen inlines them (a false positive
+# known upstream); nothing of ours is uninitialised there.
+set_source_files_properties(src/learn/gnn_network.cc PROPERTIES
+  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+
+if(NOT FLEETPLAY_CORE_ONLY)
+# The only code that includes SUMO headers.
+add_library(fleetplay_sumo STATIC
+  src/sumo/sumo_version.cc
+  src/sumo/libsumo_bridge.cc
+  src/sumo/traci_bridge.cc
+  src/sumo/make_bridge.cc
+)
+target_include_directories(fleetplay_sumo PUBLIC src)
+target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO::libtracicpp)
+
+# The co-simulation controller: the planning core driven by SUMO through the bridge.
+add_library(fleetplay_cosim STATIC
+  src/run/sumo_world.cc
+  src/run/sumo_launch.cc
+  src/run/sumo_request.cc
+  src/run/sumo_dispatchers.cc
+)
+target_include_directories(fleetplay_cosim PUBLIC src)
+target_link_libraries(fleetplay_cosim PUBLIC fleetplay_core fleetplay_sumo)
 
 # The only code that includes libtorch headers: training.
 add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc src/learn/gnn_training.cc)
@@ -152,10 +179,15 @@ add_executable(fleetplay
 )
 target_link_libraries(fleetplay PRIVATE fleetplay_registry fleetplay_learn CLI11::CLI11)
 
+endif()
+
 if(FLEETPLAY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(FLEETPLAY_BUILD_BENCHMARKS)
+if(FLEETPLAY_BUILD_BENCHMARKS AND NOT FLEETPLAY_CORE_ONLY)
   add_subdirectory(bench)
+endif()
+if(FLEETPLAY_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

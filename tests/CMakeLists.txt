@@ -6,8 +6,12 @@ include(GoogleTest)
 set(FLEETPLAY_TEST_DEFINITIONS
   FLEETPLAY_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FLEETPLAY_TEST_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-  FLEETPLAY_TEST_BIN="$<TARGET_FILE:fleetplay>"
   FLEETPLAY_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test-tmp")
+if(FLEETPLAY_CORE_ONLY)
+  list(APPEND FLEETPLAY_TEST_DEFINITIONS FLEETPLAY_TEST_BIN="")
+else()
+  list(APPEND FLEETPLAY_TEST_DEFINITIONS FLEETPLAY_TEST_BIN="$<TARGET_FILE:fleetplay>")
+endif()
 set(FLEETPLAY_TEST_ENV "SUMO_HOME=/usr/share/sumo")
 
 # Planning-core tests: no SUMO, no torch, fast to start.
@@ -37,8 +41,13 @@ target_link_libraries(allocation_tests PRIVATE fleetplay_core GTest::gtest_main)
 target_compile_definitions(allocation_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 gtest_discover_tests(allocation_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
+# The sanitizer build has no SUMO and no libtorch: the suites below need one or the other.
+if(FLEETPLAY_CORE_ONLY)
+  return()
+endif()
+
 # The command line as a user runs it: exit codes and messages on bad input.
-add_executable(cli_tests test_support.cc cli_test.cc)
+add_executable(cli_tests test_support.cc cli_test.cc bad_input_test.cc)
 target_link_libraries(cli_tests PRIVATE fleetplay_core GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 add_dependencies(cli_tests fleetplay)

@@ -457,3 +457,133 @@ TEST(CliOptions, OptionsThatWouldDoNothingAreRefused) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// Lines of a file (0 while it does not exist).
+long lines_of(const std::string& path) {
+  if (!std::filesystem::exists(path)) return 0;
+  const std::string text = testing::read_file(path);
+  return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Sends `signal` (a pkill name) to the processes whose command line ends with `tail`
+// once `path` has `lines` lines: this test's own fleetplay, not the shell around it.
+std::thread signal_when(const std::string& path, long lines, const std::string& signal, const std::string& tail) {
+  return std::thread([=] {
+    for (int i = 0; i < 1200 && lines_of(path) < lines; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    testing::run_command("pkill -" + signal + " -f -- '" + tail + "$'");
+  });
+}
+
+std::string results_without_timings(const std::string& dir) {
+  std::string out;
+  std::stringstream in(testing::read_file(dir + "/results.csv"));
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',', line.rfind(',') - 1)) + "\n";
+  return out;
+}
+
+// Ctrl-C during an evaluation: the episodes that finished stay in results.csv, it says so
+// and exits with 130; --resume runs only the rest, and the result is the uninterrupted one.
+TEST(CliFaults, InterruptedEvalKeepsFinishedRowsAndResumes) {
+  const std::string dir = testing::temp_dir("cli_sigint_eval");
+  const std::string common = bin() + " eval --world model --policies rollout --param rollout.samples=3000 --demands high "
+                                     "--episodes 6 --jobs 1 --out ";
+  const std::string out = dir + "/stopped";
+  std::thread interrupter = signal_when(out + "/results.csv", 3, "INT", "--out " + out);
+  auto r = run_command(common + out);
+  interrupter.join();
+  EXPECT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_NE(r.output.find("interrupted"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+  const long kept = lines_of(out + "/results.csv") - 1;
+  EXPECT_GE(kept, 2);
+  EXPECT_LT(kept, 6);
+  r = run_command(common + out + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming: " + std::to_string(kept) + " of 6"), std::string::npos) << r.output;
+  r = run_command(common + dir + "/fresh");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(results_without_timings(out), results_without_timings(dir + "/fresh"));
+}
+
+// SIGTERM during gen-data: every labelled state written is whole, exit 143, and the same
+// command completes the file with each state once, in order.
+TEST(CliFaults, TerminatedGenDataResumes) {
+  const std::string dir = testing::temp_dir("cli_sigterm_gen");
+  const std::string path = dir + "/labels.txt";
+  const std::string command = bin() + " gen-data --demand high --states 3000 --param rollout.samples=1000 --out " + path;
+  std::thread terminator = signal_when(path, 100, "TERM", "--out " + path);
+  auto r = run_command(command);
+  terminator.join();
+  EXPECT_EQ(r.exit_code, 143) << r.output;
+  EXPECT_NE(r.output.find("the same command resumes it"), std::string::npos) << r.output;
+  const long header = 6, kept = lines_of(path) - header;
+  EXPECT_GT(kept, 0);
+  EXPECT_LT(kept, 3000);
+  r = run_command(command);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming at state " + std::to_string(kept)), std::string::npos) << r.output;
+  std::stringstream in(testing::read_file(path));
+  std::string line;
+  for (int i = 0; i < header; ++i) std::getline(in, line);
+  long expected = 0;
+  for (; std::getline(in, line); ++expected) ASSERT_EQ(line.rfind(std::to_string(expected) + " ", 0), 0u) << line;
+  EXPECT_EQ(expected, 3000);
+}
+
+// Outputs that cannot be written: a clear message and exit 2, before any work is done.
+TEST(CliFaults, UnwritableOutputIsAnInputError) {
+  const std::string dir = testing::temp_dir("cli_unwritable");
+  testing::write_file(dir + "/a-file", "x");
+  auto r = run_command(bin() + " eval --world model --policies greedy --episodes 1 --out " + dir + "/a-file/eval");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(dir + "/a-file/eval"), std::string::npos) << r.output;
+  r = run_command(bin() + " eval --world model --policies greedy --episodes 1 --out " + dir + "/a-file");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot create the output folder"), std::string::npos) << r.output;
+  // A full disk: /dev/full takes no byte.
+  r = run_command(bin() + " gen-data --demand high --states 5 --param rollout.samples=50 --out /dev/full");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/dev/full: cannot write the training data: No space left on device"), std::string::npos) << r.output;
+  r = run_command(bin() + " demand --trips " + testing::source_dir() + "/tests/fuzz/seeds/fuzz_trips_csv/grid3-trips.csv --net " +
+                  testing::source_dir() + "/tests/fuzz/seeds/fuzz_sumo_net/grid3.net.xml --hours 3-4 --out /dev/full");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/dev/full: error while writing"), std::string::npos) << r.output;
+}
+
+TEST(CliFaults, ConnectToAPortNobodyListensOn) {
+  auto r = run_command(bin() + " run --connect 127.0.0.1:1 --horizon 5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no SUMO answers at 127.0.0.1:1"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("tripinfo"), std::string::npos) << r.output;  // no noise about files of a run that never was
+  r = run_command(bin() + " run --connect localhost:http --horizon 5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("port 1-65535"), std::string::npos) << r.output;
+}
+
+// SIGTERM to an evaluation in world sumo (a batch system stopping it): it stops its worker
+// processes, none is left running, finished rows stay, and --resume completes the table.
+TEST(CliSumo, TerminatedEvalStopsItsWorkersAndResumes) {
+  const std::string dir = testing::temp_dir("cli_sigterm_sumo");
+  const std::string out = dir + "/stopped";
+  const std::string common = bin() + " eval --world sumo --policies greedy --demands high --episodes 8 --horizon 30 --jobs 2 --out ";
+  std::thread terminator = signal_when(out + "/results.csv", 3, "TERM", "--out " + out);
+  auto r = run_command(common + out);
+  terminator.join();
+  EXPECT_EQ(r.exit_code, 143) << r.output;
+  EXPECT_NE(r.output.find("interrupted"), std::string::npos) << r.output;
+  // [d]: the pattern does not match the shell that runs pgrep.
+  EXPECT_NE(run_command("pgrep -f -- '--out " + out + " --shar[d]'").exit_code, 0) << "a worker is still running";
+  const long kept = lines_of(out + "/results.csv") - 1;
+  EXPECT_GE(kept, 2);
+  EXPECT_LT(kept, 8);
+  EXPECT_FALSE(std::filesystem::exists(out + "/failures.csv")) << testing::read_file(out + "/failures.csv");
+  r = run_command(common + out + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(lines_of(out + "/results.csv"), 9);
+}
+
+}  // namespace
+}  // namespace fleetplay

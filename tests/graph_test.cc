@@ -247,3 +247,36 @@ TEST(StreetGraphErrors, DisconnectedNet) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// Found by fuzzing (fuzz_sumo_net): a junction at y = 5.6e45 overflowed the spatial index's
+// int cell count (undefined behaviour). Coordinates beyond 1e8 m are now refused with the line.
+TEST(StreetGraphErrors, CoordinatesOutsideAnyCityNameTheLine) {
+  for (const std::string bad : {"5.6e45", "nan", "inf"}) {
+    std::string xml = net_xml({{"a", {0, 0}}, {"b", {100, 0}}}, {{"a", "b", ""}, {"b", "a", ""}});
+    const std::string at = "y=\"0.000000\"";
+    xml.replace(xml.find(at), at.size(), "y=\"" + bad + "\"");
+    try {
+      parse_sumo_net(xml, "far.net.xml");
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("far.net.xml:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// A long thin map (junctions 1e7 m apart in x, none apart in y) keeps a small spatial grid
+// and still finds the nearest node.
+TEST(StreetGraph, FarApartJunctionsGetABoundedSpatialIndex) {
+  const std::string xml =
+      net_xml({{"a", {0, 0}}, {"b", {1e7, 0}}, {"c", {2e7, 0}}}, {{"a", "b", ""}, {"b", "a", ""}, {"b", "c", ""}, {"c", "b", ""}});
+  const StreetGraph g(parse_sumo_net(xml, "thin.net.xml"), GraphOptions{});
+  EXPECT_EQ(g.nearest_node(1.1e7, 5), 1);
+  EXPECT_EQ(g.nearest_node(1.9e7, -5), 2);
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "learn/gnn_features.h"
 #include "learn/gnn_model.h"
@@ -528,6 +529,29 @@ TEST(ModelLibrary, ListsModelsByRateAndRefusesWhatIsNotALibrary) {
   EXPECT_EQ(library.epoch_s(), 60);
   EXPECT_THROW(ModelLibrary::load(testing::source_dir() + "/models/downtown-3taxis/low"), InputError);
   EXPECT_THROW(ModelLibrary::load(testing::source_dir() + "/nets"), InputError);
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// Found by fuzzing (fuzz_gnn_network): a header asking for a 404412-wide layer made the
+// reader allocate 3 GB before noticing the file has no such weights. Now the architecture is
+// sized first, in 64 bits, and refused by name.
+TEST(GnnNetwork, AHeaderAskingForGigabytesIsRefusedBeforeAllocating) {
+  for (const std::string header : {"nodes 9 node_channels 8 global 2 outputs 9\ngcn 212\nmlp 404412 40000\n",
+                                   "nodes 2000000000 node_channels 8 global 2 outputs 9\ngcn 2000000000\nmlp 4\n",
+                                   "nodes 9 node_channels 8 global -5 outputs 9\ngcn 4\nmlp 4\n"}) {
+    std::istringstream in("fleetplay-gnn-network 1\n" + header + "floats 1\n");
+    try {
+      GnnNetwork::read(in, "huge.net");
+      ADD_FAILURE() << header;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("huge.net"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

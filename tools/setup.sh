@@ -14,6 +14,8 @@ PACKAGES=(
   coinor-libcbc-dev                  # MILP solver for the oracle
   libgtest-dev libbenchmark-dev gnuplot-nox
   xvfb xauth                         # tests run sumo-gui (fleetplay run --gui) on a virtual display
+  clang libclang-rt-14-dev           # tools/sanitize_and_fuzz.sh: ASan/UBSan and libFuzzer
+  procps                             # tests signal their own runs (pkill, pgrep)
 )
 
 missing=()

@@ -13,6 +13,8 @@
 #include "run/results_writer.h"
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
+#include "util/interrupt.h"
+#include "util/output_dir.h"
 #include "util/progress.h"
 #include "util/subprocess.h"
 
@@ -63,6 +65,7 @@ Command add_eval_command(CLI::App& app) {
                 "failed episodes run again");
   cmd->add_option("--shard", *shard, "(internal) run only the episodes i of I as a worker")->group("");
   return [=] {
+    handle_interrupts();
     if (*world == "model" && !bridge->empty())
       throw InputError("--bridge chooses how to talk to SUMO: it needs --world sumo");
     const ScenarioConfig config = for_world(opts->load(), *world);
@@ -84,7 +87,7 @@ Command add_eval_command(CLI::App& app) {
     spec.jobs = *jobs;
     spec.seed = config.seed;
     spec.progress = (*progress || Progress::stderr_is_terminal()) && shard->empty();
-    std::filesystem::create_directories(*out);
+    create_output_dir(*out);
     SumoWorldOptions so = sumo_world_options(config);
     if (!bridge->empty()) so.bridge = *bridge;
     const EpisodeRunner runner =
@@ -105,7 +108,7 @@ Command add_eval_command(CLI::App& app) {
     if (worker) {
       spec.jobs = execution.shards;  // thread budget per worker
       run_evaluation(scenario.name, *world, spec, runner, execution);
-      return 0;
+      return interrupted() ? interrupted_exit_code() : 0;
     }
     if (!execution.skip.empty())
       std::fprintf(stderr, "fleetplay: resuming: %zu of %zu episodes are done already\n", execution.skip.size(),
@@ -119,6 +122,11 @@ Command add_eval_command(CLI::App& app) {
     }
     const EvalOutcome outcome = store.finish();
     const std::vector<ResultRow>& rows = outcome.rows;
+    if (interrupted()) {
+      std::fprintf(stderr, "fleetplay: interrupted: %zu of %zu episodes are in %s/results.csv; the same command with "
+                   "--resume runs the rest\n", rows.size(), eval_tasks(spec).size(), out->c_str());
+      return interrupted_exit_code();
+    }
     const std::string title = scenario.name + " — " + std::to_string(scenario.taxis) + " taxis, " +
                               std::to_string(scenario.horizon) + " epochs of " +
                               std::to_string(static_cast<int>(scenario.epoch_s)) + " s, " +

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,6 +22,8 @@
 #include "run/run_episode.h"
 #include "run/scenario.h"
 #include "util/input_error.h"
+#include "util/interrupt.h"
+#include "util/output_dir.h"
 #include "util/thread_pool.h"
 #include "util/progress.h"
 
@@ -41,6 +45,7 @@ std::string labeller_text(const PolicyParams& p) {
 }
 
 int gen_data(const GenDataOptions& o) {
+  handle_interrupts();
   const ScenarioConfig config = for_world(o.scenario.load(), o.world);
   Scenario scenario = build_scenario(config);
   const DemandModel& demand = scenario.demand(o.demand);
@@ -55,7 +60,8 @@ int gen_data(const GenDataOptions& o) {
       training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon, labeller_text(env.params), config.seed);
 
   int64_t have = 0;
-  if (std::filesystem::exists(o.out) && std::filesystem::file_size(o.out) > 0) {
+  // A regular file with data resumes; anything else (a fresh path, a device) gets a header.
+  if (std::filesystem::is_regular_file(o.out) && std::filesystem::file_size(o.out) > 0) {
     const TrainingData existing = read_training_data(o.out);
     check_training_header(existing.header, header, o.out, true);
     for (size_t i = 0; i < existing.states.size(); ++i)
@@ -68,8 +74,11 @@ int gen_data(const GenDataOptions& o) {
       std::filesystem::resize_file(o.out, static_cast<uintmax_t>(existing.valid_bytes));
     }
   } else {
-    if (std::filesystem::path(o.out).has_parent_path()) std::filesystem::create_directories(std::filesystem::path(o.out).parent_path());
-    std::ofstream(o.out) << format_header(header);
+    if (std::filesystem::path(o.out).has_parent_path()) create_output_dir(std::filesystem::path(o.out).parent_path().string());
+    std::ofstream first(o.out);
+    first << format_header(header);
+    first.flush();
+    if (!first) throw InputError(o.out, 0, std::string("cannot write the training data: ") + std::strerror(errno));
   }
   std::printf("gen-data: %s, %d taxis, demand %s (%.1f requests/h), labeller %s, seed %llu\n", header.map_name.c_str(),
               scenario.taxis, demand.name.c_str(), demand.requests_per_hour(), header.labeller.c_str(),
@@ -91,13 +100,15 @@ int gen_data(const GenDataOptions& o) {
   std::map<int64_t, std::string> done;
   std::string failure;
   int64_t labels = 0, pickups = 0, moves = 0;
+  int labelling = jobs;  // workers still labelling
+  bool write_failed = false;
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&] {
     try {
       const std::unique_ptr<Policy> policy = registry.make("rollout", env);
       auto* rollout = dynamic_cast<RolloutPolicy*>(policy.get());
       Controls chosen;
-      for (int64_t i; (i = next.fetch_add(1)) < o.states;) {
+      for (int64_t i; !interrupted() && (i = next.fetch_add(1)) < o.states;) {
         LabelledState s;
         s.index = i;
         Rng state_rng(mix_seed(config.seed, static_cast<uint64_t>(i), 0x7374617465ull));  // "state"
@@ -122,8 +133,10 @@ int gen_data(const GenDataOptions& o) {
       std::lock_guard<std::mutex> lock(mutex);
       if (failure.empty()) failure = e.what();
       next = o.states;
-      ready.notify_one();
     }
+    std::lock_guard<std::mutex> lock(mutex);
+    --labelling;
+    ready.notify_one();
   };
   // Worker 0 writes the records in index order as soon as they are contiguous, each flushed
   // whole; the others label.
@@ -131,12 +144,18 @@ int gen_data(const GenDataOptions& o) {
   auto writer = [&] {
     {
       std::unique_lock<std::mutex> lock(mutex);
-      while (written < o.states && failure.empty()) {
-        ready.wait(lock, [&] { return !failure.empty() || done.count(written); });
+      while (written < o.states && failure.empty() && (labelling > 0 || done.count(written))) {
+        ready.wait(lock, [&] { return !failure.empty() || done.count(written) || labelling == 0; });
         while (done.count(written)) {
           out << done[written];
           done.erase(written++);
           out.flush();
+          if (!out) {
+            failure = std::string("cannot write the training data: ") + std::strerror(errno);
+            write_failed = true;
+            next = o.states;
+            return;
+          }
           progress.tick();
         }
       }
@@ -144,8 +163,13 @@ int gen_data(const GenDataOptions& o) {
   };
   ThreadPool(jobs + 1).run_on_all([&](int w) { w == 0 ? writer() : worker(); });
   progress.finish();
-  if (!out) throw InputError(o.out + ": write failed");
+  if (write_failed) throw InputError(o.out, 0, failure);
   if (!failure.empty()) throw std::runtime_error("labelling failed: " + failure);
+  if (interrupted()) {
+    std::fprintf(stderr, "fleetplay: interrupted: %s holds %lld of %lld states; the same command resumes it\n",
+                 o.out.c_str(), static_cast<long long>(written), static_cast<long long>(o.states));
+    return interrupted_exit_code();
+  }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("wrote %lld states (%lld free-taxi labels: %lld board, %lld move, %lld stay) in %.1f s, %.1f states/s, %d jobs -> %s\n",
               static_cast<long long>(o.states - have), static_cast<long long>(labels), static_cast<long long>(pickups),

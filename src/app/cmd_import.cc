@@ -51,6 +51,12 @@ Command add_import_trips_command(CLI::App& app) {
     const NetProjection projection(graph.location());
     TripImportReport r;
     const std::vector<Trip> trips = import_cabspotting(graph, projection, *o, &r);
+    if (r.points == 0) {
+      std::string examples;
+      for (const auto& e : r.examples) examples += "\n  " + e;
+      throw InputError(o->dir, 0, "no usable GPS point in its " + std::to_string(r.files) + " trace file(s) (" +
+                                      std::to_string(r.bad_lines()) + " bad lines), nothing written; the first:" + examples);
+    }
     write_trips_csv(*out, trips);
     std::printf("read         %d files, %lld lines, %lld points\n", r.files, static_cast<long long>(r.lines),
                 static_cast<long long>(r.points));

@@ -18,6 +18,8 @@
 #include "run/switches_writer.h"
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
+#include "util/interrupt.h"
+#include "util/output_dir.h"
 #include "util/progress.h"
 
 namespace fleetplay {
@@ -74,6 +76,7 @@ Command add_run_command(CLI::App& app) {
   cmd->add_flag("--verbose", *verbose, "log SUMO warnings and teleports");
   cmd->add_option("--out", *out, "folder for results.csv (one row) and SUMO's outputs (tripinfo.xml)");
   return [=] {
+    handle_interrupts();
     ScenarioConfig loaded = opts->load();
     // An option that would do nothing is refused: the run must be what the user asked for.
     const bool needs_sumo = *gui || !connect->empty();
@@ -131,7 +134,6 @@ Command add_run_command(CLI::App& app) {
     }
     if (!routes->empty()) write_sumo_routes(*routes, scenario, draw, config.sumo.vtype);
     const int threads = std::max(1u, std::thread::hardware_concurrency());
-    if (!out->empty()) std::filesystem::create_directories(*out);
     SumoWorldOptions so = sumo_world_options(config);
     if (!bridge->empty()) so.bridge = *bridge;
     if (*gui || !connect->empty()) so.bridge = "traci";
@@ -155,6 +157,7 @@ Command add_run_command(CLI::App& app) {
     HourlyReport hourly(scenario.epoch_s, replay->empty() ? -1 : replay_clock_s, stdout);
     if (scenario.horizon * scenario.epoch_s > 2 * 3600.0) episode.observers.push_back(&hourly);
     episode.progress = Progress::stderr_is_terminal();  // an epoch counter for long runs
+    if (!out->empty()) create_output_dir(*out);
     EpisodeResult r;
     int exit_code = 0;
     try {
@@ -162,6 +165,9 @@ Command add_run_command(CLI::App& app) {
     } catch (const SumoError& e) {
       std::fprintf(stderr, "fleetplay: SUMO failed during the run: %s\n", e.what());
       exit_code = 1;  // what was measured so far is still reported and written
+    } catch (const Interrupted&) {
+      std::fprintf(stderr, "fleetplay: interrupted; what was measured until then follows\n");
+      exit_code = interrupted_exit_code();
     }
     const ResultRow row = make_row(scenario.name, world_name, level, policy_name, 0, seed, r);
     std::printf("scenario   %s (%d nodes, %d edges), world %s%s\n", scenario.name.c_str(), scenario.graph->num_nodes(),
@@ -192,6 +198,9 @@ Command add_run_command(CLI::App& app) {
     if (r.illegal_controls)
       std::printf("illegal    %d controls the planning model does not allow (a bug of policy %s: the taxis stayed)\n",
                   r.illegal_controls, policy_name.c_str());
+    if (sumo_world)
+      std::printf("drift      %d taxi-epochs where SUMO's taxi and the planning state disagreed%s\n", r.state_drift,
+                  r.state_drift ? " (a bug: please report it)" : "");
     if (r.teleports) std::printf("teleports  %d (SUMO moved a stuck taxi)\n", r.teleports);
     if (r.unhonoured_controls)
       std::printf("controls   %d not carried out as given (a street too short to park on, a refused dispatch; "

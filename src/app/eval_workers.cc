@@ -1,10 +1,14 @@
 #include "app/eval_workers.h"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <stdexcept>
 
 #include "app/commands.h"
 #include "util/input_error.h"
+#include "util/interrupt.h"
 #include "util/progress.h"
 #include "util/subprocess.h"
 
@@ -40,7 +44,18 @@ void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string&
   bool bad_input = false;
   for (int i = 0; i < shards; ++i) {
     for (;;) {
-      const int code = wait_subprocess(pids[i]);
+      int code = 0;
+      bool ended = false;
+      while (!(ended = poll_subprocess(pids[i], &code)) && !interrupted()) usleep(50000);
+      if (interrupted()) {
+        // Each worker finishes the epoch it is in and exits; what they finished is on disk.
+        for (int j = ended ? i + 1 : i; j < shards; ++j) {
+          kill(pids[j], SIGTERM);
+          wait_subprocess(pids[j]);
+        }
+        progress.finish();
+        return;
+      }
       if (code == 0) break;
       if (code == 2) {  // bad input: every episode would fail alike
         bad_input = true;

@@ -267,6 +267,21 @@ void apply_param_override(ScenarioConfig& config, const std::string& assignment,
   config.params.set(policy + "." + key, value);
 }
 
+namespace {
+
+// An error in a file the scenario names also says which scenario named it, and how.
+template <class Read>
+auto named_by(const ScenarioConfig& c, const char* key, Read&& read) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    if (c.path.empty()) throw;
+    throw InputError(std::string(e.what()) + " (" + key + " of " + c.path + ")");
+  }
+}
+
+}  // namespace
+
 Scenario build_scenario(const ScenarioConfig& c) {
   Scenario s;
   s.name = c.name;
@@ -280,11 +295,11 @@ Scenario build_scenario(const ScenarioConfig& c) {
   options.epoch_s = c.epoch_s;
   options.vehicle_class = c.vehicle_class;
   options.min_kept_fraction = c.min_kept_fraction;
-  auto graph = std::make_shared<StreetGraph>(load_street_graph(c.net, options));
+  auto graph = std::make_shared<StreetGraph>(named_by(c, "scenario.net", [&] { return load_street_graph(c.net, options); }));
   s.graph = graph;
   s.model = std::make_shared<PlanningModel>(*graph);
   if (!c.demand_file.empty()) {
-    std::vector<DemandModel> all = read_demand_file(c.demand_file, *graph);
+    std::vector<DemandModel> all = named_by(c, "demand.file", [&] { return read_demand_file(c.demand_file, *graph); });
     // Every model of the file can be asked for by name (--demand h07); the levels are the
     // ones run and eval use by default.
     for (auto& m : all) {

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -101,8 +103,8 @@ void trips_of_trace(const std::string& text, const std::string& name, const Stre
     Point pt;
     pt.line = line;
     if (!number(fs_[0], fe[0], &pt.lat) || !number(fs_[1], fe[1], &pt.lon) || !number(fs_[2], fe[2], &pt.occupied) ||
-        !number(fs_[3], fe[3], &pt.time) || (pt.occupied != 0 && pt.occupied != 1)) {
-      bad(report, report.bad_numbers, name, line, "expected numbers: latitude longitude occupancy(0/1) unix_time");
+        !number(fs_[3], fe[3], &pt.time) || (pt.occupied != 0 && pt.occupied != 1) || !(pt.time > 0 && pt.time < 1e11)) {
+      bad(report, report.bad_numbers, name, line, "expected numbers: latitude longitude occupancy(0/1) unix_time (seconds after 1970)");
       continue;
     }
     if (!(pt.lat >= -90 && pt.lat <= 90 && pt.lon >= -180 && pt.lon <= 180)) {
@@ -204,7 +206,7 @@ std::vector<Trip> import_cabspotting(const StreetGraph& graph, const NetProjecti
 
 void write_trips_csv(const std::string& path, const std::vector<Trip>& trips) {
   std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "cannot write trips");
+  if (!out) throw InputError(path, 0, std::string("cannot write trips: ") + std::strerror(errno));
   out << "request_time_s,dropoff_time_s,pickup_node,dropoff_node,pickup_lat,pickup_lon,dropoff_lat,dropoff_lon\n";
   char buf[256];
   for (const Trip& t : trips) {
@@ -212,6 +214,7 @@ void write_trips_csv(const std::string& path, const std::vector<Trip>& trips) {
                   t.pickup_node, t.dropoff_node, t.pickup_lat, t.pickup_lon, t.dropoff_lat, t.dropoff_lon);
     out << buf;
   }
+  out.flush();  // a full disk shows here, not in the destructor
   if (!out) throw InputError(path, 0, "error while writing trips");
 }
 
@@ -230,6 +233,8 @@ std::vector<Trip> read_trips_csv(const std::string& path, int num_nodes) {
     if (std::sscanf(line.c_str(), "%lf,%lf,%d,%d,%lf,%lf,%lf,%lf", &t.request_time_s, &t.dropoff_time_s, &t.pickup_node,
                     &t.dropoff_node, &t.pickup_lat, &t.pickup_lon, &t.dropoff_lat, &t.dropoff_lon) != 8)
       throw InputError(path, line_no, "expected 8 comma-separated numbers");
+    if (!std::isfinite(t.request_time_s) || !std::isfinite(t.dropoff_time_s) || t.dropoff_time_s < t.request_time_s)
+      throw InputError(path, line_no, "expected finite unix times with the dropoff not before the pickup");
     if (t.pickup_node < -1 || t.pickup_node >= num_nodes || t.dropoff_node < -1 || t.dropoff_node >= num_nodes)
       throw InputError(path, line_no, "node index outside the network's " + std::to_string(num_nodes) +
                                           " nodes: were these trips imported for another net?");

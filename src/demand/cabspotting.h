@@ -10,8 +10,9 @@
 // are kept, the other end -1 when outside.
 //
 // Bad lines are skipped, counted and reported with file and line: a wrong field count,
-// non-numbers, an occupancy other than 0/1, coordinates outside the planet, and time going
-// backwards (a line whose time runs against its file's direction).
+// non-numbers (a unix time not after 1970 included), an occupancy other than 0/1, coordinates
+// outside the planet, and time going backwards (a line whose time runs against its file's
+// direction).
 #include <cstdint>
 #include <string>
 #include <vector>

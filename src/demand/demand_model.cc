@@ -191,6 +191,7 @@ void write_demand_file(const std::string& path, const StreetGraph& graph,
     row("dropoff", m.dropoff);
     out << "end\n";
   }
+  out.flush();  // a full disk shows here, not in the destructor
   if (!out) throw InputError(path, 0, "error while writing the demand file");
 }
 

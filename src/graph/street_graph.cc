@@ -213,7 +213,9 @@ void StreetGraph::build_spatial_index() {
     y1 = std::max(y1, v.y);
   }
   const double area = std::max(1.0, (x1 - grid_x0_) * (y1 - grid_y0_));
-  grid_cell_ = std::max(1.0, std::sqrt(area / nodes_.size()));
+  // About one node per cell, but never more than 4096 cells a side: a map of a few far-apart
+  // junctions (a long thin net) must not ask for a grid of billions of cells.
+  grid_cell_ = std::max({1.0, std::sqrt(area / nodes_.size()), (x1 - grid_x0_) / 4096, (y1 - grid_y0_) / 4096});
   grid_w_ = static_cast<int>((x1 - grid_x0_) / grid_cell_) + 1;
   grid_h_ = static_cast<int>((y1 - grid_y0_) / grid_cell_) + 1;
   std::vector<int32_t> cell(nodes_.size());

@@ -3,6 +3,7 @@
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -27,8 +28,15 @@ bool has_token(const char* list, const std::string& token) {
   return false;
 }
 
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+// A numeric attribute in [lo, hi] (NaN and infinities are outside every range).
 double attribute_number(const pugi::xml_node& node, const char* name, const std::string& file,
-                        const std::string& text) {
+                        const std::string& text, double lo, double hi) {
   const pugi::xml_attribute attr = node.attribute(name);
   const char* value = attr.value();
   char* end = nullptr;
@@ -37,8 +45,15 @@ double attribute_number(const pugi::xml_node& node, const char* name, const std:
     throw InputError(file, line_of_offset(text, node.offset_debug()),
                      std::string("<") + node.name() + "> needs a numeric attribute '" + name +
                          "', got '" + value + "'");
+  if (!(x >= lo && x <= hi))
+    throw InputError(file, line_of_offset(text, node.offset_debug()),
+                     std::string("<") + node.name() + "> attribute '" + name + "' = " + value + " is outside [" +
+                         format_number(lo) + ", " + format_number(hi) + "]");
   return x;
 }
+
+// Network coordinates (metres): a city is well inside; the Earth's circumference is 4e7.
+constexpr double kMaxCoordinate = 1e8;
 
 }  // namespace
 
@@ -84,8 +99,8 @@ SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::stri
     junction.id = j.attribute("id").value();
     if (junction.id.empty())
       throw InputError(name, line_of_offset(xml, j.offset_debug()), "<junction> without an id");
-    junction.x = attribute_number(j, "x", name, xml);
-    junction.y = attribute_number(j, "y", name, xml);
+    junction.x = attribute_number(j, "x", name, xml, -kMaxCoordinate, kMaxCoordinate);
+    junction.y = attribute_number(j, "y", name, xml, -kMaxCoordinate, kMaxCoordinate);
     junction_index.emplace(junction.id, static_cast<int>(net.junctions.size()));
     net.junctions.push_back(std::move(junction));
   }
@@ -116,8 +131,9 @@ SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::stri
                         lane.attribute("disallow").as_string(nullptr), vehicle_class))
         continue;
       permitted = true;
-      edge.length_m = std::max(edge.length_m, attribute_number(lane, "length", name, xml));
-      edge.speed_ms = std::max(edge.speed_ms, attribute_number(lane, "speed", name, xml));
+      edge.length_m = std::max(edge.length_m, attribute_number(lane, "length", name, xml, 0, kMaxCoordinate));
+      // A lane of speed 0 could never be crossed: SUMO itself refuses such nets.
+      edge.speed_ms = std::max(edge.speed_ms, attribute_number(lane, "speed", name, xml, 1e-3, 1000));
     }
     if (!any_lane) throw InputError(name, line(), "edge '" + edge.id + "' has no <lane>");
     if (!permitted) {

@@ -72,8 +72,25 @@ using RowVec = Eigen::Matrix<float, 1, Eigen::Dynamic>;
 }  // namespace
 
 GnnNetwork::GnnNetwork(const GnnArchitecture& arch) : arch_(arch) {
-  if (arch.nodes <= 0 || arch.node_channels <= 0 || arch.outputs <= 0 || arch.gcn_widths.empty())
+  if (arch.nodes <= 0 || arch.node_channels <= 0 || arch.outputs <= 0 || arch.global < 0 || arch.gcn_widths.empty())
     throw std::invalid_argument("GNN architecture without nodes, channels, outputs or graph convolutions");
+  // The sizes in 64 bits before anything is allocated: a damaged file's header must not ask
+  // for gigabytes, nor overflow the readout's int width (found by fuzz_gnn_network).
+  constexpr int64_t kMaxWeights = int64_t{1} << 28;  // 1 GiB of float32; the paper's networks are ~1e6
+  int64_t weights = 0;
+  auto count_layer = [&](int64_t in, int64_t out) {
+    out = std::max<int64_t>(out, 0);  // a width <= 0 is refused below, by name
+    if (in > kMaxWeights || out > kMaxWeights || in * out + out > kMaxWeights - weights)
+      throw std::invalid_argument("GNN architecture of more weights than this program makes (" + std::to_string(kMaxWeights) +
+                                  "): " + arch.describe());
+    weights += in * out + out;
+    return out;
+  };
+  int64_t width = arch.node_channels;
+  for (int w : arch.gcn_widths) width = count_layer(width, w);
+  width = static_cast<int64_t>(arch.nodes) * std::max(arch.gcn_widths.back(), 0) + arch.global;
+  for (int w : arch.mlp_widths) width = count_layer(width, w);
+  count_layer(width, arch.outputs);
   int in = arch.node_channels;
   for (int w : arch.gcn_widths) {
     if (w <= 0) throw std::invalid_argument("GNN layer of width " + std::to_string(w));

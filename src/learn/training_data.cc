@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "demand/demand_model.h"
@@ -91,15 +92,30 @@ std::vector<std::string> words(const std::string& s) {
   return w;
 }
 
-int to_int(const std::string& s, const LineReader& r, const char* what) {
+int64_t to_int64(const std::string& s, const LineReader& r, const char* what) {
   try {
     size_t used = 0;
-    const long v = std::stol(s, &used);
+    const long long v = std::stoll(s, &used);
     if (used != s.size()) throw std::invalid_argument(s);
-    return static_cast<int>(v);
+    return v;
   } catch (const std::exception&) {
     r.fail(std::string("expected an integer (") + what + "), found '" + s + "'");
   }
+}
+
+int to_int(const std::string& s, const LineReader& r, const char* what) {
+  const int64_t v = to_int64(s, r, what);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    r.fail(std::string(what) + " " + s + " is out of range");
+  return static_cast<int>(v);
+}
+
+double to_positive(const std::string& s, const LineReader& r, const char* what) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || !std::isfinite(v) || v <= 0)
+    r.fail(std::string("expected a positive number (") + what + "), found '" + s + "'");
+  return v;
 }
 
 Control to_control(const std::string& s, int nodes, const LineReader& r) {
@@ -151,12 +167,12 @@ TrainingData read_training_data(const std::string& path) {
   h.feature_layout = header_int(w[1], "feature layout");
   w = header_line("demand", 6);
   h.demand_name = w[1];
-  h.epoch_s = std::stod(w[3]);
+  h.epoch_s = to_positive(w[3], LineReader{path, line_no}, "epoch_s");
   h.horizon = header_int(w[5], "horizon");
   header_line("labeller", 0);
   h.labeller = line.size() > 9 ? line.substr(9) : "";
   w = header_line("seed", 2);
-  h.seed = std::stoull(w[1]);
+  h.seed = static_cast<uint64_t>(to_int64(w[1], LineReader{path, line_no}, "seed"));
   d.valid_bytes = static_cast<int64_t>(pos);
   while (next_line(line)) {
     const LineReader lr{path, line_no};
@@ -165,7 +181,7 @@ TrainingData read_training_data(const std::string& path) {
     LabelledState s;
     const std::vector<std::string> head = words(parts[0]);
     if (head.size() != 2) lr.fail("expected 'INDEX TIME' before the first '|'");
-    s.index = std::stoll(head[0]);
+    s.index = to_int64(head[0], lr, "state index");
     s.state.time = to_int(head[1], lr, "time");
     if (s.state.time < 0 || s.state.time >= h.horizon) lr.fail("time " + head[1] + " outside the horizon");
     for (const std::string& a : words(parts[1])) {

@@ -30,6 +30,10 @@ struct EpisodeResult {
                                    // moves parked elsewhere, dispatches it refused)
   int illegal_controls = 0;        // controls the planning model does not allow (a policy bug;
                                    // the taxi stays): tests require 0
+  int state_drift = 0;             // taxi-epochs where the planning state read back from the
+                                   // world disagrees with it (SUMO: a passenger on board of a
+                                   // taxi with no ride recorded, a taxi on a street the graph
+                                   // lacks): tests require 0
   double total_wait_min = 0;       // the paper's cost, in minutes
   std::vector<double> waits_min;   // per accepted request (unserved: until the horizon)
   double decision_ms_mean = 0, decision_ms_max = 0;

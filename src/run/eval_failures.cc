@@ -90,6 +90,8 @@ void write_failures_csv(const std::string& path, const std::vector<EvalFailure>&
     if (!out) throw InputError(path, 0, "cannot write failures");
     out << kHeader << '\n';
     for (const auto& f : failures) out << format(f);
+    out.flush();  // a full disk shows here, not in the destructor
+    if (!out) throw InputError(path, 0, "error while writing failures");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path, 0, "cannot write failures");
 }

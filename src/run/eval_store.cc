@@ -158,6 +158,7 @@ void EvalStore::finish_episode_rows(const std::string& path, const char* header,
     out << header << '\n';
     for (const auto& block : lines)
       for (const auto& l : block) out << l << '\n';
+    out.flush();  // a full disk shows here, not in the destructor
     if (!out) throw InputError(path, 0, "error while writing the rows");
   }
   fs::rename(tmp, path);

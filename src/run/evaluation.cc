@@ -14,6 +14,7 @@
 #include "run/demand_schedule.h"
 #include "run/model_world.h"
 #include "run/run_episode.h"
+#include "util/interrupt.h"
 #include "util/progress.h"
 #include "util/rng.h"
 #include "util/input_error.h"
@@ -105,7 +106,7 @@ EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& 
   std::mutex mutex;  // the outcome, the callbacks
   ThreadPool pool(threads);
   pool.run_on_all([&](int) {
-    for (size_t i; !stop && (i = next.fetch_add(1)) < mine.size();) {
+    for (size_t i; !stop && !interrupted() && (i = next.fetch_add(1)) < mine.size();) {
       const EvalTask& t = all[mine[i]];
       const uint64_t seed = episode_seed(spec.seed, t.episode);
       try {
@@ -119,6 +120,8 @@ EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& 
         std::lock_guard<std::mutex> lock(mutex);
         if (!input_error) input_error = std::current_exception();
         stop = true;
+      } catch (const Interrupted&) {
+        break;  // not a failure: the episode runs again on --resume
       } catch (const std::exception& e) {
         const EvalFailure f{scenario_name, world, t.demand, t.policy, t.episode, seed, e.what()};
         std::lock_guard<std::mutex> lock(mutex);

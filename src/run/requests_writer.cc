@@ -39,6 +39,7 @@ void write_requests_csv(const std::string& path, const StreetGraph& g, const std
   std::ofstream out(path);
   if (!out) throw InputError(path, 0, "cannot write requests");
   out << kRequestsHeader << '\n' << format_request_rows(g, demand, policy, episode, log);
+  out.flush();  // a full disk shows here, not in the destructor
   if (!out) throw InputError(path, 0, "error while writing requests");
 }
 

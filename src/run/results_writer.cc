@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -53,6 +55,7 @@ void write_results_csv(const std::string& path, const std::vector<ResultRow>& ro
     if (!out) throw InputError(path, 0, "cannot write results");
     out << kHeader << '\n';
     for (const auto& r : rows) out << format_results_row(r);
+    out.flush();  // a full disk shows here, not in the destructor
     if (!out) throw InputError(path, 0, "error while writing results");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path, 0, "cannot write results");
@@ -62,10 +65,12 @@ void append_line(const std::string& path, const std::string& line) {
   // One write() on a descriptor opened with O_APPEND: lines of several processes appending
   // to the same file at once never interleave.
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
-  if (fd < 0) throw InputError(path, 0, "cannot append to the file");
+  if (fd < 0) throw InputError(path, 0, std::string("cannot append to the file: ") + std::strerror(errno));
   const ssize_t n = ::write(fd, line.data(), line.size());
+  const int write_error = errno;
   ::close(fd);
-  if (n != static_cast<ssize_t>(line.size())) throw InputError(path, 0, "error while appending");
+  if (n != static_cast<ssize_t>(line.size()))
+    throw InputError(path, 0, std::string("error while appending: ") + (n < 0 ? std::strerror(write_error) : "short write"));
 }
 
 void append_results_row(const std::string& path, const ResultRow& row) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "util/interrupt.h"
 #include "util/progress.h"
 
 namespace fleetplay {
@@ -52,6 +53,7 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
     }
     Controls controls;
     for (int k = 0; k < horizon; ++k) {
+      throw_if_interrupted();
       if (delegated.empty()) {
         const State& state = world.observe();
         const auto t0 = Clock::now();

@@ -139,6 +139,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   teleports_ = 0;
   unhonoured_ = 0;
   illegal_ = 0;
+  drift_ = 0;
   shown_colour_.assign(scenario_->taxis, -1);
   screenshot_taken_ = false;
   next_refresh_s_ = options_.refresh_edge_times_s;
@@ -224,6 +225,9 @@ void SumoWorld::read_taxis() {
     // one becomes free again (the planning model lets it wait there for tau).
     const auto e = edge_index_.find(s.target_edge.empty() ? s.edge : s.target_edge);
     a.node = e != edge_index_.end() ? g.edge(e->second).to : last_node_[l];
+    // Drift: what SUMO shows that the planning state cannot say (a street the graph lacks,
+    // a passenger on board of a taxi with no ride recorded).
+    if (e == edge_index_.end() || ((s.taxi_state & 2) && carrying_[l] < 0)) ++drift_;
     const double seconds_left = s.remaining_route_m / (0.8 * mean_speed_);
     const int epochs_left = static_cast<int>(std::lround(seconds_left / epoch));
     if (s.taxi_state != 0 && carrying_[l] >= 0) {
@@ -339,10 +343,13 @@ const std::vector<Request>& SumoWorld::advance() {
 EpisodeResult SumoWorld::finish() {
   close_simulation();
   EpisodeResult r;
-  if (!out_dir_.empty()) measure_waits(requests_, out_dir_ + "/tripinfo.xml", scenario_->horizon * scenario_->epoch_s, r);
+  // Nothing to measure when SUMO never ran (it failed to start): no warning about its files.
+  if (!out_dir_.empty() && !requests_.live.empty())
+    measure_waits(requests_, out_dir_ + "/tripinfo.xml", scenario_->horizon * scenario_->epoch_s, r);
   r.teleports = teleports_;
   r.unhonoured_controls = unhonoured_;
   r.illegal_controls = illegal_;
+  r.state_drift = drift_;
   r.simulator_s = simulator_s_;
   if (temporary_out_ && !out_dir_.empty()) fs::remove_all(out_dir_);
   out_dir_.clear();

@@ -97,7 +97,7 @@ class SumoWorld : public World {
   SumoRequests requests_;
   std::string hub_edge_;
   std::unordered_map<std::string, bool> reachable_;
-  int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0, illegal_ = 0;
+  int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0, illegal_ = 0, drift_ = 0;
   std::vector<int> shown_colour_;  // per taxi, what sumo-gui draws (-1: not set yet)
   bool screenshot_taken_ = false;
   State state_;

@@ -24,6 +24,7 @@ void write_switches_csv(const std::string& path, const std::string& demand, cons
                         const std::vector<ModelSwitch>& switches) {
   std::ofstream out(path);
   out << kSwitchesHeader << "\n" << format_switch_rows(demand, policy, episode, switches);
+  out.flush();  // a full disk shows here, not in the destructor
   if (!out) throw InputError(path, 0, "cannot write the switches");
 }
 

@@ -52,7 +52,11 @@ void TraciBridge::start(const SumoLaunch& launch) {
     const auto colon = launch.connect.rfind(':');
     if (colon == std::string::npos) throw SumoError("--connect expects host:port, got '" + launch.connect + "'");
     host = launch.connect.substr(0, colon);
-    port = std::atoi(launch.connect.c_str() + colon + 1);
+    char* end = nullptr;
+    const long p = std::strtol(launch.connect.c_str() + colon + 1, &end, 10);
+    if (host.empty() || *end != '\0' || p < 1 || p > 65535)
+      throw SumoError("--connect expects host:port with a port 1-65535, got '" + launch.connect + "'");
+    port = static_cast<int>(p);
   } else {
     port = free_loopback_port();
     if (port <= 0) throw SumoError("no free loopback port for TraCI");
@@ -81,7 +85,13 @@ void TraciBridge::start(const SumoLaunch& launch) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
-  guarded("connecting to SUMO over TraCI", [&] { API::Simulation::init(port, 1, host); });
+  try {
+    guarded("connecting to SUMO over TraCI", [&] { API::Simulation::init(port, 1, host); });
+  } catch (const SumoError& e) {
+    if (launch.connect.empty()) throw;
+    throw SumoError("no SUMO answers at " + launch.connect + " (start one with `sumo -c SCENARIO.sumocfg --remote-port " +
+                    std::to_string(port) + "`): " + e.what());
+  }
   running_ = true;
 }
 

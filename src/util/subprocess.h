@@ -21,7 +21,7 @@ int spawn_subprocess(const std::vector<std::string>& argv);
 int wait_subprocess(int pid);
 // Without waiting: true (and the exit code, -1 when killed by a signal) once it has ended.
 bool poll_subprocess(int pid, int* exit_code);
-// Asks it to stop (SIGTERM), waits up to grace_ms for it to end, and reaps it.
+// Waits up to grace_ms for it to end by itself, then asks it to stop (SIGTERM) and reaps it.
 void stop_subprocess(int pid, int grace_ms);
 // This program's own path (for worker processes).
 std::string self_executable();

@@ -1,0 +1,84 @@
+// The bad-input corpus (tests/bad_inputs/cases.txt): each broken file, run through the
+// command that reads it, ends with exit code 2 and a message naming the file, the line
+// and the reason; never a crash, a hang or a partial output.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "test_support.h"
+
+namespace fleetplay {
+namespace {
+
+struct BadInput {
+  std::string file, command, expected;
+  int line = 0;  // in cases.txt
+};
+
+void PrintTo(const BadInput& c, std::ostream* os) { *os << "cases.txt:" << c.line << " " << c.file; }
+
+std::string trim(const std::string& s) {
+  const size_t a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+std::string folder() { return testing::source_dir() + "/tests/bad_inputs"; }
+
+std::vector<BadInput> load_cases() {
+  std::ifstream in(folder() + "/cases.txt");
+  std::vector<BadInput> cases;
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (trim(line).empty() || trim(line)[0] == '#') continue;
+    const size_t a = line.find('|'), b = line.rfind('|');
+    if (a == std::string::npos || a == b) throw std::runtime_error("cases.txt:" + std::to_string(n) + ": expected FILE | COMMAND | MESSAGE");
+    cases.push_back({trim(line.substr(0, a)), trim(line.substr(a + 1, b - a - 1)), trim(line.substr(b + 1)), n});
+  }
+  return cases;
+}
+
+void replace_all(std::string& s, const std::string& what, const std::string& with) {
+  for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + with.size())) s.replace(at, what.size(), with);
+}
+
+class BadInputCorpus : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputCorpus, ExitsWithTwoNamingFileLineAndReason) {
+  const BadInput& c = GetParam();
+  const std::string out = testing::temp_dir("bad_input_" + std::to_string(c.line)) + "/out";
+  std::string command = c.command;
+  replace_all(command, "{bin}", testing::fleetplay_bin());
+  replace_all(command, "{in}", folder() + "/" + c.file);
+  replace_all(command, "{dir}", folder());
+  replace_all(command, "{src}", testing::source_dir());
+  replace_all(command, "{out}", out);
+  // A hang is a failure too: timeout's 124 is not 2.
+  const auto r = testing::run_command("timeout 120 " + command);
+  EXPECT_EQ(r.exit_code, 2) << "cases.txt:" << c.line << ": " << command << "\n" << r.output;
+  if (c.file != "-") {
+    EXPECT_NE(r.output.find(c.file), std::string::npos) << "the message does not name " << c.file << ":\n" << r.output;
+  }
+  EXPECT_NE(r.output.find(c.expected), std::string::npos) << "expected '" << c.expected << "' in:\n" << r.output;
+  EXPECT_EQ(r.output.find("error:"), std::string::npos) << "an internal error, not an input error:\n" << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "left a partial output " << out;
+}
+
+std::string case_name(const ::testing::TestParamInfo<BadInput>& info) { return "line" + std::to_string(info.param.line); }
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInputCorpus, ::testing::ValuesIn(load_cases()), case_name);
+
+// Every file of the folder is named in cases.txt (a file nobody runs tests nothing): as a
+// case's input, or in what a case's message must say (a demand file a config names).
+TEST(BadInputCorpusFolder, EveryFileHasACase) {
+  const std::string manifest = testing::read_file(folder() + "/cases.txt");
+  for (const auto& e : std::filesystem::directory_iterator(folder())) {
+    const std::string name = e.path().filename().string();
+    if (name == "cases.txt") continue;
+    EXPECT_NE(manifest.find(name), std::string::npos) << name << " has no case in cases.txt";
+  }
+}
+
+}  // namespace
+}  // namespace fleetplay
