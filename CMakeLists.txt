@@ -93,6 +93,8 @@ add_library(fleetplay_core STATIC
   src/run/eval_failures.cc
   src/run/eval_store.cc
   src/run/chart.cc
+  src/run/gnuplot.cc
+  src/run/report.cc
   src/run/ride_edges.cc
   src/run/replay.cc
   src/config/scenario_config.cc
@@ -176,6 +178,7 @@ add_executable(fleetplay
   src/app/cmd_gen_data.cc
   src/app/cmd_train.cc
   src/app/cmd_models.cc
+  src/app/cmd_report.cc
 )
 target_link_libraries(fleetplay PRIVATE fleetplay_registry fleetplay_learn CLI11::CLI11)
 

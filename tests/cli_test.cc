@@ -24,7 +24,7 @@ int count_of(const std::string& text, const std::string& what) {
 }
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const std::string sub : {"", " run", " eval", " graph", " gen-data", " train", " models"}) {
+  for (const std::string sub : {"", " run", " eval", " graph", " gen-data", " train", " models", " report", " check-routes"}) {
     const auto r = run_command(bin() + sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub << r.output;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;
@@ -583,6 +583,36 @@ TEST(CliSumo, TerminatedEvalStopsItsWorkersAndResumes) {
   r = run_command(common + out + " --resume");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(lines_of(out + "/results.csv"), 9);
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// The report of a small evaluation: every section, and its pictures when gnuplot is there.
+TEST(CliReport, AnEvaluationBecomesOnePageWithPictures) {
+  const std::string dir = testing::temp_dir("cli_report");
+  auto r = run_command(bin() + " eval --world model --policies greedy,rollout --param rollout.samples=200 --demands low,high "
+                               "--episodes 2 --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(bin() + " report --results " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string page = testing::read_file(dir + "/report.md");
+  for (const char* section : {"## Total wait", "## Wait per request", "## Where requests waited longest", "## Decision time",
+                              "| high | rollout |"})
+    EXPECT_NE(page.find(section), std::string::npos) << section << "\n" << page;
+  EXPECT_EQ(page.find("## Wait by hour"), std::string::npos) << "one-hour episodes have no hourly section";
+  if (r.output.find("gnuplot not found") == std::string::npos)
+    for (const char* png : {"chart", "waits", "map", "decisions"}) {
+      EXPECT_TRUE(std::filesystem::exists(dir + "/report/" + png + ".png")) << png;
+      EXPECT_NE(page.find(std::string("(report/") + png + ".png)"), std::string::npos) << png;
+    }
+  // A map that is not the run's: the page says so instead of drawing nonsense.
+  r = run_command(bin() + " report --results " + dir + " --net " + testing::source_dir() + "/tests/fuzz/seeds/fuzz_sumo_net/grid3.net.xml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no request's pickup junction is in the map"), std::string::npos) << r.output;
 }
 
 }  // namespace

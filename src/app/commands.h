@@ -26,6 +26,7 @@ Command add_check_routes_command(CLI::App& app);
 Command add_gen_data_command(CLI::App& app);
 Command add_train_command(CLI::App& app);
 Command add_models_command(CLI::App& app);
+Command add_report_command(CLI::App& app);
 
 // "greedy, rollout, ..." with one-line summaries, for --help.
 std::string policy_help();

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   const Command gen_data = add_gen_data_command(app);
   const Command train = add_train_command(app);
   const Command models = add_models_command(app);
+  const Command report = add_report_command(app);
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("gen-data")) return gen_data();
     if (app.got_subcommand("train")) return train();
     if (app.got_subcommand("models")) return models();
+    if (app.got_subcommand("report")) return report();
     return run();
   } catch (const InputError& e) {
     std::fprintf(stderr, "fleetplay: %s\n", e.what());

@@ -6,28 +6,10 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "run/gnuplot.h"
 #include "run/results_writer.h"
-#include "util/subprocess.h"
 
 namespace fleetplay {
-namespace {
-
-// Gnuplot string literals: '' inside '...'; \\ and \" inside "...".
-std::string gp_single(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-std::string gp_double(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 bool write_chart(const std::vector<ResultRow>& rows, const std::string& dir, const std::string& title,
                  std::string* message) {
@@ -66,17 +48,7 @@ bool write_chart(const std::vector<ResultRow>& rows, const std::string& dir, con
      << "set grid ytics\nset xtics noenhanced\n"
      << "plot for [i=2:" << policies.size() + 1 << "] " << gp_single(dir + "/chart.dat") << " using i:xtic(1) title columnheader(i)\n";
   gp.close();
-  // posix_spawn (util/subprocess), never a shell: the folder's name is not quoted for one.
-  const SubprocessResult r = run_subprocess({"gnuplot", dir + "/chart.gp"});
-  if (!r.started) {
-    if (message) *message = "gnuplot not found: wrote chart.dat and chart.gp but no chart.png";
-    return false;
-  }
-  if (r.exit_code != 0) {
-    if (message) *message = "gnuplot failed on " + dir + "/chart.gp: " + r.output;
-    return false;
-  }
-  return true;
+  return run_gnuplot(dir + "/chart.gp", message);
 }
 
 }  // namespace fleetplay

@@ -1,6 +1,8 @@
 #include "run/requests_writer.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "run/ride_edges.h"
@@ -41,6 +43,43 @@ void write_requests_csv(const std::string& path, const StreetGraph& g, const std
   out << kRequestsHeader << '\n' << format_request_rows(g, demand, policy, episode, log);
   out.flush();  // a full disk shows here, not in the destructor
   if (!out) throw InputError(path, 0, "error while writing requests");
+}
+
+std::vector<RequestRow> read_requests_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open the requests file");
+  std::string line;
+  if (!std::getline(in, line) || line != kRequestsHeader)
+    throw InputError(path, 1, std::string("expected the header '") + kRequestsHeader + "'");
+  std::vector<RequestRow> rows;
+  long line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    size_t start = 0;
+    for (size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
+      f.push_back(line.substr(start, comma - start));
+    f.push_back(line.substr(start));
+    if (f.size() != 13) throw InputError(path, line_no, "expected 13 fields, got " + std::to_string(f.size()));
+    RequestRow r;
+    r.demand = f[0], r.policy = f[1], r.pickup_node = f[5], r.status = f[12];
+    char* end = nullptr;
+    r.episode = static_cast<int>(std::strtol(f[2].c_str(), &end, 10));
+    const bool episode_ok = !f[2].empty() && *end == '\0';
+    r.request = static_cast<int>(std::strtol(f[3].c_str(), &end, 10));
+    const bool request_ok = !f[3].empty() && *end == '\0';
+    r.arrival_s = std::strtod(f[4].c_str(), &end);
+    const bool arrival_ok = !f[4].empty() && *end == '\0' && std::isfinite(r.arrival_s);
+    r.wait_min = f[10].empty() ? std::nan("") : std::strtod(f[10].c_str(), &end);
+    const bool wait_ok = f[10].empty() ? r.status == "rejected" : *end == '\0' && std::isfinite(r.wait_min) && r.wait_min >= 0;
+    if (!episode_ok || !request_ok || !arrival_ok || !wait_ok)
+      throw InputError(path, line_no, "expected numbers for episode, request, arrival_s and wait_min");
+    if (r.status != "served" && r.status != "unserved" && r.status != "rejected")
+      throw InputError(path, line_no, "status must be served, unserved or rejected, got '" + r.status + "'");
+    rows.push_back(r);
+  }
+  return rows;
 }
 
 }  // namespace fleetplay

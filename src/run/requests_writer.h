@@ -19,6 +19,18 @@ extern const char* const kRequestsHeader;
 // The rows of one episode's requests, each ending in a newline.
 std::string format_request_rows(const StreetGraph& g, const std::string& demand, const std::string& policy,
                                 int episode, const std::vector<RequestRecord>& log);
+// One row of requests.csv as read back (the report): the columns it draws from.
+struct RequestRow {
+  std::string demand, policy;
+  int episode = 0, request = 0;
+  double arrival_s = 0;
+  std::string pickup_node;
+  double wait_min = 0;  // NaN for a rejected request
+  std::string status;   // served, unserved, rejected
+};
+// Throws InputError naming the file and line for a damaged file.
+std::vector<RequestRow> read_requests_csv(const std::string& path);
+
 // requests.csv of a single episode (run --out).
 void write_requests_csv(const std::string& path, const StreetGraph& g, const std::string& demand,
                         const std::string& policy, int episode, const std::vector<RequestRecord>& log);
