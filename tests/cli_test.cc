@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -614,6 +616,123 @@ TEST(CliReport, AnEvaluationBecomesOnePageWithPictures) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no request's pickup junction is in the map"), std::string::npos) << r.output;
 }
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// What a command printed, without the lines that measure this machine.
+std::string without_timing_lines(const std::string& output) {
+  std::string out;
+  std::stringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("decisions", 0) == 0 || line.rfind("timing", 0) == 0) continue;
+    // A table row: its last cell is the decision time (raw figures) or needs no comparing.
+    out += (line.rfind("| ", 0) == 0 ? line.substr(0, line.rfind(" | ")) : line) + "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> options_in_help(const std::string& help) {
+  std::vector<std::string> names;
+  std::stringstream in(help);
+  for (std::string line; std::getline(in, line);) {
+    const size_t at = line.find("--");
+    if (at == std::string::npos || line.find_first_not_of(" ,-h") < at) continue;  // an option's own line only
+    size_t end = at + 2;
+    while (end < line.size() && (std::isalnum(static_cast<unsigned char>(line[end])) || line[end] == '-')) ++end;
+    const std::string name = line.substr(at, end - at);
+    if (name != "--help") names.push_back(name);
+  }
+  return names;
+}
+
+// Every option of run and eval, in each world, either changes what the command does (what
+// it prints, or files it writes) or is refused with exit 2 and a message. The options come
+// from --help: a new option fails here until it is given a case.
+class EveryOption : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryOption, ActsOrIsRefused) {
+  const std::string world = GetParam(), other = world == "model" ? "sumo" : "model";
+  const std::string src = testing::source_dir();
+  // {tmp}: a fresh folder of the case; "covered: WHY" for what needs more than a short run.
+  const std::map<std::string, std::map<std::string, std::string>> cases = {
+      {"run",
+       {{"--config", "--config " + src + "/configs/table2-downtown.toml"},
+        {"--seed", "--seed 7"},
+        {"--taxis", "--taxis 2"},
+        {"--horizon", "--horizon 7"},
+        {"--param", "--param rollout.samples=50"},
+        {"--replay", "--replay {tmp}/trips.csv"},
+        {"--replay-start", "--replay-start \"2008-05-23 04:00\""},
+        {"--replay-hours", "--replay-hours 2"},
+        {"--utc-offset", "--utc-offset -8"},
+        {"--write-routes", "--write-routes {tmp}/taxis.rou.xml"},
+        {"--policy", "--policy auction"},
+        {"--demand", "--demand high"},
+        {"--demand-schedule", "--demand-schedule 0:low,2:high"},
+        {"--world", "--world " + other},
+        {"--bridge", "--bridge traci"},
+        {"--gui", "covered: CliSumo.GuiRunsInSumoGui (needs a display)"},
+        {"--gui-delay", "--gui-delay 10"},
+        {"--gui-quit", "--gui-quit"},
+        {"--gui-screenshot", "--gui-screenshot {tmp}/x.png"},
+        {"--gui-screenshot-at", "--gui-screenshot-at 1"},
+        {"--connect", "--connect 127.0.0.1:1"},
+        {"--verbose", "--verbose"},
+        {"--out", "--out {tmp}/out"}}},
+      {"eval",
+       {{"--config", "--config " + src + "/configs/table2-downtown.toml"},
+        {"--seed", "--seed 7"},
+        {"--taxis", "--taxis 2"},
+        {"--horizon", "--horizon 7"},
+        {"--param", "--param rollout.samples=50"},
+        {"--policies", "--policies auction"},
+        {"--demands", "--demands high"},
+        {"--demand-schedule", "--demand-schedule 0:low,2:high"},
+        {"--episodes", "--episodes 2"},
+        {"--jobs", "covered: CliSumo.RunInSumoIsTheDefaultAndEvalIsTheSameForAnyJobs (results must not change)"},
+        {"--world", "--world " + other},
+        {"--bridge", "--bridge traci"},
+        {"--out", "covered: every case writes its results there"},
+        {"--progress", "--progress"},
+        {"--resume", "--resume"}}}};
+  for (const auto& [sub, options] : cases) {
+    const auto help = run_command(bin() + " " + sub + " --help");
+    for (const std::string& name : options_in_help(help.output))
+      EXPECT_TRUE(options.count(name)) << sub << " " << name << " has no case in this test";
+    const std::string tmp = testing::temp_dir("cli_options_" + sub + "_" + world);
+    // The base command; a case's option takes the place of the base's own.
+    const std::map<std::string, std::string> base_options = {
+        {"--world", world}, {"--horizon", "5"}, {"--policies", "greedy"}, {"--episodes", "1"}, {"--out", tmp + "/eval"}};
+    auto command = [&](const std::string& replaced, const std::string& args) {
+      std::string c = bin() + " " + sub;
+      for (const auto& [option, value] : base_options)
+        if (option != replaced && (sub == "eval" || (option != "--policies" && option != "--episodes" && option != "--out")))
+          c += " " + option + " " + value;
+      return c + " " + args;
+    };
+    const std::string plain = without_timing_lines(run_command(command("", "")).output);
+    for (const auto& [name, args] : options) {
+      if (args.rfind("covered:", 0) == 0) continue;
+      const std::string dir = testing::temp_dir("cli_options_case_" + world);
+      std::string a = args;
+      for (size_t at; (at = a.find("{tmp}")) != std::string::npos;) a.replace(at, 5, dir);
+      testing::write_file(dir + "/trips.csv", "request_time_s,dropoff_time_s,pickup_node,dropoff_node,pickup_lat,pickup_lon,"
+                                              "dropoff_lat,dropoff_lon\n1211522640,1211523000,3,7,0,0,0,0\n");
+      const auto r = run_command(command(name, a));
+      const bool wrote = std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) > 1;
+      const bool refused = r.exit_code == 2 && r.output.find("fleetplay: ") != std::string::npos;
+      const bool acted = r.exit_code == 0 && (without_timing_lines(r.output) != plain || wrote);
+      EXPECT_TRUE(refused || acted) << sub << " in world " << world << ": " << a << " was ignored (exit " << r.exit_code
+                                    << ")\n" << r.output;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, EveryOption, ::testing::Values("model", "sumo"));
 
 }  // namespace
 }  // namespace fleetplay

@@ -74,6 +74,7 @@ Command add_eval_command(CLI::App& app) {
     const PolicyRegistry& registry = fleetplay_policies();
     registry.check(spec.policies, *world);
     refuse_unused_switching_params(config.params, spec.policies);
+    refuse_unused_params(opts->params, config.params, spec.policies);
     const Scenario scenario = build_scenario(config);
     spec.demands = demands->empty() ? (config.eval_demands.empty() ? scenario.demand_names() : config.eval_demands)
                                     : split_list(*demands);
@@ -130,7 +131,8 @@ Command add_eval_command(CLI::App& app) {
     const std::string title = scenario.name + " — " + std::to_string(scenario.taxis) + " taxis, " +
                               std::to_string(scenario.horizon) + " epochs of " +
                               std::to_string(static_cast<int>(scenario.epoch_s)) + " s, " +
-                              std::to_string(spec.episodes) + " episodes, world " + *world + ", seed " +
+                              std::to_string(spec.episodes) + " episodes, world " + *world +
+                              (*world == "sumo" ? " through " + so.bridge : std::string()) + ", seed " +
                               std::to_string(spec.seed);
     const std::string table = format_table_md(rows, title);
     std::ofstream(*out + "/table.md") << table;

@@ -51,7 +51,7 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--replay-hours", *replay_hours,
                   "with --replay: how long to replay, in hours (e.g. 24 for a whole day; default: the scenario's horizon)")
       ->check(CLI::Range(1.0 / 60, 24.0 * 366));
-  cmd->add_option("--utc-offset", *utc_offset, "local time minus UTC in hours for --replay-start (San Francisco 2008: -7)");
+  CLI::Option* utc_offset_option = cmd->add_option("--utc-offset", *utc_offset, "local time minus UTC in hours for --replay-start (San Francisco 2008: -7)");
   cmd->add_option("--write-routes", *routes,
                   "also write the episode's taxis and requests as a SUMO route file, for SUMO alone to serve");
   cmd->add_option("--policy", *policy,
@@ -95,6 +95,7 @@ Command add_run_command(CLI::App& app) {
     refuse_unless(!screenshot->empty() || *screenshot_min < 0, "--gui-screenshot-at goes with --gui-screenshot");
     refuse_unless(!replay->empty() || replay_start->empty(), "--replay-start goes with --replay");
     refuse_unless(!replay->empty() || *replay_hours == 0, "--replay-hours goes with --replay");
+    refuse_unless(!replay->empty() || utc_offset_option->count() == 0, "--utc-offset goes with --replay");
     refuse_unless(*replay_hours == 0 || opts->horizon == 0, "--replay-hours and --horizon both set the length: give one");
     if (*replay_hours > 0) loaded.horizon = std::max(1, static_cast<int>(std::lround(*replay_hours * 3600.0 / loaded.epoch_s)));
     refuse_unless(replay->empty() || !replay_start->empty(), "--replay needs --replay-start \"YYYY-MM-DD HH:MM\"");
@@ -115,6 +116,7 @@ Command add_run_command(CLI::App& app) {
     const PolicyRegistry& registry = fleetplay_policies();
     registry.check({policy_name}, world_name);
     refuse_unused_switching_params(config.params, {policy_name});
+    refuse_unused_params(opts->params, config.params, {policy_name});
     const Scenario scenario = build_scenario(config);
     std::string level = !schedule->empty() ? *schedule : *demand;
     if (level.empty()) {
@@ -148,6 +150,7 @@ Command add_run_command(CLI::App& app) {
     so.connect = *connect;
     so.out_dir = *out;
     so.verbose = *verbose;
+    if (*verbose) std::fprintf(stderr, "sumo: logging SUMO's warnings, teleports and every control not carried out (--verbose)\n");
     const std::string bridge_name = so.bridge;
     const std::unique_ptr<World> world_impl = make_world(world_name, scenario, so);
     const std::unique_ptr<Policy> p = registry.make(policy_name, policy_env(scenario, *world_impl, d, threads));
