@@ -556,3 +556,36 @@ TEST(GnnNetwork, AHeaderAskingForGigabytesIsRefusedBeforeAllocating) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// Found by fuzzing (fuzz_gnn_model): format = 2e74 (a float where an integer belongs) was
+// converted to an integer with undefined behaviour; eta entries that were not numbers became
+// 0 silently. Both are refused with the file named.
+TEST(GnnModelFile, FloatsWhereIntegersBelongAndNonNumbersInEtaAreRefused) {
+  const std::string dir = testing::temp_dir("model_toml_fuzz");
+  for (const char* f : {"pickup.net", "move.net"})
+    std::filesystem::copy_file(testing::source_dir() + "/tests/fuzz/seeds/fuzz_gnn_network/grid3-" + f, dir + "/" + f,
+                               std::filesystem::copy_options::overwrite_existing);
+  const std::string good = testing::read_file(testing::source_dir() + "/tests/fuzz/seeds/fuzz_gnn_model/grid3-model.toml");
+  testing::write_file(dir + "/model.toml", good);
+  EXPECT_NO_THROW(load_gnn_model(dir));
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"format = 1", "format = 2e74"},
+                                 {"nodes = 9", "nodes = 9.5"},
+                                 {"agents = 2", "agents = -2"},
+                                 {"eta = [", "eta = ['x', "}}) {
+    std::string bad = good;
+    bad.replace(bad.find(from), from.size(), to);
+    testing::write_file(dir + "/model.toml", bad);
+    try {
+      load_gnn_model(dir);
+      ADD_FAILURE() << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("model.toml"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -1,12 +1,14 @@
 #include "learn/gnn_model.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <tuple>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
+#include <tuple>
 
 #include <toml++/toml.h>
 
@@ -105,14 +107,19 @@ GnnModel load_gnn_model(const std::string& dir) {
     if (!v) throw InputError(meta + ": '" + key + "' must be a string");
     return *v;
   };
-  auto integer = [&](const char* key) {
-    auto v = need(key).value<int64_t>();
+  // as_integer, not value<int64_t>: toml++ converts a float such as 2e74 to an integer
+  // without a range check (undefined behaviour; found by fuzz_gnn_model).
+  auto integer = [&](const char* key, int64_t lo = 0, int64_t hi = int64_t{1} << 40) {
+    const toml::value<int64_t>* v = need(key).as_integer();
     if (!v) throw InputError(meta + ": '" + key + "' must be an integer");
-    return *v;
+    if (v->get() < lo || v->get() > hi)
+      throw InputError(meta + ": '" + key + "' = " + std::to_string(v->get()) + " is outside [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+    return v->get();
   };
   auto number = [&](const char* key) {
     auto v = need(key).value<double>();
-    if (!v) throw InputError(meta + ": '" + key + "' must be a number");
+    if (!v || !std::isfinite(*v)) throw InputError(meta + ": '" + key + "' must be a finite number");
     return *v;
   };
   if (integer("format") != 1) throw InputError(meta + ": model format " + std::to_string(integer("format")) + ", this fleetplay reads 1");
@@ -120,17 +127,22 @@ GnnModel load_gnn_model(const std::string& dir) {
   GnnModelInfo& i = m.info;
   i.map_name = text("map_name");
   i.map_hash = text("map_hash");
-  i.nodes = static_cast<int>(integer("nodes"));
-  i.agents = static_cast<int>(integer("agents"));
-  i.feature_layout = static_cast<int>(integer("feature_layout"));
+  i.nodes = static_cast<int>(integer("nodes", 1, 10000000));
+  i.agents = static_cast<int>(integer("agents", 1, 1000000));
+  i.feature_layout = static_cast<int>(integer("feature_layout", 0, 1000000));
   if (i.feature_layout != kFeatureLayoutVersion)
     throw InputError(meta + ": feature layout " + std::to_string(i.feature_layout) + ", this fleetplay computes layout " +
                      std::to_string(kFeatureLayoutVersion) + ": retrain the model");
   i.demand_name = text("demand_name");
   i.epoch_s = number("epoch_s");
   i.requests_per_hour = number("requests_per_hour");
-  if (const toml::array* eta = need("eta").as_array())
-    for (const toml::node& v : *eta) i.eta.push_back(v.value<double>().value_or(0.0));
+  const toml::array* eta = need("eta").as_array();
+  if (!eta) throw InputError(meta + ": 'eta' must be an array of probabilities");
+  for (const toml::node& v : *eta) {
+    const std::optional<double> p = v.value<double>();
+    if (!p || !(*p >= 0 && *p <= 1)) throw InputError(meta + ": 'eta' must hold probabilities in [0, 1]");
+    i.eta.push_back(*p);
+  }
   i.data = text("data");
   i.samples = integer("samples");
   i.training = text("training");

@@ -76,7 +76,7 @@ GnnNetwork::GnnNetwork(const GnnArchitecture& arch) : arch_(arch) {
     throw std::invalid_argument("GNN architecture without nodes, channels, outputs or graph convolutions");
   // The sizes in 64 bits before anything is allocated: a damaged file's header must not ask
   // for gigabytes, nor overflow the readout's int width (found by fuzz_gnn_network).
-  constexpr int64_t kMaxWeights = int64_t{1} << 28;  // 1 GiB of float32; the paper's networks are ~1e6
+  constexpr int64_t kMaxWeights = int64_t{1} << 27;  // 512 MiB of float32; the paper's networks are ~1e6
   int64_t weights = 0;
   auto count_layer = [&](int64_t in, int64_t out) {
     out = std::max<int64_t>(out, 0);  // a width <= 0 is refused below, by name
@@ -221,6 +221,19 @@ GnnNetwork GnnNetwork::read(std::istream& in, const std::string& where) {
   arch.gcn_widths = read_widths(line, "gcn", where + ": line 3");
   std::getline(in, line);
   arch.mlp_widths = read_widths(line, "mlp", where + ": line 4");
+  // A file that cannot hold the weights its header asks for is refused before they are
+  // allocated (the header could ask for hundreds of MB).
+  const std::streampos here = in.tellg();
+  if (here >= 0 && in.seekg(0, std::ios::end)) {
+    const std::streamoff left = in.tellg() - here;
+    in.seekg(here);
+    int64_t widths = 0;
+    for (int w : arch.gcn_widths) widths += std::max(w, 0);
+    for (int w : arch.mlp_widths) widths += std::max(w, 0);
+    // Each layer has at least width weights and width biases: a lower bound, in 64 bits.
+    if (left < static_cast<std::streamoff>(8 * widths)) throw InputError(where + ": the file is too short for its architecture");
+  }
+  in.clear();
   GnnNetwork net;
   try {
     net = GnnNetwork(arch);
