@@ -69,7 +69,8 @@ TEST(Cli, GenDataResumesToTheSameFileAndTrainWritesAUsableModel) {
 }
 
 // Every fleetplay command the README shows (outside shell loops) still parses: no renamed or
-// removed option, no value out of range. FLEETPLAY_PARSE_ONLY stops each after the parse.
+// removed option, no value out of range (FLEETPLAY_PARSE_ONLY stops each after the parse);
+// run and eval also pass their checks (FLEETPLAY_CHECK_ONLY).
 TEST(Cli, TheReadmesCommandsParse) {
   const std::string readme = testing::read_file(testing::source_dir() + "/README.md");
   std::vector<std::string> commands;
@@ -88,7 +89,17 @@ TEST(Cli, TheReadmesCommandsParse) {
   }
   ASSERT_GE(commands.size(), 10u);
   for (const std::string& c : commands) {
-    const auto r = run_command("cd " + testing::source_dir() + " && FLEETPLAY_PARSE_ONLY=1 " + bin() + c);
+    auto r = run_command("cd " + testing::source_dir() + " && FLEETPLAY_PARSE_ONLY=1 " + bin() + c);
+    EXPECT_EQ(r.exit_code, 0) << "README: build/fleetplay" << c << "\n" << r.output;
+    // run and eval also check what parsing cannot (parameters of policies not run, the
+    // scenario, the models), stopping before the work; a scenario whose data is built
+    // by a script (build/sf/) or lies outside the repository may be absent here.
+    const std::string sub = c.substr(1, c.find(' ', 1) - 1);
+    if (sub != "run" && sub != "eval") continue;
+    r = run_command("cd " + testing::source_dir() + " && FLEETPLAY_CHECK_ONLY=1 " + bin() + c);
+    if (r.exit_code == 2 && (r.output.find("cannot open the SUMO network file") != std::string::npos ||
+                             r.output.find("cannot open the scenario file") != std::string::npos))
+      continue;
     EXPECT_EQ(r.exit_code, 0) << "README: build/fleetplay" << c << "\n" << r.output;
   }
 }

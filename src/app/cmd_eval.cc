@@ -88,6 +88,7 @@ Command add_eval_command(CLI::App& app) {
     spec.jobs = *jobs;
     spec.seed = config.seed;
     spec.progress = (*progress || Progress::stderr_is_terminal()) && shard->empty();
+    if (check_only()) return 0;
     create_output_dir(*out);
     SumoWorldOptions so = sumo_world_options(config);
     if (!bridge->empty()) so.bridge = *bridge;

@@ -154,6 +154,7 @@ Command add_run_command(CLI::App& app) {
     const std::string bridge_name = so.bridge;
     const std::unique_ptr<World> world_impl = make_world(world_name, scenario, so);
     const std::unique_ptr<Policy> p = registry.make(policy_name, policy_env(scenario, *world_impl, d, threads));
+    if (check_only()) return 0;
     EpisodeOptions episode;
     episode.seed = seed;
     // Runs over two simulated hours report every hour (requests, memory, wall time).

@@ -3,6 +3,7 @@
 // function that runs it (exit code).
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <functional>
 #include <string>
 
@@ -27,6 +28,10 @@ Command add_gen_data_command(CLI::App& app);
 Command add_train_command(CLI::App& app);
 Command add_models_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
+
+// For the test that keeps the README's commands valid (FLEETPLAY_CHECK_ONLY set): run and
+// eval check their options, scenario and policies, then stop before the work.
+inline bool check_only() { return std::getenv("FLEETPLAY_CHECK_ONLY") != nullptr; }
 
 // "greedy, rollout, ..." with one-line summaries, for --help.
 std::string policy_help();
