@@ -166,8 +166,11 @@ add_library(fleetplay_registry STATIC src/app/policies.cc)
 target_include_directories(fleetplay_registry PUBLIC src)
 target_link_libraries(fleetplay_registry PUBLIC fleetplay_cosim fleetplay_learn_core)
 
-add_executable(fleetplay
-  src/app/main.cc
+# The subcommands, for both programs.
+add_library(fleetplay_app STATIC
+  src/app/program.cc
+  src/app/job_farm.cc
+  src/app/farmed_episode.cc
   src/app/scenario_options.cc
   src/app/cmd_run.cc
   src/app/cmd_eval.cc
@@ -180,7 +183,19 @@ add_executable(fleetplay
   src/app/cmd_models.cc
   src/app/cmd_report.cc
 )
-target_link_libraries(fleetplay PRIVATE fleetplay_registry fleetplay_learn CLI11::CLI11)
+target_link_libraries(fleetplay_app PUBLIC fleetplay_registry fleetplay_learn CLI11::CLI11)
+
+add_executable(fleetplay src/app/main.cc)
+target_link_libraries(fleetplay PRIVATE fleetplay_app)
+
+# fleetplay-mpi: the same program under mpirun, its ranks sharing eval's episodes and
+# gen-data's states (src/app/mpi_farm.cc). Built when Open MPI is installed; fleetplay itself
+# never needs MPI.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_executable(fleetplay-mpi src/app/mpi_farm.cc)
+  target_link_libraries(fleetplay-mpi PRIVATE fleetplay_app MPI::MPI_CXX)
+endif()
 
 endif()
 

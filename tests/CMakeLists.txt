@@ -12,6 +12,11 @@ if(FLEETPLAY_CORE_ONLY)
 else()
   list(APPEND FLEETPLAY_TEST_DEFINITIONS FLEETPLAY_TEST_BIN="$<TARGET_FILE:fleetplay>")
 endif()
+if(TARGET fleetplay-mpi)
+  list(APPEND FLEETPLAY_TEST_DEFINITIONS FLEETPLAY_TEST_MPI_BIN="$<TARGET_FILE:fleetplay-mpi>")
+else()
+  list(APPEND FLEETPLAY_TEST_DEFINITIONS FLEETPLAY_TEST_MPI_BIN="")
+endif()
 set(FLEETPLAY_TEST_ENV "SUMO_HOME=/usr/share/sumo")
 
 # Planning-core tests: no SUMO, no torch, fast to start.

@@ -747,3 +747,75 @@ INSTANTIATE_TEST_SUITE_P(Worlds, EveryOption, ::testing::Values("model", "sumo")
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// Under mpirun (fleetplay-mpi): the same files as one process, timings aside, for any number
+// of ranks, in both worlds, and gen-data byte for byte.
+TEST(CliMpi, EvalAndGenDataOnRanksEqualOneProcess) {
+  if (testing::mpirun(2).empty()) GTEST_SKIP() << "built without MPI";
+  const std::string dir = testing::temp_dir("cli_mpi_same");
+  for (const std::string world : {"model", "sumo"}) {
+    const std::string args = " eval --world " + world + " --policies greedy,rollout --param rollout.samples=300 --demands low,high "
+                             "--episodes 3 --horizon 20 --out ";
+    auto r = run_command(bin() + args + dir + "/one-" + world);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (int ranks : {2, 3}) {
+      const std::string out = dir + "/" + world + "-" + std::to_string(ranks);
+      r = run_command(testing::mpirun(ranks) + args + out);
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+      EXPECT_EQ(results_without_timings(out), results_without_timings(dir + "/one-" + world)) << world << " " << ranks;
+      EXPECT_EQ(testing::read_file(out + "/requests.csv"), testing::read_file(dir + "/one-" + world + "/requests.csv"));
+    }
+  }
+  const std::string gen = " gen-data --demand high --states 120 --param rollout.samples=200 --out ";
+  ASSERT_EQ(run_command(bin() + gen + dir + "/one.txt").exit_code, 0);
+  auto r = run_command(testing::mpirun(3) + gen + dir + "/ranks.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(testing::read_file(dir + "/ranks.txt"), testing::read_file(dir + "/one.txt"));
+}
+
+// A rank killed mid-run takes the run down (mpirun ends them all), but every finished row is
+// on disk, and the same command with --resume does only the rest: nothing lost or twice.
+TEST(CliMpi, AKilledRankLosesNothingAndResumeCompletes) {
+  if (testing::mpirun(3).empty()) GTEST_SKIP() << "built without MPI";
+  const std::string dir = testing::temp_dir("cli_mpi_killed");
+  const std::string out = dir + "/killed";
+  const std::string args = " eval --world model --policies rollout --param rollout.samples=3000 --demands high --episodes 9 --out ";
+  std::thread killer([&] {
+    for (int i = 0; i < 1200 && lines_of(out + "/results.csv") < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    // The newest rank ([m]: not this shell's own command line).
+    testing::run_command("pkill -9 -n -f -- 'fleetplay-mp[i] eval .*--out " + out + "$'");
+  });
+  auto r = run_command(testing::mpirun(3) + args + out);
+  killer.join();
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  const long kept = lines_of(out + "/results.csv") - 1;
+  EXPECT_GE(kept, 2);
+  EXPECT_LT(kept, 9);
+  r = run_command(testing::mpirun(3) + args + out + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming: "), std::string::npos) << r.output;
+  r = run_command(bin() + args + dir + "/fresh");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(results_without_timings(out), results_without_timings(dir + "/fresh"));
+}
+
+TEST(CliMpi, BadUsageIsSaid) {
+  if (testing::mpirun(2).empty()) GTEST_SKIP() << "built without MPI";
+  const std::string dir = testing::temp_dir("cli_mpi_usage");
+  auto r = run_command(testing::mpirun(2) + " eval --world model --policies greedy --episodes 2 --jobs 2 --out " + dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("the ranks are the jobs"), std::string::npos) << r.output;
+  r = run_command(testing::mpirun(2) + " gen-data --demand high --states 5 --jobs 2 --out " + dir + "/x.txt");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const std::string eval = " eval --world model --policies greedy --episodes 1 --out " + dir + "/e";
+  ASSERT_EQ(run_command(testing::mpirun(2) + eval).exit_code, 0);
+  r = run_command(testing::mpirun(3) + eval + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("nothing to run"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace fleetplay

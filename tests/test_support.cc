@@ -53,6 +53,13 @@ static std::string env_or(const char* name, const std::string& fallback) {
 std::string source_dir() { return env_or("FLEETPLAY_SOURCE_DIR", FLEETPLAY_TEST_SOURCE_DIR); }
 std::string shared_dir() { return env_or("FLEETPLAY_SHARED_DIR", FLEETPLAY_TEST_SHARED_DIR); }
 std::string fleetplay_bin() { return env_or("FLEETPLAY_BIN", FLEETPLAY_TEST_BIN); }
+std::string fleetplay_mpi_bin() { return env_or("FLEETPLAY_MPI_BIN", FLEETPLAY_TEST_MPI_BIN); }
+std::string mpirun(int ranks) {
+  if (fleetplay_mpi_bin().empty()) return "";
+  // Root in containers and CI: Open MPI refuses root unless told twice.
+  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " + std::to_string(ranks) + " " +
+         fleetplay_mpi_bin();
+}
 
 std::string temp_dir(const std::string& name) {
   const fs::path dir = fs::path(env_or("FLEETPLAY_TEST_TMP", FLEETPLAY_TEST_TMP_DIR)) / name;

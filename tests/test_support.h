@@ -30,5 +30,9 @@ struct CommandResult {
 CommandResult run_command(const std::string& command);
 // The fleetplay binary under test.
 std::string fleetplay_bin();
+// fleetplay-mpi, and the mpirun command line that starts N ranks of it on this machine;
+// empty when the build has no MPI.
+std::string fleetplay_mpi_bin();
+std::string mpirun(int ranks);
 
 }  // namespace fleetplay::testing

@@ -16,6 +16,7 @@ PACKAGES=(
   xvfb xauth                         # tests run sumo-gui (fleetplay run --gui) on a virtual display
   clang libclang-rt-14-dev           # tools/sanitize_and_fuzz.sh: ASan/UBSan and libFuzzer
   procps                             # tests signal their own runs (pkill, pgrep)
+  libopenmpi-dev openmpi-bin         # fleetplay-mpi: eval and gen-data over mpirun ranks
 )
 
 missing=()

@@ -5,6 +5,8 @@
 
 #include "app/commands.h"
 #include "app/eval_workers.h"
+#include "app/farmed_episode.h"
+#include "app/job_farm.h"
 #include "app/policies.h"
 #include "run/chart.h"
 #include "run/demand_schedule.h"
@@ -89,11 +91,19 @@ Command add_eval_command(CLI::App& app) {
     spec.seed = config.seed;
     spec.progress = (*progress || Progress::stderr_is_terminal()) && shard->empty();
     if (check_only()) return 0;
-    create_output_dir(*out);
+    JobFarm* farm = job_farm();
+    if (farm && *jobs > 1)
+      throw InputError("--jobs " + std::to_string(*jobs) + " under mpirun: each rank runs one episode at a time and the "
+                       "ranks are the jobs (mpirun -np N); drop --jobs");
     SumoWorldOptions so = sumo_world_options(config);
     if (!bridge->empty()) so.bridge = *bridge;
     const EpisodeRunner runner =
         episode_runner(scenario, registry, [&] { return make_world(*world, scenario, so); });
+    if (farm && farm->rank() != 0) {  // a rank that only runs episodes: rank 0 owns the folder
+      farm->run({}, farmed_episode(scenario, *world, spec, runner), {});
+      return 0;
+    }
+    create_output_dir(*out);
     EvalExecution execution;
     const bool worker = !shard->empty();
     if (worker && (std::sscanf(shard->c_str(), "%d/%d", &execution.shard, &execution.shards) != 2 ||
@@ -115,7 +125,29 @@ Command add_eval_command(CLI::App& app) {
     if (!execution.skip.empty())
       std::fprintf(stderr, "fleetplay: resuming: %zu of %zu episodes are done already\n", execution.skip.size(),
                    eval_tasks(spec).size());
-    if (*world == "model") {
+    if (farm) {
+      std::vector<long> todo;
+      for (size_t i = 0; i < eval_tasks(spec).size(); ++i)
+        if (!execution.skip.count(i)) todo.push_back(static_cast<long>(i));
+      if (todo.empty()) std::fprintf(stderr, "fleetplay: nothing to run: every episode is in %s/results.csv\n", out->c_str());
+      if (!todo.empty() && static_cast<long>(todo.size()) < farm->ranks())
+        std::fprintf(stderr, "fleetplay: %d ranks for %zu episodes: %d will have nothing to do\n", farm->ranks(), todo.size(),
+                     farm->ranks() - static_cast<int>(todo.size()));
+      Progress progress("eval ranks", static_cast<int>(todo.size()), spec.progress);
+      farm->run(todo, farmed_episode(scenario, *world, spec, runner), [&](long, const std::string& bytes) {
+        const FarmedEpisode e = decode_farmed_episode(bytes);
+        if (e.failed) {
+          std::fprintf(stderr, "fleetplay: episode %d of %s at %s (seed %llu) failed: %s\n", e.failure.episode,
+                       e.failure.policy.c_str(), e.failure.demand.c_str(), static_cast<unsigned long long>(e.failure.seed),
+                       e.failure.reason.c_str());
+          store.add(e.failure);
+        } else {
+          store.add(e.lines);
+        }
+        progress.tick();
+      });
+      progress.finish();
+    } else if (*world == "model") {
       execution.threads = spec.jobs;  // the model world is thread-safe
       run_evaluation(scenario.name, *world, spec, runner, execution);
     } else {

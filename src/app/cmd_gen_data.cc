@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/job_farm.h"
 #include "app/policies.h"
 #include "learn/training_data.h"
 #include "policy/rollout.h"
@@ -38,10 +39,57 @@ struct GenDataOptions {
   bool progress = false;
 };
 
+// Labelled state i: the same for any number of jobs, threads or ranks (its own seeds).
+LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, const DemandModel& demand,
+                          RolloutPolicy& rollout, Controls& chosen) {
+  LabelledState s;
+  s.index = i;
+  Rng state_rng(mix_seed(seed, static_cast<uint64_t>(i), 0x7374617465ull));  // "state"
+  Rng policy_rng(mix_seed(seed, static_cast<uint64_t>(i), 0x6c6162656cull));  // "label"
+  s.state = random_training_state(*scenario.graph, demand, scenario.taxis, scenario.horizon, state_rng);
+  rollout.decide(s.state, policy_rng, chosen);
+  s.base = rollout.last_base();
+  s.chosen = chosen;
+  return s;
+}
+
 std::string labeller_text(const PolicyParams& p) {
   return "rollout samples=" + std::to_string(p.integer("rollout.samples")) +
          " lookahead=" + std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
          " futures=" + p.text("rollout.futures");
+}
+
+// Rank 0 of mpirun: hands out blocks of states from `have` on, writes the blocks in order
+// as they become contiguous (each flushed whole, as the threads' writer does).
+int gen_data_on_ranks(JobFarm& farm, const GenDataOptions& o, int64_t have, int64_t per_job,
+                      const std::function<std::string(long)>& work, std::ofstream& out) {
+  std::vector<long> todo;
+  for (int64_t first = have; first < o.states; first += per_job) todo.push_back(static_cast<long>(first));
+  Progress progress("gen-data", static_cast<int>(todo.size()), o.progress || Progress::stderr_is_terminal());
+  std::map<int64_t, std::string> waiting;
+  int64_t written = have;
+  const auto start = std::chrono::steady_clock::now();
+  farm.run(todo, work, [&](long first, const std::string& records) {
+    waiting.emplace(first, records);
+    for (auto it = waiting.find(written); it != waiting.end(); it = waiting.find(written)) {
+      out << it->second;
+      out.flush();
+      if (!out) throw InputError(o.out, 0, std::string("cannot write the training data: ") + std::strerror(errno));
+      written = std::min<int64_t>(written + per_job, o.states);
+      waiting.erase(it);
+      progress.tick();
+    }
+  });
+  progress.finish();
+  if (interrupted()) {
+    std::fprintf(stderr, "fleetplay: interrupted: %s holds %lld of %lld states; the same command resumes it\n",
+                 o.out.c_str(), static_cast<long long>(written), static_cast<long long>(o.states));
+    return interrupted_exit_code();
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("wrote %lld states in %.1f s, %.1f states/s, %d ranks -> %s\n", static_cast<long long>(o.states - have), secs,
+              (o.states - have) / std::max(secs, 1e-9), farm.ranks(), o.out.c_str());
+  return 0;
 }
 
 int gen_data(const GenDataOptions& o) {
@@ -58,6 +106,26 @@ int gen_data(const GenDataOptions& o) {
                      "greedy controls); rollout.base=" + env.params.text("rollout.base") + " is not supported");
   const TrainingDataHeader header =
       training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon, labeller_text(env.params), config.seed);
+
+  // Under mpirun: the ranks label blocks of states; rank 0 owns the file and writes them in
+  // order. A rank labels one state at a time with one thread (the ranks are the jobs).
+  JobFarm* farm = job_farm();
+  if (farm && o.jobs > 0)
+    throw InputError("--jobs under mpirun: each rank labels with one thread and the ranks are the jobs (mpirun -np N); drop --jobs");
+  constexpr int64_t kStatesPerJob = 16;  // a message per 16 states: their labelling dwarfs it
+  std::unique_ptr<Policy> farm_policy;
+  auto farm_work = [&](long first) {
+    if (!farm_policy) farm_policy = registry.make("rollout", env);
+    Controls chosen;
+    std::string records;
+    for (int64_t i = first; i < std::min<int64_t>(first + kStatesPerJob, o.states); ++i)
+      records += format_record(label_state(i, config.seed, scenario, demand, *dynamic_cast<RolloutPolicy*>(farm_policy.get()), chosen));
+    return records;
+  };
+  if (farm && farm->rank() != 0) {
+    farm->run({}, farm_work, {});
+    return 0;
+  }
 
   int64_t have = 0;
   // A regular file with data resumes; anything else (a fresh path, a device) gets a header.
@@ -91,6 +159,7 @@ int gen_data(const GenDataOptions& o) {
   if (have > 0) std::printf("resuming at state %lld of %lld\n", static_cast<long long>(have), static_cast<long long>(o.states));
   std::ofstream out(o.out, std::ios::app | std::ios::binary);
   if (!out) throw InputError(o.out + ": cannot append");
+  if (farm) return gen_data_on_ranks(*farm, o, have, kStatesPerJob, farm_work, out);
 
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   Progress progress("gen-data", static_cast<int>(o.states - have), o.progress || Progress::stderr_is_terminal());
@@ -109,14 +178,7 @@ int gen_data(const GenDataOptions& o) {
       auto* rollout = dynamic_cast<RolloutPolicy*>(policy.get());
       Controls chosen;
       for (int64_t i; !interrupted() && (i = next.fetch_add(1)) < o.states;) {
-        LabelledState s;
-        s.index = i;
-        Rng state_rng(mix_seed(config.seed, static_cast<uint64_t>(i), 0x7374617465ull));  // "state"
-        Rng policy_rng(mix_seed(config.seed, static_cast<uint64_t>(i), 0x6c6162656cull));  // "label"
-        s.state = random_training_state(*scenario.graph, demand, scenario.taxis, scenario.horizon, state_rng);
-        rollout->decide(s.state, policy_rng, chosen);
-        s.base = rollout->last_base();
-        s.chosen = chosen;
+        const LabelledState s = label_state(i, config.seed, scenario, demand, *rollout, chosen);
         int64_t l = 0, p = 0, mv = 0;
         for (int a = 0; a < scenario.taxis; ++a)
           if (s.state.agents[a].available()) {

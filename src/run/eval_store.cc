@@ -64,18 +64,27 @@ std::set<size_t> EvalStore::settled() const {
   return s;
 }
 
-void EvalStore::add(const ResultRow& row, const EpisodeResult* result) {
-  if (graph_ && result) {
+EpisodeLines episode_lines(const StreetGraph* graph, const ResultRow& row, const EpisodeResult* result) {
+  EpisodeLines lines;
+  lines.row = format_results_row(row);
+  if (graph && result) lines.requests = format_request_rows(*graph, row.demand, row.policy, row.episode, result->request_log);
+  if (result && !result->switches.empty())
+    lines.switches = format_switch_rows(row.demand, row.policy, row.episode, result->switches);
+  return lines;
+}
+
+void EvalStore::add(const ResultRow& row, const EpisodeResult* result) { add(episode_lines(graph_, row, result)); }
+
+void EvalStore::add(const EpisodeLines& lines) {
+  auto append_with_header = [](const std::string& path, const char* header, const std::string& text) {
     struct stat st;
-    if (::stat(requests_.c_str(), &st) != 0 || st.st_size == 0) append_line(requests_, std::string(kRequestsHeader) + "\n");
-    append_line(requests_, format_request_rows(*graph_, row.demand, row.policy, row.episode, result->request_log));
-  }
-  if (result && !result->switches.empty()) {
-    struct stat st;
-    if (::stat(switches_.c_str(), &st) != 0 || st.st_size == 0) append_line(switches_, std::string(kSwitchesHeader) + "\n");
-    append_line(switches_, format_switch_rows(row.demand, row.policy, row.episode, result->switches));
-  }
-  append_results_row(results_, row);
+    if (::stat(path.c_str(), &st) != 0 || st.st_size == 0) append_line(path, std::string(header) + "\n");
+    append_line(path, text);
+  };
+  if (graph_ && !lines.requests.empty()) append_with_header(requests_, kRequestsHeader, lines.requests);
+  if (!lines.switches.empty()) append_with_header(switches_, kSwitchesHeader, lines.switches);
+  append_with_header(results_, kResultsHeader, lines.row);
+  const ResultRow row = parse_results_row(lines.row.substr(0, lines.row.find('\n')), results_, 0);
   rows_.push_back(row);
   const long i = index_of(row.demand, row.policy, row.episode);
   if (i >= 0) done_.insert(static_cast<size_t>(i));

@@ -16,6 +16,15 @@
 
 namespace fleetplay {
 
+// One finished episode as the lines it adds to the folder's files (results.csv's row with
+// its newline, requests.csv's and switches.csv's rows): what a process that ran the episode
+// hands to the one that writes.
+struct EpisodeLines {
+  std::string row, requests, switches;
+};
+// requests.csv's rows only with a graph to name the junctions.
+EpisodeLines episode_lines(const StreetGraph* graph, const ResultRow& row, const EpisodeResult* result);
+
 class EvalStore {
  public:
   // Fresh: empties the folder's results.csv and failures.csv. Resume: keeps the rows that
@@ -35,6 +44,7 @@ class EvalStore {
   // The episode's requests first, then its row: a kill in between leaves no row, so the
   // episode runs again on resume (its first request rows are then dropped as duplicates).
   void add(const ResultRow& row, const EpisodeResult* result = nullptr);
+  void add(const EpisodeLines& lines);
   void add(const EvalFailure& failure);
   // Re-reads what every process has appended.
   void reload();

@@ -17,11 +17,12 @@
 #include "util/input_error.h"
 
 namespace fleetplay {
-namespace {
 
-const char* kHeader =
+const char* const kResultsHeader =
     "scenario,world,demand,policy,episode,seed,requests,served,total_wait_min,mean_wait_min,"
     "p90_wait_min,decision_ms_mean,decision_ms_max";
+
+namespace {
 
 std::string fixed(double v, int digits) {
   char buf[64];
@@ -53,7 +54,7 @@ void write_results_csv(const std::string& path, const std::vector<ResultRow>& ro
   {
     std::ofstream out(tmp);
     if (!out) throw InputError(path, 0, "cannot write results");
-    out << kHeader << '\n';
+    out << kResultsHeader << '\n';
     for (const auto& r : rows) out << format_results_row(r);
     out.flush();  // a full disk shows here, not in the destructor
     if (!out) throw InputError(path, 0, "error while writing results");
@@ -75,8 +76,31 @@ void append_line(const std::string& path, const std::string& line) {
 
 void append_results_row(const std::string& path, const ResultRow& row) {
   struct stat st;
-  if (::stat(path.c_str(), &st) != 0 || st.st_size == 0) append_line(path, std::string(kHeader) + "\n");
+  if (::stat(path.c_str(), &st) != 0 || st.st_size == 0) append_line(path, std::string(kResultsHeader) + "\n");
   append_line(path, format_results_row(row));
+}
+
+ResultRow parse_results_row(const std::string& line, const std::string& path, long line_no) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+  if (f.size() != 13) throw InputError(path, line_no, "expected 13 fields, got " + std::to_string(f.size()));
+  try {
+    ResultRow r;
+    r.scenario = f[0], r.world = f[1], r.demand = f[2], r.policy = f[3];
+    r.episode = std::stoi(f[4]);
+    r.seed = std::stoull(f[5]);
+    r.requests = std::stoi(f[6]);
+    r.served = std::stoi(f[7]);
+    r.total_wait_min = std::stod(f[8]);
+    r.mean_wait_min = std::stod(f[9]);
+    r.p90_wait_min = std::stod(f[10]);
+    r.decision_ms_mean = std::stod(f[11]);
+    r.decision_ms_max = std::stod(f[12]);
+    return r;
+  } catch (const std::exception&) {
+    throw InputError(path, line_no, "expected numbers in fields 5 to 13");
+  }
 }
 
 std::vector<ResultRow> read_results_csv(const std::string& path) {
@@ -84,32 +108,13 @@ std::vector<ResultRow> read_results_csv(const std::string& path) {
   if (!in) throw InputError(path, 0, "cannot open results");
   std::string line;
   long line_no = 1;
-  if (!std::getline(in, line) || line != kHeader)
-    throw InputError(path, 1, std::string("expected the header '") + kHeader + "'");
+  if (!std::getline(in, line) || line != kResultsHeader)
+    throw InputError(path, 1, std::string("expected the header '") + kResultsHeader + "'");
   std::vector<ResultRow> rows;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    if (f.size() != 13) throw InputError(path, line_no, "expected 13 fields, got " + std::to_string(f.size()));
-    try {
-      ResultRow r;
-      r.scenario = f[0], r.world = f[1], r.demand = f[2], r.policy = f[3];
-      r.episode = std::stoi(f[4]);
-      r.seed = std::stoull(f[5]);
-      r.requests = std::stoi(f[6]);
-      r.served = std::stoi(f[7]);
-      r.total_wait_min = std::stod(f[8]);
-      r.mean_wait_min = std::stod(f[9]);
-      r.p90_wait_min = std::stod(f[10]);
-      r.decision_ms_mean = std::stod(f[11]);
-      r.decision_ms_max = std::stod(f[12]);
-      rows.push_back(r);
-    } catch (const std::exception&) {
-      throw InputError(path, line_no, "expected numbers in fields 5 to 13");
-    }
+    rows.push_back(parse_results_row(line, path, line_no));
   }
   return rows;
 }

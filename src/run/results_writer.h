@@ -9,12 +9,16 @@
 
 namespace fleetplay {
 
+extern const char* const kResultsHeader;
+
 // The whole file, replaced atomically (written beside, then renamed).
 void write_results_csv(const std::string& path, const std::vector<ResultRow>& rows);
 // One row at the end (the header first into an empty file), as an episode finishes; safe
 // with several processes appending to the same file.
 void append_results_row(const std::string& path, const ResultRow& row);
 std::string format_results_row(const ResultRow& row);
+// One line of results.csv (no newline); `path` and `line_no` for the error.
+ResultRow parse_results_row(const std::string& line, const std::string& path, long line_no);
 // Appends `line` with a single write to a file opened for appending.
 void append_line(const std::string& path, const std::string& line);
 // Reads a results.csv written by write_results_csv (for re-tabulating and charts).
