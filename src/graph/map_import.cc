@@ -41,6 +41,23 @@ void run_netconvert(const MapImportOptions& o, const std::vector<std::string>& a
   }
 }
 
+// What an import creates (the folder of --out where it was missing, the intermediate files,
+// the net), removed again when the import fails: a failed import leaves nothing behind.
+class RemovedUnlessKept {
+ public:
+  void add(fs::path p) { paths_.push_back(std::move(p)); }
+  void keep() { kept_ = true; }
+  ~RemovedUnlessKept() {
+    if (kept_) return;
+    std::error_code ignored;
+    for (auto it = paths_.rbegin(); it != paths_.rend(); ++it) fs::remove_all(*it, ignored);
+  }
+
+ private:
+  std::vector<fs::path> paths_;
+  bool kept_ = false;
+};
+
 }  // namespace
 
 GeoBox parse_geo_box(const std::string& text) {
@@ -87,8 +104,17 @@ MapImportReport import_map(const MapImportOptions& o) {
   if (o.box.max_lon < d.min_lon || o.box.min_lon > d.max_lon || o.box.max_lat < d.min_lat || o.box.min_lat > d.max_lat)
     throw InputError(o.osm_path, 0, "the box " + box_text(o.box) + " lies outside the data, which covers " + box_text(d));
   const fs::path out(o.out_path);
-  if (out.has_parent_path()) fs::create_directories(out.parent_path());
+  RemovedUnlessKept made;
+  if (out.has_parent_path()) {
+    fs::path missing;  // the outermost folder that does not exist yet
+    for (fs::path p = out.parent_path(); !p.empty() && !fs::exists(p); p = p.parent_path()) missing = p;
+    if (!missing.empty()) made.add(missing);
+    fs::create_directories(out.parent_path());
+  }
   const std::string cut = o.out_path + ".cut.net.xml", keep = o.out_path + ".keep.txt";
+  made.add(o.out_path);
+  made.add(cut);
+  made.add(keep);
   run_netconvert(o,
                  {"--osm-files", o.osm_path, "--output-file", cut, "--keep-edges.in-geo-boundary", box_text(o.box),
                   "--keep-edges.by-vclass", "passenger", "--remove-edges.isolated", "true", "--junctions.join", "true",
@@ -117,6 +143,7 @@ MapImportReport import_map(const MapImportOptions& o) {
   const StreetGraph kept(read_sumo_net(o.out_path), GraphOptions{});
   report.nodes = kept.num_nodes();
   report.edges = kept.num_edges();
+  made.keep();
   return report;
 }
 
