@@ -802,6 +802,29 @@ TEST(CliMpi, AKilledRankLosesNothingAndResumeCompletes) {
   EXPECT_EQ(results_without_timings(out), results_without_timings(dir + "/fresh"));
 }
 
+// SIGTERM to mpirun (a batch system ending the job): the ranks stop, none is left running,
+// the finished rows stay, and --resume completes the evaluation without duplicates.
+TEST(CliMpi, TerminatedMpirunKeepsTheRowsAndResumeCompletes) {
+  if (testing::mpirun(2).empty()) GTEST_SKIP() << "built without MPI";
+  const std::string out = testing::temp_dir("cli_mpi_terminated") + "/eval";
+  const std::string args = " eval --world model --policies rollout --param rollout.samples=3000 --demands high --episodes 9 --out ";
+  std::thread terminator([&] {
+    for (int i = 0; i < 1200 && lines_of(out + "/results.csv") < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    testing::run_command("pkill -TERM -f -- '^mpirun .*--out " + out + "$'");
+  });
+  auto r = run_command(testing::mpirun(2) + args + out);
+  terminator.join();
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("interrupted"), std::string::npos) << r.output;
+  EXPECT_NE(run_command("pgrep -f -- 'fleetplay-mp[i] eval .*--out " + out + "$'").exit_code, 0) << "a rank is still running";
+  const long kept = lines_of(out + "/results.csv") - 1;
+  EXPECT_GE(kept, 2);
+  EXPECT_LT(kept, 9);
+  r = run_command(testing::mpirun(2) + args + out + " --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(lines_of(out + "/results.csv"), 10);
+}
+
 TEST(CliMpi, BadUsageIsSaid) {
   if (testing::mpirun(2).empty()) GTEST_SKIP() << "built without MPI";
   const std::string dir = testing::temp_dir("cli_mpi_usage");
