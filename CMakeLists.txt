@@ -182,6 +182,7 @@ add_library(fleetplay_app STATIC
   src/app/cmd_train.cc
   src/app/cmd_models.cc
   src/app/cmd_report.cc
+  src/app/cmd_sweep.cc
 )
 target_link_libraries(fleetplay_app PUBLIC fleetplay_registry fleetplay_learn CLI11::CLI11)
 

@@ -26,7 +26,7 @@ int count_of(const std::string& text, const std::string& what) {
 }
 
 TEST(Cli, HelpOnEverySubcommand) {
-  for (const std::string sub : {"", " run", " eval", " graph", " gen-data", " train", " models", " report", " check-routes"}) {
+  for (const std::string sub : {"", " run", " eval", " graph", " gen-data", " train", " models", " report", " check-routes", " sweep"}) {
     const auto r = run_command(bin() + sub + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub << r.output;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub << r.output;
@@ -838,6 +838,41 @@ TEST(CliMpi, BadUsageIsSaid) {
   r = run_command(testing::mpirun(3) + eval + " --resume");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("nothing to run"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// sweep: each grid point is the eval with that point's parameters, in OUT/POINT; sweep.md
+// compares them; --resume reaches every point; under mpirun the ranks share each point.
+TEST(CliSweep, EveryPointIsItsEvalAndTheSummaryComparesThem) {
+  const std::string dir = testing::temp_dir("cli_sweep");
+  const std::string common = " --world model --policies greedy,rollout --demands high --episodes 2";
+  auto r = run_command(bin() + " sweep" + common + " --grid 'rollout.samples=100,300;rollout.lookahead=4' --out " + dir + "/s");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string summary = testing::read_file(dir + "/s/sweep.md");
+  for (const char* point : {"rollout.samples=100+rollout.lookahead=4", "rollout.samples=300+rollout.lookahead=4"})
+    EXPECT_NE(summary.find(std::string("| [") + point + "]"), std::string::npos) << point << "\n" << summary;
+  EXPECT_EQ(lines_of(dir + "/s/sweep.csv"), 5);  // header + 2 points x 2 policies
+  r = run_command(bin() + " eval" + common + " --param rollout.samples=300 --param rollout.lookahead=4 --out " + dir + "/direct");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(results_without_timings(dir + "/s/rollout.samples=300+rollout.lookahead=4"), results_without_timings(dir + "/direct"));
+  r = run_command(bin() + " sweep" + common + " --grid 'rollout.samples=100,300;rollout.lookahead=4' --out " + dir + "/s --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(count_of(r.output, "resuming: 4 of 4"), 2) << r.output;
+  if (!testing::mpirun(2).empty()) {
+    r = run_command(testing::mpirun(2) + " sweep" + common + " --grid 'rollout.samples=100,300;rollout.lookahead=4' --out " + dir + "/m");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* point : {"rollout.samples=100+rollout.lookahead=4", "rollout.samples=300+rollout.lookahead=4"})
+      EXPECT_EQ(results_without_timings(dir + "/m/" + point), results_without_timings(dir + "/s/" + point)) << point;
+  }
+  for (const std::string bad : {"rollout.samples", "samples=1,2", "rollout.samples=1;rollout.samples=2", ""}) {
+    r = run_command(bin() + " sweep" + common + " --grid '" + bad + "' --out " + dir + "/bad");
+    EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
+  }
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ int fleetplay_main(int argc, char** argv) {
   const Command train = add_train_command(app);
   const Command models = add_models_command(app);
   const Command report = add_report_command(app);
+  const Command sweep = add_sweep_command(app);
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
@@ -54,6 +55,7 @@ int fleetplay_main(int argc, char** argv) {
     if (app.got_subcommand("train")) return train();
     if (app.got_subcommand("models")) return models();
     if (app.got_subcommand("report")) return report();
+    if (app.got_subcommand("sweep")) return sweep();
     return run();
   } catch (const Interrupted&) {
     std::fprintf(stderr, "fleetplay: interrupted\n");
