@@ -800,6 +800,21 @@ TEST(CliMpi, AKilledRankLosesNothingAndResumeCompletes) {
   r = run_command(bin() + args + dir + "/fresh");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(results_without_timings(out), results_without_timings(dir + "/fresh"));
+  // gen-data the same way: the file keeps its whole blocks, the rerun completes it exactly.
+  const std::string labels = dir + "/labels.txt";
+  const std::string gen = " gen-data --demand high --states 3000 --param rollout.samples=1000 --out ";
+  std::thread gen_killer([&] {
+    for (int i = 0; i < 1200 && lines_of(labels) < 200; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    testing::run_command("pkill -9 -n -f -- 'fleetplay-mp[i] gen-data .*--out " + labels + "$'");
+  });
+  r = run_command(testing::mpirun(3) + gen + labels);
+  gen_killer.join();
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  r = run_command(testing::mpirun(3) + gen + labels);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming at state"), std::string::npos) << r.output;
+  ASSERT_EQ(run_command(bin() + gen + dir + "/labels-one.txt").exit_code, 0);
+  EXPECT_EQ(testing::read_file(labels), testing::read_file(dir + "/labels-one.txt"));
 }
 
 // SIGTERM to mpirun (a batch system ending the job): the ranks stop, none is left running,
