@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "test_support.h"
 
@@ -24,6 +25,38 @@ std::string trim(const std::string& s) {
 }
 
 std::string folder() { return testing::source_dir() + "/tests/bad_inputs"; }
+
+// The broken SUMO nets are made here, from the grid the fuzz seeds hold and a few lines of
+// XML, not committed: files named *.net.xml in the repository read as SUMO data.
+std::map<std::string, std::string> broken_nets() {
+  const std::string grid = testing::read_file(testing::source_dir() + "/tests/fuzz/seeds/fuzz_sumo_net/grid3.net.xml");
+  std::string binary;
+  for (int k = 0; k < 1024; ++k) binary += static_cast<char>(k % 256);
+  std::string bad_length = grid;
+  bad_length.replace(bad_length.find("length=\"100.00\""), 16, "length=\"long\"");
+  std::string three_parts = "<net>\n";
+  for (int k = 0; k < 3; ++k) {
+    const std::string a = "a" + std::to_string(k), b = "b" + std::to_string(k);
+    three_parts += "<edge id=\"" + a + b + "\" from=\"" + a + "\" to=\"" + b + "\"><lane id=\"x" + a + "\" speed=\"10\" length=\"10\"/></edge>\n";
+    three_parts += "<edge id=\"" + b + a + "\" from=\"" + b + "\" to=\"" + a + "\"><lane id=\"y" + a + "\" speed=\"10\" length=\"10\"/></edge>\n";
+    three_parts += "<junction id=\"" + a + "\" x=\"" + std::to_string(1000 * k) + "\" y=\"0\"/><junction id=\"" + b + "\" x=\"" +
+                   std::to_string(1000 * k + 10) + "\" y=\"0\"/>\n";
+  }
+  return {
+      {"net-empty.net.xml", ""},
+      {"net-truncated.net.xml", grid.substr(0, grid.size() / 2)},
+      {"net-binary.net.xml", binary},
+      {"net-not-a-net.net.xml", "<?xml version=\"1.0\"?>\n<routes>\n  <vehicle id=\"v\" depart=\"0\"/>\n</routes>\n"},
+      {"net-bad-length.net.xml", bad_length},
+      {"net-no-drivable-edge.net.xml",
+       "<net>\n<edge id=\"e\" from=\"a\" to=\"b\"><lane id=\"e_0\" speed=\"2\" length=\"10\" allow=\"pedestrian\"/></edge>\n"
+       "<junction id=\"a\" x=\"0\" y=\"0\"/><junction id=\"b\" x=\"10\" y=\"0\"/>\n</net>\n"},
+      {"net-three-parts.net.xml", three_parts + "</net>\n"},
+      {"net-unknown-junction.net.xml",
+       "<net>\n<edge id=\"e\" from=\"a\" to=\"nowhere\"><lane id=\"e_0\" speed=\"10\" length=\"10\"/></edge>\n"
+       "<junction id=\"a\" x=\"0\" y=\"0\"/>\n</net>\n"},
+  };
+}
 
 std::vector<BadInput> load_cases() {
   std::ifstream in(folder() + "/cases.txt");
@@ -49,8 +82,14 @@ TEST_P(BadInputCorpus, ExitsWithTwoNamingFileLineAndReason) {
   const BadInput& c = GetParam();
   const std::string out = testing::temp_dir("bad_input_" + std::to_string(c.line)) + "/out";
   std::string command = c.command;
+  std::string input = folder() + "/" + c.file;
+  const auto nets = broken_nets();
+  if (nets.count(c.file)) {
+    input = testing::temp_dir("bad_input_net_" + std::to_string(c.line)) + "/" + c.file;
+    testing::write_file(input, nets.at(c.file));
+  }
   replace_all(command, "{bin}", testing::fleetplay_bin());
-  replace_all(command, "{in}", folder() + "/" + c.file);
+  replace_all(command, "{in}", input);
   replace_all(command, "{dir}", folder());
   replace_all(command, "{src}", testing::source_dir());
   replace_all(command, "{out}", out);
@@ -78,6 +117,8 @@ TEST(BadInputCorpusFolder, EveryFileHasACase) {
     if (name == "cases.txt") continue;
     EXPECT_NE(manifest.find(name), std::string::npos) << name << " has no case in cases.txt";
   }
+  for (const auto& [name, text] : broken_nets())
+    EXPECT_NE(manifest.find(name + " |"), std::string::npos) << name << " has no case in cases.txt";
 }
 
 }  // namespace
