@@ -26,6 +26,12 @@ uint64_t episode_seed(uint64_t seed, int episode) {
   return mix_seed(seed, static_cast<uint64_t>(episode) + 1) >> 1;  // fits a signed 64-bit too
 }
 
+double nearest_rank_quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return std::nan("");
+  const size_t rank = static_cast<size_t>(std::ceil(q * sorted.size()));
+  return sorted[std::max<size_t>(rank, 1) - 1];
+}
+
 void fill_wait_stats(const std::vector<double>& waits_min, ResultRow& row) {
   if (waits_min.empty()) {
     row.mean_wait_min = row.p90_wait_min = 0;
@@ -36,8 +42,7 @@ void fill_wait_stats(const std::vector<double>& waits_min, ResultRow& row) {
   double total = 0;
   for (double x : w) total += x;
   row.mean_wait_min = total / w.size();
-  const size_t rank = static_cast<size_t>(std::ceil(0.9 * w.size()));  // nearest rank
-  row.p90_wait_min = w[std::max<size_t>(rank, 1) - 1];
+  row.p90_wait_min = nearest_rank_quantile(w, 0.9);
 }
 
 ResultRow make_row(const std::string& scenario, const std::string& world, const std::string& demand,

@@ -81,6 +81,8 @@ long task_index(const EvalSpec& spec, const std::string& demand, const std::stri
 std::vector<ResultRow> run_model_evaluation(const Scenario& scenario, const EvalSpec& spec,
                                             const PolicyRegistry* registry = nullptr);
 
+// The q-quantile of sorted values by the nearest-rank rule (results.csv's p90); NaN when empty.
+double nearest_rank_quantile(const std::vector<double>& sorted, double q);
 // Per-request wait statistics (minutes) into a row.
 void fill_wait_stats(const std::vector<double>& waits_min, ResultRow& row);
 // The results.csv row of one episode.

@@ -28,13 +28,6 @@ struct Series {
   std::string label() const { return policy + " @ " + demand; }
 };
 
-double quantile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return std::nan("");
-  const double at = q * (sorted.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(at)), hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (sorted[hi] - sorted[lo]) * (at - lo);
-}
-
 std::string fixed(double x, int digits = 2) {
   if (std::isnan(x)) return "–";
   char buf[32];
@@ -107,8 +100,8 @@ void waits_section(Page& page, const std::vector<Series>& series) {
     double sum = 0;
     for (double w : s.waits) sum += w;
     page.md << "| " << s.demand << " | " << s.policy << " | " << s.requests << " | " << s.served << " | "
-            << fixed(s.waits.empty() ? std::nan("") : sum / s.waits.size()) << " | " << fixed(quantile(s.waits, 0.5)) << " | "
-            << fixed(quantile(s.waits, 0.9)) << " | " << fixed(s.waits.empty() ? std::nan("") : s.waits.back()) << " |\n";
+            << fixed(s.waits.empty() ? std::nan("") : sum / s.waits.size()) << " | " << fixed(nearest_rank_quantile(s.waits, 0.5)) << " | "
+            << fixed(nearest_rank_quantile(s.waits, 0.9)) << " | " << fixed(s.waits.empty() ? std::nan("") : s.waits.back()) << " |\n";
     // The empirical CDF: one block per series (gnuplot's index), at least one point each.
     dat << "# " << s.label() << "\n0 0\n";
     for (size_t i = 0; i < s.waits.size(); ++i) dat << s.waits[i] << ' ' << (i + 1.0) / s.waits.size() << '\n';
@@ -122,7 +115,7 @@ void waits_section(Page& page, const std::vector<Series>& series) {
     if (std::find(demands.begin(), demands.end(), s.demand) == demands.end()) demands.push_back(s.demand);
   const size_t panels = std::min<size_t>(demands.size(), 6), cols = panels <= 1 ? 1 : panels <= 4 ? 2 : 3;
   const size_t rows = (panels + cols - 1) / cols;
-  std::string script = label_array(series) + "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) +
+  std::string script = "set multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) +
                        " title 'Distribution of the wait per request' noenhanced\nset grid\nset yrange [0:1.02]\n"
                        "set key bottom right noenhanced font ',9'\nset xlabel 'wait (min)'\nset ylabel 'fraction waiting at most'\n";
   for (size_t d = 0; d < panels; ++d) {

@@ -1,6 +1,5 @@
 set terminal pngcairo size 900,520 font 'sans,11'
 set output 'docs/results/bologna-joined/report/waits.png'
-array T[12] = ["greedy @ low", "rollout @ low", "auction @ low", "sumo:greedyClosest @ low", "greedy @ medium", "rollout @ medium", "auction @ medium", "sumo:greedyClosest @ medium", "greedy @ high", "rollout @ high", "auction @ high", "sumo:greedyClosest @ high"]
 set multiplot layout 2,2 title 'Distribution of the wait per request' noenhanced
 set grid
 set yrange [0:1.02]

@@ -1,6 +1,5 @@
 set terminal pngcairo size 900,520 font 'sans,11'
 set output 'docs/results/table2-downtown/report/waits.png'
-array T[30] = ["greedy @ d0", "rollout @ d0", "gnn @ d0", "online-play @ d0", "oracle @ d0", "greedy @ d0.017", "rollout @ d0.017", "gnn @ d0.017", "online-play @ d0.017", "oracle @ d0.017", "greedy @ d0.067", "rollout @ d0.067", "gnn @ d0.067", "online-play @ d0.067", "oracle @ d0.067", "greedy @ d0.117", "rollout @ d0.117", "gnn @ d0.117", "online-play @ d0.117", "oracle @ d0.117", "greedy @ d0.15", "rollout @ d0.15", "gnn @ d0.15", "online-play @ d0.15", "oracle @ d0.15", "greedy @ d0.35", "rollout @ d0.35", "gnn @ d0.35", "online-play @ d0.35", "oracle @ d0.35"]
 set multiplot layout 2,3 title 'Distribution of the wait per request' noenhanced
 set grid
 set yrange [0:1.02]
