@@ -21,17 +21,6 @@
 #include "util/subprocess.h"
 
 namespace fleetplay {
-namespace {
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-}  // namespace
 
 Command add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("eval", "Evaluate policies over demand levels and episodes; write results.csv, table.md and chart.png");
@@ -72,14 +61,14 @@ Command add_eval_command(CLI::App& app) {
       throw InputError("--bridge chooses how to talk to SUMO: it needs --world sumo");
     const ScenarioConfig config = for_world(opts->load(), *world);
     EvalSpec spec;
-    spec.policies = policies->empty() ? config.eval_policies : split_list(*policies);
+    spec.policies = policies->empty() ? config.eval_policies : split_nonempty(*policies, ',');
     const PolicyRegistry& registry = fleetplay_policies();
     registry.check(spec.policies, *world);
     refuse_unused_switching_params(config.params, spec.policies);
     refuse_unused_params(opts->params, config.params, spec.policies);
     const Scenario scenario = build_scenario(config);
     spec.demands = demands->empty() ? (config.eval_demands.empty() ? scenario.demand_names() : config.eval_demands)
-                                    : split_list(*demands);
+                                    : split_nonempty(*demands, ',');
     if (!schedule->empty()) {
       const std::string label = parse_demand_schedule(*schedule, scenario).label;
       if (demands->empty()) spec.demands.clear();  // the schedule alone unless --demands asks for more

@@ -25,24 +25,16 @@ struct Axis {
   std::vector<std::string> values;
 };
 
-std::vector<std::string> split(const std::string& s, char by) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, by);)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // "rollout.samples=500,5000;rollout.lookahead=5,10" (a "param." prefix is allowed).
 std::vector<Axis> parse_grid(const std::string& grid) {
   std::vector<Axis> axes;
-  for (const std::string& part : split(grid, ';')) {
+  for (const std::string& part : split_nonempty(grid, ';')) {
     const size_t eq = part.find('=');
     std::string key = part.substr(0, eq);
     if (key.rfind("param.", 0) == 0) key = key.substr(6);
     if (eq == std::string::npos || key.find('.') == std::string::npos || key.front() == '.' || key.back() == '.')
       throw InputError("--grid: expected POLICY.KEY=V1,V2,... parts separated by ';', got '" + part + "'");
-    Axis a{key, split(part.substr(eq + 1), ',')};
+    Axis a{key, split_nonempty(part.substr(eq + 1), ',')};
     if (a.values.empty()) throw InputError("--grid: " + key + " has no values");
     for (const Axis& b : axes)
       if (b.key == key) throw InputError("--grid: " + key + " is given twice");

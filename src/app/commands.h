@@ -34,6 +34,9 @@ Command add_sweep_command(CLI::App& app);
 // eval check their options, scenario and policies, then stop before the work.
 inline bool check_only() { return std::getenv("FLEETPLAY_CHECK_ONLY") != nullptr; }
 
+// "a,b,,c" -> {a, b, c}: the items of a list option, empty ones dropped.
+std::vector<std::string> split_nonempty(const std::string& s, char separator);
+
 // "greedy, rollout, ..." with one-line summaries, for --help.
 std::string policy_help();
 

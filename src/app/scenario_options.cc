@@ -1,5 +1,6 @@
-#include "app/commands.h"
+#include <sstream>
 
+#include "app/commands.h"
 #include "app/policies.h"
 
 namespace fleetplay {
@@ -12,6 +13,14 @@ std::vector<std::string>& arguments() {
 
 const std::vector<std::string>& command_line() { return arguments(); }
 void set_command_line(int argc, char** argv) { arguments().assign(argv, argv + argc); }
+
+std::vector<std::string> split_nonempty(const std::string& s, char separator) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, separator);)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
 
 std::string policy_help() {
   return fleetplay_policies().help();
