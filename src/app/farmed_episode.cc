@@ -5,10 +5,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "run/episode.h"
-#include "util/input_error.h"
-#include "util/interrupt.h"
-
 namespace fleetplay {
 namespace {
 
@@ -36,23 +32,16 @@ std::function<std::string(long)> farmed_episode(const Scenario& scenario, const 
   const std::vector<EvalTask> tasks = eval_tasks(spec);
   const int threads = threads_per_episode();
   return [&scenario, world, tasks, runner, threads, seed = spec.seed](long i) -> std::string {
-    const EvalTask& t = tasks.at(static_cast<size_t>(i));
-    const uint64_t episode_seed_value = episode_seed(seed, t.episode);
-    try {
-      const EpisodeResult result = runner(t.demand, t.policy, episode_seed_value, threads);
-      const ResultRow row = make_row(scenario.name, world, t.demand, t.policy, t.episode, episode_seed_value, result);
-      const EpisodeLines lines = episode_lines(scenario.graph.get(), row, &result);
+    const TaskOutcome o = run_eval_task(scenario.name, world, seed, tasks.at(static_cast<size_t>(i)), runner, threads);
+    if (!o.failed) {
+      const EpisodeLines lines = episode_lines(scenario.graph.get(), o.row, &o.result);
       return "R" + lines.row + kSeparator + lines.requests + kSeparator + lines.switches;
-    } catch (const InputError&) {
-      throw;
-    } catch (const Interrupted&) {
-      throw;
-    } catch (const std::exception& e) {
-      std::string reason = e.what();
-      std::replace(reason.begin(), reason.end(), kSeparator, ' ');
-      return "F" + t.demand + kSeparator + t.policy + kSeparator + std::to_string(t.episode) + kSeparator +
-             std::to_string(episode_seed_value) + kSeparator + scenario.name + kSeparator + world + kSeparator + reason;
     }
+    const EvalFailure& f = o.failure;
+    std::string reason = f.reason;
+    std::replace(reason.begin(), reason.end(), kSeparator, ' ');
+    return "F" + f.demand + kSeparator + f.policy + kSeparator + std::to_string(f.episode) + kSeparator +
+           std::to_string(f.seed) + kSeparator + f.scenario + kSeparator + f.world + kSeparator + reason;
   };
 }
 

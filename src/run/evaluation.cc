@@ -91,6 +91,24 @@ long task_index(const EvalSpec& spec, const std::string& demand, const std::stri
              spec.episodes + episode;
 }
 
+TaskOutcome run_eval_task(const std::string& scenario_name, const std::string& world, uint64_t spec_seed,
+                          const EvalTask& t, const EpisodeRunner& runner, int policy_threads) {
+  TaskOutcome o;
+  const uint64_t seed = episode_seed(spec_seed, t.episode);
+  try {
+    o.result = runner(t.demand, t.policy, seed, policy_threads);
+    o.row = make_row(scenario_name, world, t.demand, t.policy, t.episode, seed, o.result);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const std::exception& e) {
+    o.failed = true;
+    o.failure = EvalFailure{scenario_name, world, t.demand, t.policy, t.episode, seed, e.what()};
+  }
+  return o;
+}
+
 EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& world, const EvalSpec& spec,
                            const EpisodeRunner& runner, const EvalExecution& execution) {
   const std::vector<EvalTask> all = eval_tasks(spec);
@@ -112,26 +130,23 @@ EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& 
   ThreadPool pool(threads);
   pool.run_on_all([&](int) {
     for (size_t i; !stop && !interrupted() && (i = next.fetch_add(1)) < mine.size();) {
-      const EvalTask& t = all[mine[i]];
-      const uint64_t seed = episode_seed(spec.seed, t.episode);
       try {
-        const EpisodeResult result = runner(t.demand, t.policy, seed, policy_threads);
-        ResultRow row = make_row(scenario_name, world, t.demand, t.policy, t.episode, seed, result);
+        const TaskOutcome o = run_eval_task(scenario_name, world, spec.seed, all[mine[i]], runner, policy_threads);
         std::lock_guard<std::mutex> lock(mutex);
-        rows[i] = row;
-        done[i] = 1;
-        if (execution.on_row) execution.on_row(row, result);
+        if (o.failed) {
+          outcome.failures.push_back(o.failure);
+          if (execution.on_failure) execution.on_failure(o.failure);
+        } else {
+          rows[i] = o.row;
+          done[i] = 1;
+          if (execution.on_row) execution.on_row(o.row, o.result);
+        }
       } catch (const InputError&) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!input_error) input_error = std::current_exception();
         stop = true;
       } catch (const Interrupted&) {
         break;  // not a failure: the episode runs again on --resume
-      } catch (const std::exception& e) {
-        const EvalFailure f{scenario_name, world, t.demand, t.policy, t.episode, seed, e.what()};
-        std::lock_guard<std::mutex> lock(mutex);
-        outcome.failures.push_back(f);
-        if (execution.on_failure) execution.on_failure(f);
       }
       progress.tick();
     }

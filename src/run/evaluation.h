@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "run/episode.h"
 #include "run/eval_failures.h"
 #include "run/scenario.h"
 
@@ -36,7 +37,6 @@ struct EvalSpec {
 // The seed of episode e: the same for every policy and demand level.
 uint64_t episode_seed(uint64_t seed, int episode);
 
-struct EpisodeResult;
 class PolicyRegistry;
 class World;
 // One episode of some world: (demand level, policy, seed, thread budget) -> result.
@@ -72,6 +72,17 @@ struct EvalOutcome {
 };
 // An episode that throws is a failure with its reason and the others go on, except for bad
 // input (InputError: a missing file fails every episode alike), which stops the evaluation.
+// One task of an evaluation on any thread or process: its row and result, or the reason it
+// failed. Bad input (InputError) and an interrupt propagate: they stop the evaluation.
+struct TaskOutcome {
+  bool failed = false;
+  ResultRow row;
+  EpisodeResult result;
+  EvalFailure failure;
+};
+TaskOutcome run_eval_task(const std::string& scenario_name, const std::string& world, uint64_t spec_seed,
+                          const EvalTask& task, const EpisodeRunner& runner, int policy_threads);
+
 EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& world, const EvalSpec& spec,
                            const EpisodeRunner& runner, const EvalExecution& execution);
 // Index of each task in eval_tasks(spec) by (demand, policy, episode); -1 if not a task.
