@@ -55,6 +55,7 @@ endif()
 add_library(fleetplay_core STATIC
   src/graph/sumo_net.cc
   src/graph/strongly_connected.cc
+  src/graph/turn_graph.cc
   src/graph/street_graph.cc
   src/graph/projection.cc
   src/graph/map_import.cc

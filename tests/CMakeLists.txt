@@ -23,6 +23,7 @@ set(FLEETPLAY_TEST_ENV "SUMO_HOME=/usr/share/sumo")
 add_executable(core_tests
   test_support.cc
   graph_test.cc
+  turn_graph_test.cc
   demand_test.cc
   planning_model_test.cc
   greedy_test.cc

@@ -33,10 +33,13 @@ Command add_check_routes_command(CLI::App& app) {
                                  "Compare the planning model's travel times with SUMO's routes for random junction pairs");
   auto opts = std::make_shared<ScenarioOptions>();
   auto pairs = std::make_shared<int>(1000);
+  auto no_turns = std::make_shared<bool>(false);
   opts->add_to(*cmd);
+  cmd->add_flag("--no-turns", *no_turns, "plan on the street graph alone, ignoring the net's lane connections (the old planning)");
   cmd->add_option("--pairs", *pairs, "random (from, to) junction pairs (default 1000)")->check(CLI::Range(1, 1000000));
   return [=] {
-    const ScenarioConfig config = for_world(opts->load(), "sumo");
+    ScenarioConfig config = for_world(opts->load(), "sumo");
+    if (*no_turns) config.turns = false;
     const Scenario scenario = build_scenario(config);
     const StreetGraph& g = *scenario.graph;
     SumoWorldOptions so = sumo_world_options(config);
@@ -56,8 +59,8 @@ Command add_check_routes_command(CLI::App& app) {
     std::vector<std::vector<int>> entering(g.num_nodes());
     for (int e = 0; e < g.num_edges(); ++e) entering[g.edge(e).to].push_back(e);
     Rng rng(config.seed);
-    std::vector<double> err_epochs, err_free_flow, ratio_epochs, ratio_free_flow;
-    int unroutable = 0, longer = 0;
+    std::vector<double> err_epochs, err_free_flow, ratio_epochs, ratio_free_flow, err_s, ratio_s;
+    int unroutable = 0, longer = 0, plan_outside = 0;
     for (int p = 0; p < *pairs; ++p) {
       const int i = static_cast<int>(rng.below(g.num_nodes()));
       int j = static_cast<int>(rng.below(g.num_nodes() - 1));
@@ -75,6 +78,12 @@ Command add_check_routes_command(CLI::App& app) {
         ++unroutable;
         continue;
       }
+      // Pairs the plan connects only on the street graph (a junction outside what SUMO can
+      // drive around in: requests there are refused, taxis never sent) are counted apart.
+      if (g.turn_aware() && !g.turn_routed(i, j)) {
+        ++plan_outside;
+        continue;
+      }
       double free_flow = 0;
       for (int v = i; v != j;) {
         const int h = g.next_hop(v, j);
@@ -84,6 +93,8 @@ Command add_check_routes_command(CLI::App& app) {
       }
       const double planned = g.distance(i, j) * scenario.epoch_s;
       sumo_s = std::max(sumo_s, 1.0);
+      err_s.push_back(std::fabs(g.travel_s(i, j) - sumo_s) / sumo_s);
+      ratio_s.push_back(g.travel_s(i, j) / sumo_s);
       err_epochs.push_back(std::fabs(planned - sumo_s) / sumo_s);
       err_free_flow.push_back(std::fabs(free_flow - sumo_s) / sumo_s);
       ratio_epochs.push_back(planned / sumo_s);
@@ -92,12 +103,17 @@ Command add_check_routes_command(CLI::App& app) {
     }
     sumo->close();
     std::filesystem::remove_all(out_dir);
-    std::printf("scenario     %s (%d nodes, %d edges), epochs of %.0f s\n", scenario.name.c_str(), g.num_nodes(),
-                g.num_edges(), scenario.epoch_s);
+    std::printf("scenario     %s (%d nodes, %d edges), epochs of %.0f s, %s\n", scenario.name.c_str(), g.num_nodes(),
+                g.num_edges(), scenario.epoch_s,
+                g.turn_aware() ? "planning over the net's permitted turns" : "planning on the street graph alone");
     std::printf("pairs        %d: %d SUMO cannot route (%.1f%%); SUMO's route > 1.2x the planned path's free flow in %d\n",
                 *pairs, unroutable, 100.0 * unroutable / *pairs, longer);
+    if (g.turn_aware())
+      std::printf("pairs        %d SUMO routes but the plan has no permitted way for (left out below)\n", plan_outside);
     std::printf("rel. error   planned epochs x epoch vs SUMO: median %.1f%%, p95 %.1f%% (planned / SUMO: median %.2f)\n",
                 100 * quantile(err_epochs, 0.5), 100 * quantile(err_epochs, 0.95), quantile(ratio_epochs, 0.5));
+    std::printf("rel. error   planned seconds vs SUMO: median %.1f%%, p95 %.1f%% (planned / SUMO: median %.2f)\n",
+                100 * quantile(err_s, 0.5), 100 * quantile(err_s, 0.95), quantile(ratio_s, 0.5));
     std::printf("rel. error   planned path free flow vs SUMO: median %.1f%%, p95 %.1f%% (planned / SUMO: median %.2f)\n",
                 100 * quantile(err_free_flow, 0.5), 100 * quantile(err_free_flow, 0.95), quantile(ratio_free_flow, 0.5));
     return 0;

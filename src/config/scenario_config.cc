@@ -50,6 +50,12 @@ class TableReader {
       out = static_cast<int>(v);
     }
   }
+  void boolean(const std::string& key, bool& out) {
+    if (const toml::node* n = get(key)) {
+      if (!n->is_boolean()) fail(*n, key, "expected true or false");
+      out = n->as_boolean()->get();
+    }
+  }
   void number(const std::string& key, double& out, double lo, double hi) {
     if (const toml::node* n = get(key)) {
       double v;
@@ -189,7 +195,8 @@ ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistr
     else if (edge_time == "free-flow") c.sumo.edge_time = EdgeTime::kFreeFlow;
     else r.fail(*t->get("edge_time"), "edge_time", "expected \"one-epoch\" or \"free-flow\", got \"" + edge_time + "\"");
     r.number("refresh_edge_times_s", c.sumo.refresh_edge_times_s, 0, 1e6);
-    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time, refresh_edge_times_s");
+    r.boolean("turns", c.sumo.turns);
+    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time, refresh_edge_times_s, turns");
   }
   if (const toml::table* t = top.table("run")) {
     TableReader r(*t, path, "run");
@@ -252,6 +259,7 @@ ScenarioConfig for_world(const ScenarioConfig& config, const std::string& world)
   c.horizon = std::max(1, static_cast<int>(std::lround(config.horizon * config.epoch_s / config.sumo.epoch_s)));
   c.epoch_s = config.sumo.epoch_s;
   c.edge_time = config.sumo.edge_time;
+  c.turns = config.sumo.turns;
   return c;
 }
 
@@ -295,6 +303,7 @@ Scenario build_scenario(const ScenarioConfig& c) {
   options.epoch_s = c.epoch_s;
   options.vehicle_class = c.vehicle_class;
   options.min_kept_fraction = c.min_kept_fraction;
+  options.turns = c.turns;
   auto graph = std::make_shared<StreetGraph>(named_by(c, "scenario.net", [&] { return load_street_graph(c.net, options); }));
   s.graph = graph;
   s.model = std::make_shared<PlanningModel>(*graph);

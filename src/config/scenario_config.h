@@ -23,6 +23,7 @@ struct ScenarioConfig {
   EdgeTime edge_time = EdgeTime::kOneEpoch;
   std::string vehicle_class = "taxi";
   double min_kept_fraction = 0.5;
+  bool turns = false;  // GraphOptions::turns; world sumo sets it from [sumo] turns
   // Demand: a demand file, or synthetic levels (requests per hour) on the graph.
   std::string demand_file;
   std::vector<std::string> demand_levels;  // the file's default levels (run, eval); empty = all
@@ -39,6 +40,7 @@ struct ScenarioConfig {
     double epoch_s = 8;  // about one street of a downtown grid (README, time scales)
     EdgeTime edge_time = EdgeTime::kFreeFlow;
     double refresh_edge_times_s = 0;  // 0 = free-flow times throughout
+    bool turns = true;  // plan with the net's lane connections (GraphOptions::turns)
   } sumo;
   // Defaults for `run` and `eval`.
   std::string world = "model";

@@ -5,6 +5,8 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <stdexcept>
+#include <unordered_map>
 
 #include "graph/strongly_connected.h"
 #include "util/input_error.h"
@@ -28,6 +30,17 @@ StreetGraph::StreetGraph(const SumoNet& net, const GraphOptions& options) : opti
   edges.reserve(net.edges.size());
   for (const auto& e : net.edges) edges.push_back({e.id, e.from, e.to, e.length_m, e.speed_ms, 1});
   location_ = net.location;
+  if (options.turns && options.edge_time == EdgeTime::kFreeFlow && !net.connections.empty()) {
+    turns_ = std::make_shared<TurnGraph>(net);
+    report_.turn_aware = true;
+    report_.turns = turns_->num_turns();
+    for (const auto& e : net.edges) {
+      street_from_.push_back(e.from);
+      street_to_.push_back(e.to);
+      street_ids_.push_back(e.id);
+      street_s_.push_back(e.length_m / e.speed_ms);
+    }
+  }
   report_.skipped_internal_edges = net.skipped_internal_edges;
   report_.skipped_forbidden_edges = net.skipped_forbidden_edges;
   build(std::move(nodes), std::move(edges), net.path);
@@ -116,6 +129,8 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
     }
   }
   report_.dropped_nodes = touched_total - static_cast<int>(nodes_.size());
+  for (auto* v : {&street_from_, &street_to_})
+    for (int32_t& j : *v) j = new_index[j];
   for (auto& e : unique) {
     if (new_index[e.from] < 0 || new_index[e.to] < 0) {
       ++report_.dropped_edges;
@@ -139,17 +154,112 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
     adj_target_[k] = edges_[k].to;
     adj_edge_[k] = static_cast<int32_t>(k);
   }
+  if (turns_) {
+    std::unordered_map<std::string, int32_t> street_of;
+    for (size_t f = 0; f < street_ids_.size(); ++f) street_of.emplace(street_ids_[f], static_cast<int32_t>(f));
+    for (const auto& e : edges_) edge_street_.push_back(street_of.at(e.id));
+    street_kept_ = turns_->largest_component();
+    for (size_t f = 0; f < street_kept_.size(); ++f)
+      if (street_from_[f] < 0 || street_to_[f] < 0) street_kept_[f] = 0;
+    for (int32_t f : edge_street_) report_.streets_outside_turns += !street_kept_[f];
+  } else {
+    for (const auto& e : edges_) {
+      street_ids_.push_back(e.id);
+      street_s_.push_back(e.length_m / e.speed_ms);
+    }
+  }
+  choose_parking_edges();
   compute_shortest_paths();
   build_spatial_index();
 }
 
-// Dijkstra from every node on integer epochs; ties broken by fewer metres, then by the
-// lower node index, so next hops are deterministic.
+// The first street into the junction long enough to stop on, else the longest; with turns
+// streets SUMO can drive around from come first.
+void StreetGraph::choose_parking_edges() {
+  auto kept = [&](int e) { return !turns_ || street_kept_[edge_street_[e]]; };
+  parking_.assign(nodes_.size(), -1);
+  for (int e = 0; e < num_edges(); ++e) {
+    int32_t& best = parking_[edges_[e].to];
+    const bool better_kept = best >= 0 && kept(e) && !kept(best);
+    const bool same_kept = best >= 0 && kept(e) == kept(best);
+    if (best < 0 || better_kept ||
+        (same_kept && edges_[best].length_m < kMinHoldLength_m && edges_[e].length_m > edges_[best].length_m))
+      best = e;
+  }
+}
+
 void StreetGraph::compute_shortest_paths() {
+  if (turns_) {
+    compute_turn_paths();
+    return;
+  }
+  std::vector<int32_t> epochs(edges_.size());
+  for (size_t e = 0; e < edges_.size(); ++e) epochs[e] = edges_[e].epochs;
+  compute_node_paths(epochs);
+}
+
+// One Dijkstra over the turns from each junction's parking edge gives the distances. A move
+// to a neighbour takes what driving onto that street from the parking edge takes (a detour
+// where the turn is forbidden). Next hops are the street graph's shortest paths over those
+// move times: the planning state is the junction, not the street a taxi came by, so first
+// hops of the turn paths need not chain into a path (from the next junction's parking
+// edge the best way may lead back); these always do. Pairs the turns cannot connect keep
+// the street graph's own distances.
+void StreetGraph::compute_turn_paths() {
+  const int n = num_nodes();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> turn_s(static_cast<size_t>(n) * n, inf);
+  std::vector<int32_t> epochs(edges_.size());
+  // A street outside the drivable component is a trap in SUMO (no way on, or none back):
+  // no plan should take it, so it costs kOutsideTurnsEpochs.
+  for (size_t e = 0; e < edges_.size(); ++e)
+    epochs[e] = street_kept_[edge_street_[e]]
+                    ? std::max<int32_t>(1, static_cast<int32_t>(std::lround(street_s_[edge_street_[e]] / options_.epoch_s)))
+                    : kOutsideTurnsEpochs;
+  std::vector<double> seconds;
+  std::vector<int32_t> first;
+  for (int s = 0; s < n; ++s) {
+    const int32_t source = edge_street_[parking_[s]];
+    if (!street_kept_[source]) continue;
+    turns_->shortest_from(source, street_s_, seconds, first);
+    double* row = turn_s.data() + static_cast<size_t>(s) * n;
+    for (size_t f = 0; f < seconds.size(); ++f) {
+      const int32_t j = street_to_[f];
+      if (!street_kept_[f] || j < 0 || !(seconds[f] < row[j])) continue;
+      row[j] = seconds[f];
+    }
+    row[s] = 0;
+    for (int k = adj_offset_[s]; k < adj_offset_[s + 1]; ++k) {
+      const int32_t f = edge_street_[adj_edge_[k]];
+      if (street_kept_[f] && std::isfinite(seconds[f]))
+        epochs[adj_edge_[k]] = std::max<int32_t>(1, static_cast<int32_t>(std::lround(seconds[f] / options_.epoch_s)));
+    }
+  }
+  for (size_t e = 0; e < edges_.size(); ++e) edges_[e].epochs = epochs[e];
+  compute_node_paths(epochs);
+  report_.pairs_without_turn_route = 0;
+  turn_routed_.assign(static_cast<size_t>(n) * n, 0);
+  for (int s = 0; s < n; ++s)
+    for (int j = 0; j < n; ++j) {
+      const size_t k = static_cast<size_t>(s) * n + j;
+      if (!std::isfinite(turn_s[k])) {
+        report_.pairs_without_turn_route += s != j;
+        continue;
+      }
+      seconds_[k] = turn_s[k];
+      turn_routed_[k] = 1;
+      dist_[k] = s == j ? 0 : std::max<int32_t>(1, static_cast<int32_t>(std::lround(turn_s[k] / options_.epoch_s)));
+    }
+}
+
+// Dijkstra from every node on integer epochs per edge; ties broken by fewer metres, then by
+// the lower node index, so next hops are deterministic.
+void StreetGraph::compute_node_paths(const std::vector<int32_t>& edge_epochs) {
   const int n = num_nodes();
   dist_.assign(static_cast<size_t>(n) * n, kUnreachable);
   next_.assign(static_cast<size_t>(n) * n, -1);
-  std::vector<double> metres(n);
+  seconds_.assign(static_cast<size_t>(n) * n, 0.0);
+  std::vector<double> metres(n), secs(n);
   std::vector<int32_t> first(n);
   std::vector<char> done(n);
   using Item = std::tuple<int32_t, double, int32_t>;
@@ -161,6 +271,7 @@ void StreetGraph::compute_shortest_paths() {
     std::fill(done.begin(), done.end(), 0);
     dist[s] = 0;
     metres[s] = 0;
+    secs[s] = 0;
     first[s] = s;
     queue.emplace(0, 0.0, s);
     while (!queue.empty()) {
@@ -169,15 +280,17 @@ void StreetGraph::compute_shortest_paths() {
       if (done[v]) continue;
       done[v] = 1;
       next[v] = first[v];
+      seconds_[static_cast<size_t>(s) * n + v] = secs[v];
       for (int k = adj_offset_[v]; k < adj_offset_[v + 1]; ++k) {
         const GraphEdge& e = edges_[adj_edge_[k]];
         const int w = e.to;
-        const int32_t nd = d + e.epochs;
+        const int32_t nd = d + edge_epochs[adj_edge_[k]];
         const double nl = len + e.length_m;
         if (done[w]) continue;
         if (nd < dist[w] || (nd == dist[w] && nl < metres[w])) {
           dist[w] = nd;
           metres[w] = nl;
+          secs[w] = secs[v] + street_s_[turns_ ? edge_street_[adj_edge_[k]] : adj_edge_[k]];
           first[w] = (v == s) ? w : first[v];
           queue.emplace(nd, nl, w);
         }
@@ -195,6 +308,19 @@ bool StreetGraph::set_edge_epochs(const std::vector<int32_t>& epochs) {
   }
   if (changed) compute_shortest_paths();
   return changed;
+}
+
+bool StreetGraph::set_street_seconds(const std::vector<double>& seconds) {
+  if (seconds.size() != street_s_.size())
+    throw std::invalid_argument("set_street_seconds: " + std::to_string(seconds.size()) + " times for " +
+                                std::to_string(street_s_.size()) + " streets");
+  for (size_t f = 0; f < seconds.size(); ++f) street_s_[f] = std::max(0.0, seconds[f]);
+  const std::vector<int32_t> before = dist_;
+  if (!turns_)
+    for (size_t e = 0; e < edges_.size(); ++e)
+      edges_[e].epochs = std::max<int32_t>(1, static_cast<int32_t>(std::lround(street_s_[e] / options_.epoch_s)));
+  compute_shortest_paths();
+  return dist_ != before;
 }
 
 int StreetGraph::find_node(const std::string& id) const {

@@ -5,10 +5,12 @@
 // travel times (in decision epochs) and next hops are precomputed into flat n*n arrays:
 // the planning model and every policy look them up in O(1).
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "graph/sumo_net.h"
+#include "graph/turn_graph.h"
 
 namespace fleetplay {
 
@@ -25,7 +27,16 @@ struct GraphOptions {
   // The largest strongly connected component must keep at least this share of the
   // junctions that touch a drivable edge; below it the net counts as disconnected (error).
   double min_kept_fraction = 0.5;
+  // Plan with the net's lane connections (when it has them): distances from the street a
+  // taxi parks on at a junction, over the turns SUMO permits the class, junction passages
+  // included, in seconds rounded to epochs once per path (not once per street). Needs
+  // edge_time = kFreeFlow; the paper's one-epoch streets ignore it.
+  bool turns = false;
 };
+
+// Streets shorter than this are no place to park a taxi or to wait for one: a taxi cannot
+// brake on them (OSM nets have pieces of 0.2 m) and SUMO refuses stops there.
+constexpr double kMinHoldLength_m = 10.0;
 
 struct GraphNode {
   std::string id;  // SUMO junction id
@@ -48,11 +59,21 @@ struct GraphReport {
   std::vector<int> component_sizes;  // descending
   int isolated_junctions = 0;        // junctions without any drivable edge
   int dropped_nodes = 0, dropped_edges = 0;  // outside the largest component
+  // With GraphOptions::turns: whether the net had connections to plan with, how many of the
+  // graph's streets lie outside the largest set SUMO can drive around in (they keep
+  // free-flow times and are never a planned way), and how many ordered junction pairs have
+  // no permitted way between them (planned on the street graph alone).
+  bool turn_aware = false;
+  int turns = 0;
+  int streets_outside_turns = 0;
+  long pairs_without_turn_route = 0;
 };
 
 class StreetGraph {
  public:
   static constexpr int32_t kUnreachable = INT32_MAX / 4;
+  // With turns, the epochs of a street SUMO cannot drive around from (see GraphReport).
+  static constexpr int32_t kOutsideTurnsEpochs = 1000;
 
   // Builds the graph from `net`; throws InputError when nothing drivable remains or the net
   // is disconnected beyond options.min_kept_fraction.
@@ -85,15 +106,35 @@ class StreetGraph {
     return -1;
   }
 
+  // The street into i a taxi "at" i parks on, at its end: long enough to stop on where one
+  // is (kMinHoldLength_m), with turns one SUMO can drive on from and back to.
+  int parking_edge(int i) const { return parking_[i]; }
+  const std::vector<int32_t>& parking_edges() const { return parking_; }
+
   // Shortest travel time from i to j in epochs (kUnreachable never occurs after restriction).
   int32_t distance(int i, int j) const { return dist_[static_cast<size_t>(i) * nodes_.size() + j]; }
   // First node after i on a shortest path to j (j itself when adjacent, i when i == j).
   int32_t next_hop(int i, int j) const { return next_[static_cast<size_t>(i) * nodes_.size() + j]; }
   const int32_t* distance_row(int i) const { return dist_.data() + static_cast<size_t>(i) * nodes_.size(); }
 
-  // New travel times (epochs >= 1, one per edge), e.g. SUMO's current estimates; shortest
-  // paths are recomputed. Returns whether anything changed.
+  // Whether distances follow the net's turns (GraphOptions::turns and the net had them).
+  bool turn_aware() const { return turns_ != nullptr; }
+  // Planned seconds from i to j before rounding to epochs: with turns the permitted way from
+  // i's parking edge, else the sum of the path's street times.
+  double travel_s(int i, int j) const { return seconds_[static_cast<size_t>(i) * nodes_.size() + j]; }
+  // With turns, whether a permitted way leads from i's parking edge into j (else distance and
+  // travel_s are the street graph's: GraphReport::pairs_without_turn_route).
+  bool turn_routed(int i, int j) const { return turns_ && turn_routed_[static_cast<size_t>(i) * nodes_.size() + j]; }
+
+  // New travel times (epochs >= 1, one per edge); shortest paths are recomputed. Returns
+  // whether anything changed. For graphs without turns.
   bool set_edge_epochs(const std::vector<int32_t>& epochs);
+  // The streets whose seconds set_street_seconds takes, in its order (SUMO edge ids): the
+  // graph's edges, or with turns every street of the turn graph.
+  const std::vector<std::string>& timed_streets() const { return street_ids_; }
+  // New seconds per timed street (e.g. SUMO's current estimates); recomputes the shortest
+  // paths and returns whether any distance in epochs changed.
+  bool set_street_seconds(const std::vector<double>& seconds);
 
   // Node index by SUMO junction id, or -1.
   int find_node(const std::string& id) const;
@@ -102,7 +143,10 @@ class StreetGraph {
 
  private:
   void build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edges, const std::string& name);
+  void choose_parking_edges();
   void compute_shortest_paths();
+  void compute_node_paths(const std::vector<int32_t>& edge_epochs);
+  void compute_turn_paths();
   void build_spatial_index();
 
   GraphOptions options_;
@@ -113,6 +157,17 @@ class StreetGraph {
   std::vector<GraphEdge> edges_;
   std::vector<int32_t> adj_offset_, adj_target_, adj_edge_;
   std::vector<int32_t> dist_, next_;
+  std::vector<double> seconds_;       // travel_s
+  std::vector<int32_t> parking_;
+  std::vector<std::string> street_ids_;  // timed_streets
+  std::vector<double> street_s_;         // seconds per timed street
+  // With turns: the turn graph over the net's streets, each street's graph nodes (-1 when
+  // dropped), whether it lies in the drivable component, and each graph edge's street.
+  std::shared_ptr<const TurnGraph> turns_;
+  std::vector<int32_t> street_from_, street_to_;
+  std::vector<char> street_kept_;
+  std::vector<char> turn_routed_;  // n * n
+  std::vector<int32_t> edge_street_;
   // Uniform grid of node indices for nearest-node queries.
   double grid_x0_ = 0, grid_y0_ = 0, grid_cell_ = 1;
   int grid_w_ = 1, grid_h_ = 1;

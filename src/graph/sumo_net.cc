@@ -55,6 +55,72 @@ double attribute_number(const pugi::xml_node& node, const char* name, const std:
 // Network coordinates (metres): a city is well inside; the Earth's circumference is 4e7.
 constexpr double kMaxCoordinate = 1e8;
 
+// SUMO's routers add this to each internal lane entered by a link without priority and
+// without traffic light (SUMO 1.15's default --weights.minor-penalty): the time a vehicle
+// loses yielding there. Measured: findRoute's left turn on the default grid = lanes' free
+// flow + 2 x 1.5 s.
+constexpr double kMinorLinkPenalty_s = 1.5;
+
+// A link has priority when its state letter is upper case (MSLink::havePriority).
+bool minor_link(const pugi::xml_node& c) {
+  const char state = *c.attribute("state").value();
+  return !*c.attribute("tl").value() && state != '\0' && !(state >= 'A' && state <= 'Z');
+}
+
+// A lane index attribute of <connection>, checked against the edge's lanes.
+int lane_index(const pugi::xml_node& c, const char* attr, size_t lanes, const std::string& file,
+               const std::string& text) {
+  const double i = attribute_number(c, attr, file, text, 0, 1e6);
+  if (i != static_cast<int>(i) || static_cast<size_t>(i) >= lanes)
+    throw InputError(file, line_of_offset(text, c.offset_debug()),
+                     std::string("<connection> attribute '") + attr + "' = " + c.attribute(attr).value() +
+                         " is not a lane of edge '" + c.attribute(attr[0] == 'f' ? "from" : "to").value() + "'");
+  return static_cast<int>(i);
+}
+
+// The turns between kept edges over lanes the class may use. A connection's passage
+// follows its internal lanes: a lane may continue into a further internal lane (SUMO's
+// internal junctions), given by a connection from the internal edge.
+void read_connections(const pugi::xml_node& root, const std::string& xml, const std::string& name,
+                      const std::unordered_map<std::string, double>& internal_lane_s,
+                      const std::unordered_map<std::string, std::pair<int, std::vector<char>>>& kept_lanes,
+                      SumoNet& net) {
+  // internal lane -> the internal lane after it, and whether that link is minor
+  std::unordered_map<std::string, std::pair<std::string, bool>> next_via;
+  for (const pugi::xml_node c : root.children("connection")) {
+    const char* from = c.attribute("from").value();
+    if (*from == ':' && *c.attribute("via").value())
+      next_via[std::string(from) + "_" + c.attribute("fromLane").value()] = {c.attribute("via").value(), minor_link(c)};
+  }
+  std::unordered_map<int64_t, size_t> index;  // (from_edge, to_edge) -> connection
+  for (const pugi::xml_node c : root.children("connection")) {
+    const auto from = kept_lanes.find(c.attribute("from").value());
+    const auto to = kept_lanes.find(c.attribute("to").value());
+    if (from == kept_lanes.end() || to == kept_lanes.end()) continue;
+    const int from_lane = lane_index(c, "fromLane", from->second.second.size(), name, xml);
+    const int to_lane = lane_index(c, "toLane", to->second.second.size(), name, xml);
+    if (!from->second.second[from_lane] || !to->second.second[to_lane]) continue;
+    double passage = 0;
+    std::string via = c.attribute("via").value();
+    bool minor = minor_link(c);
+    for (int hops = 0; !via.empty() && hops < 16; ++hops) {
+      const auto t = internal_lane_s.find(via);
+      if (t == internal_lane_s.end())
+        throw InputError(name, line_of_offset(xml, c.offset_debug()),
+                         "<connection> goes via '" + via + "', which is not an internal lane of the network");
+      passage += t->second + (minor ? kMinorLinkPenalty_s : 0.0);
+      const auto next = next_via.find(via);
+      if (next == next_via.end()) break;
+      via = next->second.first;
+      minor = next->second.second;
+    }
+    const int64_t key = static_cast<int64_t>(from->second.first) << 32 | to->second.first;
+    const auto [it, fresh] = index.emplace(key, net.connections.size());
+    if (fresh) net.connections.push_back({from->second.first, to->second.first, passage});
+    else net.connections[it->second].passage_s = std::min(net.connections[it->second].passage_s, passage);
+  }
+}
+
 }  // namespace
 
 bool lane_permits(const char* allow, const char* disallow, const std::string& vehicle_class) {
@@ -105,10 +171,20 @@ SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::stri
     net.junctions.push_back(std::move(junction));
   }
 
+  // Internal lanes (junction passages): their seconds at the speed limit, for connections.
+  std::unordered_map<std::string, double> internal_lane_s;
+  // Per normal edge kept: its index in net.edges and which lanes the class may use.
+  std::unordered_map<std::string, std::pair<int, std::vector<char>>> kept_lanes;
   for (const pugi::xml_node e : root.children("edge")) {
     const std::string function = e.attribute("function").value();
     if (!function.empty() && function != "normal") {
       ++net.skipped_internal_edges;
+      if (function == "internal")
+        for (const pugi::xml_node lane : e.children("lane")) {
+          const double length = attribute_number(lane, "length", name, xml, 0, kMaxCoordinate);
+          const double speed = attribute_number(lane, "speed", name, xml, 1e-3, 1000);
+          internal_lane_s[lane.attribute("id").value()] = length / speed;
+        }
       continue;
     }
     // The line is counted only for an error message: counting it for every edge made
@@ -125,11 +201,14 @@ SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::stri
     edge.from = from->second;
     edge.to = to->second;
     bool any_lane = false, permitted = false;
+    std::vector<char> lane_ok;
     for (const pugi::xml_node lane : e.children("lane")) {
       any_lane = true;
+      lane_ok.push_back(0);
       if (!lane_permits(lane.attribute("allow").as_string(nullptr),
                         lane.attribute("disallow").as_string(nullptr), vehicle_class))
         continue;
+      lane_ok.back() = 1;
       permitted = true;
       edge.length_m = std::max(edge.length_m, attribute_number(lane, "length", name, xml, 0, kMaxCoordinate));
       // A lane of speed 0 could never be crossed: SUMO itself refuses such nets.
@@ -142,8 +221,10 @@ SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::stri
     }
     if (edge.speed_ms <= 0)
       throw InputError(name, line(), "edge '" + edge.id + "' has a non-positive lane speed");
+    kept_lanes[edge.id] = {static_cast<int>(net.edges.size()), std::move(lane_ok)};
     net.edges.push_back(std::move(edge));
   }
+  read_connections(root, xml, name, internal_lane_s, kept_lanes, net);
   return net;
 }
 

@@ -18,6 +18,14 @@ struct NetEdge {
   double speed_ms = 0;     // lane speed limit (the fastest lane)
 };
 
+// A turn SUMO lets the vehicle class drive: from the end of one normal edge into another,
+// over a permitted lane of each. The passage is the time on the junction's internal lanes
+// at their speed limit (the fastest of the lane pairs when several connect the two edges).
+struct NetConnection {
+  int from_edge = -1, to_edge = -1;  // indices into SumoNet::edges
+  double passage_s = 0;
+};
+
 // The net's <location>: how network x/y relate to the original (e.g. lon/lat) coordinates.
 struct NetLocation {
   double offset_x = 0, offset_y = 0;  // netOffset: net = projected + offset
@@ -29,6 +37,7 @@ struct SumoNet {
   NetLocation location;
   std::vector<NetJunction> junctions;
   std::vector<NetEdge> edges;
+  std::vector<NetConnection> connections;  // one per (from_edge, to_edge), in file order
   int skipped_internal_edges = 0;   // function="internal", "crossing", "walkingarea", ...
   int skipped_forbidden_edges = 0;  // no lane allows the vehicle class
 };

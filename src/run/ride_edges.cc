@@ -4,15 +4,6 @@
 
 namespace fleetplay {
 
-std::vector<int> parking_edges(const StreetGraph& g) {
-  std::vector<int> in_edge(g.num_nodes(), -1);
-  for (int e = 0; e < g.num_edges(); ++e) {
-    int& best = in_edge[g.edge(e).to];
-    if (best < 0 || (g.edge(best).length_m < kMinHoldLength_m && g.edge(e).length_m > g.edge(best).length_m)) best = e;
-  }
-  return in_edge;
-}
-
 RideEdges ride_edges(const StreetGraph& g, int pickup, int dropoff, const std::vector<int>& parking) {
   RideEdges r{-1, parking[dropoff], 0};
   if (pickup == dropoff) {

@@ -7,13 +7,11 @@
 
 namespace fleetplay {
 
-// Streets shorter than this are no place to park a taxi or to wait for one: a taxi cannot
-// brake on them (OSM nets have pieces of 0.2 m) and SUMO refuses stops there.
-constexpr double kMinHoldLength_m = 10.0;
-
-// Per node an edge entering it: taxis standing "at" a junction park at its end. The first
-// edge long enough to park on, else the longest.
-std::vector<int> parking_edges(const StreetGraph& g);
+// Per node an edge entering it: taxis standing "at" a junction park at its end
+// (StreetGraph::parking_edge).
+inline std::vector<int> parking_edges(const StreetGraph& g) {
+  return std::vector<int>(g.parking_edges().begin(), g.parking_edges().end());
+}
 
 // A person at the pickup junction stands near the start of the first street of the
 // shortest path to the dropoff and rides to the end of its last street. Where one of those

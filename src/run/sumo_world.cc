@@ -143,6 +143,8 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   shown_colour_.assign(scenario_->taxis, -1);
   screenshot_taken_ = false;
   next_refresh_s_ = options_.refresh_edge_times_s;
+  // Every episode starts from the scenario's times, whatever the last one measured.
+  if (live_graph_) *live_graph_ = *scenario_->graph;
   state_ = State();
 }
 
@@ -151,10 +153,10 @@ void SumoWorld::sync_epoch() {
   synced_epoch_ = k_;
   const double now = k_ * scenario_->epoch_s;
   if (live_graph_ && now >= next_refresh_s_) {
-    std::vector<int32_t> epochs(live_graph_->num_edges());
-    for (int e = 0; e < live_graph_->num_edges(); ++e)
-      epochs[e] = static_cast<int32_t>(std::lround(sumo_->edge_travel_time(live_graph_->edge(e).id) / scenario_->epoch_s));
-    live_graph_->set_edge_epochs(epochs);
+    const std::vector<std::string>& streets = live_graph_->timed_streets();
+    std::vector<double> seconds(streets.size());
+    for (size_t f = 0; f < streets.size(); ++f) seconds[f] = sumo_->edge_travel_time(streets[f]);
+    live_graph_->set_street_seconds(seconds);
     next_refresh_s_ += options_.refresh_edge_times_s;
   }
   // SUMO's reservation list exists only under dispatch-algorithm traci.

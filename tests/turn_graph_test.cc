@@ -1,0 +1,179 @@
+// Turn-aware planning (GraphOptions::turns) on hand-checked nets: a forbidden left turn
+// makes the way longer, minor links cost SUMO's yielding penalty, internal-junction chains
+// add up, and streets SUMO cannot drive around from are reported and avoided.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "graph/street_graph.h"
+#include "graph/turn_graph.h"
+#include "util/input_error.h"
+
+namespace fleetplay {
+namespace {
+
+struct Lane {
+  double length_m, speed_ms;
+};
+struct Turn {
+  std::string from, to;  // edge ids
+  std::vector<Lane> via;  // internal lanes in order (an internal-junction chain when two)
+  char state = 'M';
+};
+
+// A net of 100 m, 10 m/s two-way streets "a_b" between the named junctions, with exactly the
+// given turns.
+std::string turn_net(const std::vector<std::pair<std::string, double>>& junctions_x,
+                     const std::vector<std::pair<std::string, std::string>>& streets, const std::vector<Turn>& turns) {
+  std::string x = "<net version=\"1.9\">\n";
+  int k = 0;
+  std::string connections;
+  for (const Turn& t : turns) {
+    std::string from = t.from, from_lane = "0";
+    for (size_t h = 0; h < t.via.size(); ++h) {
+      const std::string edge = ":v" + std::to_string(k++);
+      x += "  <edge id=\"" + edge + "\" function=\"internal\"><lane id=\"" + edge + "_0\" index=\"0\" speed=\"" +
+           std::to_string(t.via[h].speed_ms) + "\" length=\"" + std::to_string(t.via[h].length_m) + "\"/></edge>\n";
+      connections += "  <connection from=\"" + from + "\" to=\"" + t.to + "\" fromLane=\"" + from_lane +
+                     "\" toLane=\"0\" via=\"" + edge + "_0\" state=\"" + t.state + "\"/>\n";
+      from = edge;
+    }
+    connections += "  <connection from=\"" + from + "\" to=\"" + t.to + "\" fromLane=\"0\" toLane=\"0\" state=\"" +
+                   t.state + "\"/>\n";
+  }
+  for (const auto& [a, b] : streets)
+    for (const auto& [p, q] : {std::make_pair(a, b), std::make_pair(b, a)})
+      x += "  <edge id=\"" + p + "_" + q + "\" from=\"" + p + "\" to=\"" + q + "\"><lane id=\"" + p + "_" + q +
+           "_0\" index=\"0\" speed=\"10\" length=\"100\"/></edge>\n";
+  for (const auto& [id, px] : junctions_x)
+    x += "  <junction id=\"" + id + "\" type=\"priority\" x=\"" + std::to_string(px) + "\" y=\"" +
+         std::to_string(id == "n" ? 100.0 : 0.0) + "\"/>\n";
+  return x + connections + "</net>\n";
+}
+
+// w - c - e on a line, n above c. At c the left turn w->n is forbidden; e->n is a minor
+// right turn; n->e passes an internal junction (two internal lanes, both minor).
+std::string t_junction(bool dead_end_x = false) {
+  std::vector<std::pair<std::string, double>> junctions = {{"w", 0}, {"c", 100}, {"e", 200}, {"n", 100}};
+  std::vector<std::pair<std::string, std::string>> streets = {{"w", "c"}, {"c", "e"}, {"c", "n"}};
+  std::vector<Turn> turns = {
+      {"w_c", "c_e", {{10, 10}}},          // straight, 1 s
+      {"e_c", "c_w", {{10, 10}}},          // straight, 1 s
+      {"e_c", "c_n", {{2, 5}}, 'm'},       // minor right: 0.4 s + 1.5 s
+      {"n_c", "c_w", {{10, 10}}},          // 1 s
+      {"n_c", "c_e", {{5, 5}, {5, 5}}, 'm'},  // two minor internal lanes: 2 x (1 s + 1.5 s)
+      {"c_w", "w_c", {{10, 10}}},          // u-turns at the ends, 1 s
+      {"c_e", "e_c", {{10, 10}}},
+      {"c_n", "n_c", {{10, 10}}},
+  };
+  if (dead_end_x) {
+    // x beyond e: a street in and out, but no u-turn at x and nothing turns into x_e.
+    junctions.push_back({"x", 300});
+    streets.push_back({"e", "x"});
+    turns.push_back({"c_e", "e_x", {{10, 10}}});
+  }
+  return turn_net(junctions, streets, turns);
+}
+
+GraphOptions turn_options(bool turns = true) {
+  GraphOptions o;
+  o.edge_time = EdgeTime::kFreeFlow;
+  o.epoch_s = 1;
+  o.turns = turns;
+  return o;
+}
+
+TEST(TurnGraph, ReadsConnectionsWithPassageTimes) {
+  const SumoNet net = parse_sumo_net(t_junction(), "t.net.xml");
+  ASSERT_EQ(net.connections.size(), 8u);
+  auto passage = [&](const std::string& from, const std::string& to) {
+    for (const NetConnection& c : net.connections)
+      if (net.edges[c.from_edge].id == from && net.edges[c.to_edge].id == to) return c.passage_s;
+    return -1.0;
+  };
+  EXPECT_DOUBLE_EQ(passage("w_c", "c_e"), 1.0);
+  EXPECT_DOUBLE_EQ(passage("e_c", "c_n"), 0.4 + 1.5);
+  EXPECT_DOUBLE_EQ(passage("n_c", "c_e"), 2 * (1.0 + 1.5));
+  EXPECT_DOUBLE_EQ(passage("w_c", "c_n"), -1.0);  // forbidden
+}
+
+TEST(TurnGraph, ForbiddenLeftTurnMakesTheWayLonger) {
+  const StreetGraph g(parse_sumo_net(t_junction(), "t.net.xml"), turn_options());
+  ASSERT_TRUE(g.turn_aware());
+  const int w = g.find_node("w"), n = g.find_node("n"), e = g.find_node("e");
+  EXPECT_EQ(g.edge(g.parking_edge(w)).id, "c_w");
+  // From the end of c_w: u-turn (1) + w_c (10), straight (1) + c_e (10), u-turn at e (1) +
+  // e_c (10), minor right (1.9) + c_n (10).
+  EXPECT_NEAR(g.travel_s(w, n), 44.9, 1e-9);
+  EXPECT_EQ(g.distance(w, n), 45);
+  EXPECT_TRUE(g.turn_routed(w, n));
+  // From the end of c_n: u-turn (1) + n_c (10), the internal-junction chain (5) + c_e (10).
+  EXPECT_NEAR(g.travel_s(n, e), 26.0, 1e-9);
+  EXPECT_NEAR(g.travel_s(n, w), 22.0, 1e-9);
+  EXPECT_EQ(g.report().pairs_without_turn_route, 0);
+  // Next hops chain into a path to the target from every junction.
+  for (int i = 0; i < g.num_nodes(); ++i)
+    for (int j = 0; j < g.num_nodes(); ++j) {
+      int v = i, steps = 0;
+      while (v != j && steps++ < g.num_nodes()) v = g.next_hop(v, j);
+      EXPECT_EQ(v, j) << i << "->" << j;
+    }
+  // The street graph alone: w -> c -> n is two streets.
+  const StreetGraph plain(parse_sumo_net(t_junction(), "t.net.xml"), turn_options(false));
+  EXPECT_FALSE(plain.turn_aware());
+  EXPECT_EQ(plain.distance(w, n), 20);
+  EXPECT_NEAR(plain.travel_s(w, n), 20.0, 1e-9);
+}
+
+TEST(TurnGraph, StreetsSumoCannotDriveAroundFromAreReportedAndAvoided) {
+  const StreetGraph g(parse_sumo_net(t_junction(true), "t.net.xml"), turn_options());
+  ASSERT_EQ(g.num_nodes(), 5);  // x has a street in and one out: the street graph keeps it
+  const int x = g.find_node("x"), e = g.find_node("e"), w = g.find_node("w");
+  EXPECT_EQ(g.report().streets_outside_turns, 2);  // e_x (no way back) and x_e (no way on)
+  EXPECT_EQ(g.report().pairs_without_turn_route, 8);  // from x and into x
+  EXPECT_FALSE(g.turn_routed(w, x));
+  EXPECT_FALSE(g.turn_routed(x, w));
+  EXPECT_EQ(g.edge(g.edge_between(e, x)).epochs, StreetGraph::kOutsideTurnsEpochs);
+  EXPECT_NE(g.next_hop(w, e), x);
+  EXPECT_TRUE(g.turn_routed(w, e));
+}
+
+TEST(TurnGraph, NewStreetTimesRecomputeTheDistances) {
+  StreetGraph g(parse_sumo_net(t_junction(), "t.net.xml"), turn_options());
+  const int w = g.find_node("w"), n = g.find_node("n");
+  std::vector<double> seconds(g.timed_streets().size(), 10.0);
+  EXPECT_FALSE(g.set_street_seconds(seconds));  // the free-flow times again
+  for (size_t f = 0; f < seconds.size(); ++f)
+    if (g.timed_streets()[f] == "c_n") seconds[f] = 30;
+  EXPECT_TRUE(g.set_street_seconds(seconds));
+  EXPECT_NEAR(g.travel_s(w, n), 64.9, 1e-9);
+  EXPECT_THROW(g.set_street_seconds({1.0}), std::invalid_argument);
+}
+
+TEST(TurnGraph, LargestComponentOfStreets) {
+  const SumoNet net = parse_sumo_net(t_junction(true), "t.net.xml");
+  const TurnGraph turns(net);
+  const std::vector<char> kept = turns.largest_component();
+  for (size_t f = 0; f < net.edges.size(); ++f)
+    EXPECT_EQ(kept[f], net.edges[f].id != "e_x" && net.edges[f].id != "x_e") << net.edges[f].id;
+}
+
+TEST(TurnGraphErrors, BadConnectionsNameTheLine) {
+  std::string xml = t_junction();
+  const std::string good = "from=\"w_c\" to=\"c_e\" fromLane=\"0\"";
+  xml.replace(xml.find(good), good.size(), "from=\"w_c\" to=\"c_e\" fromLane=\"3\"");
+  try {
+    parse_sumo_net(xml, "t.net.xml");
+    FAIL() << "a lane the edge lacks was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.net.xml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a lane of edge 'w_c'"), std::string::npos) << e.what();
+  }
+  xml = t_junction();
+  xml.replace(xml.find("via=\":v0_0\""), 11, "via=\":zz_0\"");
+  EXPECT_THROW(parse_sumo_net(xml, "t.net.xml"), InputError);
+}
+
+}  // namespace
+}  // namespace fleetplay
