@@ -145,6 +145,18 @@ TEST(SumoWorld, EdgeTimesRefreshedFromSumo) {
   o.refresh_edge_times_s = 60;
   const EpisodeResult r = sumo_episode(s, s.demand("high"), "rollout", 11, o);
   EXPECT_GT(r.served, 0);
+  EXPECT_EQ(r.unhonoured_controls, 0);
+  // A world that ran an episode starts the next from the scenario's times, not from what the
+  // last one measured: the same episode twice on one world is the same.
+  SumoWorld world(s, o);
+  const std::unique_ptr<Policy> p = fleetplay_policies().make("greedy", policy_env(s, world, s.demand("high"), 1));
+  EpisodeOptions options;
+  options.seed = 11;
+  const EpisodeDraw draw = draw_episode(s, s.demand("high"), 11);
+  const EpisodeResult first = run_episode(world, *p, draw, options);
+  const EpisodeResult again = run_episode(world, *p, draw, options);
+  EXPECT_EQ(first.waits_min, again.waits_min);
+  EXPECT_GT(first.served, 0);
 }
 
 // A sumo server started on its own, as a user would, with the controller connecting to it.

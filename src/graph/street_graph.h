@@ -132,6 +132,8 @@ class StreetGraph {
   // The streets whose seconds set_street_seconds takes, in its order (SUMO edge ids): the
   // graph's edges, or with turns every street of the turn graph.
   const std::vector<std::string>& timed_streets() const { return street_ids_; }
+  // Their current seconds (free flow until set_street_seconds).
+  const std::vector<double>& street_seconds() const { return street_s_; }
   // New seconds per timed street (e.g. SUMO's current estimates); recomputes the shortest
   // paths and returns whether any distance in epochs changed.
   bool set_street_seconds(const std::vector<double>& seconds);

@@ -153,9 +153,15 @@ void SumoWorld::sync_epoch() {
   synced_epoch_ = k_;
   const double now = k_ * scenario_->epoch_s;
   if (live_graph_ && now >= next_refresh_s_) {
+    // SUMO's estimate is the last step's mean speed on the street: a car waiting at a red
+    // light makes it spike. Halfway to it each refresh, and never above 10x free flow.
     const std::vector<std::string>& streets = live_graph_->timed_streets();
-    std::vector<double> seconds(streets.size());
-    for (size_t f = 0; f < streets.size(); ++f) seconds[f] = sumo_->edge_travel_time(streets[f]);
+    const std::vector<double>& free_flow = scenario_->graph->street_seconds();
+    std::vector<double> seconds = live_graph_->street_seconds();
+    for (size_t f = 0; f < streets.size(); ++f) {
+      const double estimate = std::clamp(sumo_->edge_travel_time(streets[f]), free_flow[f], 10 * free_flow[f]);
+      seconds[f] = 0.5 * (seconds[f] + estimate);
+    }
     live_graph_->set_street_seconds(seconds);
     next_refresh_s_ += options_.refresh_edge_times_s;
   }
