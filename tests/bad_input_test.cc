@@ -42,8 +42,22 @@ std::map<std::string, std::string> broken_nets() {
     three_parts += "<junction id=\"" + a + "\" x=\"" + std::to_string(1000 * k) + "\" y=\"0\"/><junction id=\"" + b + "\" x=\"" +
                    std::to_string(1000 * k + 10) + "\" y=\"0\"/>\n";
   }
+  // Two junctions, a street each way, u-turns between them; the broken ones below damage
+  // one connection.
+  const std::string two_way =
+      "<net>\n<edge id=\":a_0\" function=\"internal\"><lane id=\":a_0_0\" index=\"0\" speed=\"5\" length=\"3\"/></edge>\n"
+      "<edge id=\"ab\" from=\"a\" to=\"b\"><lane id=\"ab_0\" index=\"0\" speed=\"10\" length=\"100\"/></edge>\n"
+      "<edge id=\"ba\" from=\"b\" to=\"a\"><lane id=\"ba_0\" index=\"0\" speed=\"10\" length=\"100\"/></edge>\n"
+      "<junction id=\"a\" x=\"0\" y=\"0\"/><junction id=\"b\" x=\"100\" y=\"0\"/>\n"
+      "<connection from=\"ba\" to=\"ab\" fromLane=\"0\" toLane=\"0\" via=\":a_0_0\"/>\n"
+      "<connection from=\"ab\" to=\"ba\" fromLane=\"0\" toLane=\"LANE\"/>\n</net>\n";
+  std::string bad_lane = two_way, bad_via = two_way;
+  bad_lane.replace(bad_lane.find("LANE"), 4, "2");
+  bad_via.replace(bad_via.find("LANE"), 4, "0\" via=\":nowhere_0");
   return {
       {"net-empty.net.xml", ""},
+      {"net-connection-lane.net.xml", bad_lane},
+      {"net-connection-via.net.xml", bad_via},
       {"net-truncated.net.xml", grid.substr(0, grid.size() / 2)},
       {"net-binary.net.xml", binary},
       {"net-not-a-net.net.xml", "<?xml version=\"1.0\"?>\n<routes>\n  <vehicle id=\"v\" depart=\"0\"/>\n</routes>\n"},

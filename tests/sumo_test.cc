@@ -13,6 +13,7 @@
 #include "config/scenario_config.h"
 #include "app/policies.h"
 #include "run/run_episode.h"
+#include "run/sumo_launch.h"
 #include "run/sumo_world.h"
 #include "sumo/sumo_bridge.h"
 #include "test_support.h"
@@ -157,6 +158,25 @@ TEST(SumoWorld, EdgeTimesRefreshedFromSumo) {
   const EpisodeResult again = run_episode(world, *p, draw, options);
   EXPECT_EQ(first.waits_min, again.waits_min);
   EXPECT_GT(first.served, 0);
+}
+
+TEST(SumoWorld, StreetTimesFollowSumoByDefaultOnlyWithBackgroundTraffic) {
+  // The default scenario's configuration loads no routes: free flow throughout.
+  ScenarioConfig c = default_sumo_config(15);
+  c.sumo.refresh_edge_times_s = -1;  // unset
+  EXPECT_FALSE(sumocfg_loads_routes(c.sumo.sumocfg));
+  EXPECT_EQ(sumo_world_options(c).refresh_edge_times_s, 0);
+  // A user's configuration with vehicles of its own: SUMO's times every kBackgroundRefresh_s.
+  const std::string dir = testing::temp_dir("sumocfg_routes");
+  testing::write_file(dir + "/city.sumocfg",
+                      "<configuration><input><net-file value=\"city.net.xml\"/>"
+                      "<route-files value=\"cars.rou.xml\"/></input></configuration>\n");
+  c.sumo.sumocfg = dir + "/city.sumocfg";
+  EXPECT_TRUE(sumocfg_loads_routes(c.sumo.sumocfg));
+  EXPECT_EQ(sumo_world_options(c).refresh_edge_times_s, kBackgroundRefresh_s);
+  // Set in the scenario, it is what the scenario says.
+  c.sumo.refresh_edge_times_s = 0;
+  EXPECT_EQ(sumo_world_options(c).refresh_edge_times_s, 0);
 }
 
 // A sumo server started on its own, as a user would, with the controller connecting to it.

@@ -13,6 +13,10 @@
 
 namespace fleetplay {
 
+// How often world sumo re-reads SUMO's street times by default in a scenario with
+// background traffic (seconds).
+constexpr double kBackgroundRefresh_s = 60;
+
 struct ScenarioConfig {
   std::string path;  // the file it came from ("" = built in)
   std::string name = "scenario";
@@ -39,7 +43,9 @@ struct ScenarioConfig {
     std::string bridge = "libsumo";
     double epoch_s = 8;  // about one street of a downtown grid (README, time scales)
     EdgeTime edge_time = EdgeTime::kFreeFlow;
-    double refresh_edge_times_s = 0;  // 0 = free-flow times throughout
+    // 0 = free-flow times throughout; unset (< 0): kBackgroundRefresh_s when sumocfg loads
+    // route files (background traffic), else 0
+    double refresh_edge_times_s = -1;
     bool turns = true;  // plan with the net's lane connections (GraphOptions::turns)
   } sumo;
   // Defaults for `run` and `eval`.

@@ -68,6 +68,12 @@ std::vector<std::string> user_config_args(const SumoWorldOptions& options, const
 
 }  // namespace
 
+bool sumocfg_loads_routes(const std::string& sumocfg) {
+  pugi::xml_document doc;
+  if (sumocfg.empty() || !doc.load_file(sumocfg.c_str())) return false;
+  return !config_files(doc.first_child().child("input"), "route-files", fs::path(sumocfg).parent_path()).empty();
+}
+
 SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options, const std::string& dispatcher,
                        uint64_t seed, const std::string& out_dir) {
   SumoLaunch launch;

@@ -13,6 +13,10 @@ namespace fleetplay {
 // Throws InputError naming the configuration, net or taxi type file that is missing.
 void check_sumo_inputs(const Scenario& scenario, const SumoWorldOptions& options);
 
+// Whether a SUMO configuration loads route files (vehicles of its own: background traffic).
+// False for a configuration that cannot be read (check_sumo_inputs says why).
+bool sumocfg_loads_routes(const std::string& sumocfg);
+
 // SUMO's command line for one episode writing its outputs (tripinfo.xml, SUMO's log, the
 // outputs a user's configuration declares) into `out_dir`.
 SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options, const std::string& dispatcher,

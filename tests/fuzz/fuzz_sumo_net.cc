@@ -1,5 +1,5 @@
 // The SUMO .net.xml reader and the street graph built from it (restriction to the largest
-// strongly connected part, all-pairs shortest paths).
+// strongly connected part, all-pairs shortest paths, with and without the net's turns).
 #include "fuzz_support.h"
 #include "graph/sumo_net.h"
 
@@ -11,6 +11,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (net.junctions.size() > 2000) return 0;
     const StreetGraph graph(net, GraphOptions{});
     (void)graph.distance(0, graph.num_nodes() - 1);
+    GraphOptions turns;  // world sumo's: free flow over the net's permitted turns
+    turns.edge_time = EdgeTime::kFreeFlow;
+    turns.epoch_s = 8;
+    turns.turns = true;
+    const StreetGraph turn_graph(net, turns);
+    (void)turn_graph.travel_s(0, turn_graph.num_nodes() - 1);
   } catch (const InputError&) {
   }
   return 0;
