@@ -57,7 +57,9 @@ add_executable(cli_tests test_support.cc cli_test.cc bad_input_test.cc)
 target_link_libraries(cli_tests PRIVATE fleetplay_core GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 add_dependencies(cli_tests fleetplay)
-gtest_discover_tests(cli_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+# A hang (an MPI run waiting forever, SUMO not answering) fails its test instead of the
+# whole CI run: the slowest test takes about a minute.
+gtest_discover_tests(cli_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
 # Real SUMO: a libsumo-linked binary (starts fast; libsumo allows one simulation per
 # process, and gtest_discover_tests runs every test in a process of its own).

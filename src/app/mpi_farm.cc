@@ -76,6 +76,13 @@ class MpiFarm : public JobFarm {
       }
       for (const auto& [job, result] : ready) collect(job, result);
       if (done && active == 0 && ready.empty()) break;
+      // Every other rank has its "no more" for this run: what it sends next belongs to the
+      // next run (a sweep's next point). Answering it here would end that run on the rank
+      // before it began and leave this one waiting forever.
+      if (active == 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        continue;
+      }
       int flag = 0;
       MPI_Status status;
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
