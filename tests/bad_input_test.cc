@@ -28,6 +28,7 @@ std::string folder() { return testing::source_dir() + "/tests/bad_inputs"; }
 
 // The broken SUMO nets are made here, from the grid the fuzz seeds hold and a few lines of
 // XML, not committed: files named *.net.xml in the repository read as SUMO data.
+// Inputs the test writes (not kept as files: they look like the shared data).
 std::map<std::string, std::string> broken_nets() {
   const std::string grid = testing::read_file(testing::source_dir() + "/tests/fuzz/seeds/fuzz_sumo_net/grid3.net.xml");
   std::string binary;
@@ -54,7 +55,22 @@ std::map<std::string, std::string> broken_nets() {
   std::string bad_lane = two_way, bad_via = two_way;
   bad_lane.replace(bad_lane.find("LANE"), 4, "2");
   bad_via.replace(bad_via.find("LANE"), 4, "0\" via=\":nowhere_0");
+  // The 3 x 3 grid placed in San Francisco (UTM zone 10), for the commands that need a real
+  // projection (trace and report cases: {gen}/sf-grid3.net.xml).
+  std::string sf_grid = grid;
+  const std::string plain_location = "netOffset=\"0.00,0.00\"";
+  sf_grid.replace(sf_grid.find(plain_location), plain_location.size(), "netOffset=\"-551000.00,-4180000.00\"");
+  sf_grid.replace(sf_grid.find("projParameter=\"!\""), 17,
+                  "projParameter=\"+proj=utm +zone=10 +ellps=WGS84 +datum=WGS84 +units=m +no_defs\"");
   return {
+      {"sf-grid3.net.xml", sf_grid},
+      {"osm-not-xml.osm", "this is not OpenStreetMap\n"},
+      {"osm-truncated.osm",
+       "<?xml version=\"1.0\"?>\n<osm version=\"0.6\">\n<node id=\"1\" lat=\"37.7\" lon=\"-122.4\"/>\n"
+       "<way id=\"2\"><nd ref=\"1\"/><nd ref=\"9\"/><tag k=\"highway\" v=\"residential\"/></way>\n"},
+      {"traces-bad-values/new_bad.txt",
+       "37.77 nan 0 1211018400\n1e308 -122.42 1 1211018340\n-95.0 -122.42 0 1211018280\n37.77 -122.42 7 1211018220\n"
+       "37.77 -122.42 1 -5\n37.77 -122.42\n \n"},
       {"net-empty.net.xml", ""},
       {"net-connection-lane.net.xml", bad_lane},
       {"net-connection-via.net.xml", bad_via},
@@ -97,11 +113,15 @@ TEST_P(BadInputCorpus, ExitsWithTwoNamingFileLineAndReason) {
   const std::string out = testing::temp_dir("bad_input_" + std::to_string(c.line)) + "/out";
   std::string command = c.command;
   std::string input = folder() + "/" + c.file;
-  const auto nets = broken_nets();
-  if (nets.count(c.file)) {
-    input = testing::temp_dir("bad_input_net_" + std::to_string(c.line)) + "/" + c.file;
-    testing::write_file(input, nets.at(c.file));
+  // The generated inputs, all in one folder ({gen}); a case's file may be one of them or a
+  // folder of them.
+  const std::string gen = testing::temp_dir("bad_input_gen_" + std::to_string(c.line));
+  for (const auto& [name, text] : broken_nets()) {
+    std::filesystem::create_directories(std::filesystem::path(gen + "/" + name).parent_path());
+    testing::write_file(gen + "/" + name, text);
+    if (name == c.file || name.rfind(c.file + "/", 0) == 0) input = gen + "/" + c.file;
   }
+  replace_all(command, "{gen}", gen);
   replace_all(command, "{bin}", testing::fleetplay_bin());
   replace_all(command, "{in}", input);
   replace_all(command, "{dir}", folder());
@@ -131,8 +151,11 @@ TEST(BadInputCorpusFolder, EveryFileHasACase) {
     if (name == "cases.txt") continue;
     EXPECT_NE(manifest.find(name), std::string::npos) << name << " has no case in cases.txt";
   }
-  for (const auto& [name, text] : broken_nets())
-    EXPECT_NE(manifest.find(name + " |"), std::string::npos) << name << " has no case in cases.txt";
+  for (const auto& [name, text] : broken_nets()) {
+    if (name == "sf-grid3.net.xml") continue;  // a net the cases run on, not a broken one
+    EXPECT_NE(manifest.find(name.substr(0, name.find('/')) + " |"), std::string::npos)
+        << name << " has no case in cases.txt";
+  }
 }
 
 }  // namespace
