@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "app/policies.h"
+#include "run/evaluation.h"
 #include "run/ride_edges.h"
 #include "run/sumo_launch.h"
 #include "sumo/sumo_bridge.h"
@@ -20,10 +21,11 @@
 namespace fleetplay {
 namespace {
 
+// results.csv's nearest-rank rule, on an unsorted copy; 0 for no pairs.
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * v.size())) - (q > 0 ? 1 : 0))];
+  return nearest_rank_quantile(v, q);
 }
 
 }  // namespace
