@@ -1,6 +1,7 @@
 // The learned policies' hot path: one GNN decision (every free agent, pickup then move
-// network) on the default 42-node map (m = 3) and on the 775-node SF cut (m = 15), and
-// online play (rollout with the GNN base) on the default map next to rollout over greedy.
+// network) on the default 42-node map (m = 3) and on the 775-node SF cut (m = 15), one
+// batched forward of each network, and online play (rollout with the GNN base) on the
+// default map at each demand level.
 // The default map uses the committed model of its high demand (models/downtown-3taxis/high)
 // when present; the SF cut an untrained network of the default architecture (the time of a
 // forward does not depend on the weights).
@@ -52,10 +53,45 @@ void BM_GnnDecisionLargeMap(benchmark::State& bench) {
 }
 BENCHMARK(BM_GnnDecisionLargeMap)->Unit(benchmark::kMillisecond);
 
-// Online play with its registered defaults (samples, lookahead), threads = Arg.
+// One batched forward of each network, as the lookahead calls them: features of the
+// benchmark states (agent 0 decided, the others on greedy), Arg states per call.
+void network_forward(benchmark::State& bench, bool move) {
+  const Scenario& s = default_scenario();
+  const std::vector<State> states = decision_states(s, s.demand("high"), 7);
+  const std::shared_ptr<const GnnModel> gnn = model_for(s, "high");
+  const GnnNetwork& net = move ? gnn->move : gnn->pickup;
+  const GcnAdjacency adjacency = gcn_adjacency(*s.graph);
+  GnnFeatures features(*s.graph, s.taxis);
+  const int batch = static_cast<int>(bench.range(0));
+  const FeatureShape& shape = features.shape();
+  std::vector<float> node(static_cast<size_t>(batch) * shape.node_values()), global(static_cast<size_t>(batch) * shape.global());
+  Controls u(s.taxis);
+  for (int b = 0; b < batch; ++b) {
+    const State& x = states[b % states.size()];
+    GreedyPolicy::decide_all(*s.graph, x, u.data());
+    features.compute(x, 0, u.data(), node.data() + static_cast<size_t>(b) * shape.node_values(),
+                     global.data() + static_cast<size_t>(b) * shape.global());
+  }
+  std::vector<float> out(static_cast<size_t>(batch) * net.architecture().outputs);
+  GnnNetwork::Workspace ws;
+  for (auto _ : bench) {
+    net.forward(adjacency, node.data(), global.data(), batch, out.data(), ws);
+    benchmark::DoNotOptimize(out.data());
+  }
+  bench.counters["per_state_us"] =
+      benchmark::Counter(static_cast<double>(batch), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+void BM_MoveForward(benchmark::State& bench) { network_forward(bench, true); }
+void BM_PickupForward(benchmark::State& bench) { network_forward(bench, false); }
+BENCHMARK(BM_MoveForward)->Arg(1)->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PickupForward)->Arg(1)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+// Online play: threads, samples, lookahead, demand level (0 low, 1 medium, 2 high: the
+// states and the model of that level).
 void BM_OnlinePlayDefaultMap(benchmark::State& bench) {
   const Scenario& s = default_scenario();
-  const DemandModel& d = s.demand("high");
+  const std::string level = std::vector<std::string>{"low", "medium", "high"}.at(bench.range(3));
+  const DemandModel& d = s.demand(level);
   const std::vector<State> states = decision_states(s, d, 7);
   PolicyEnv env;
   env.model = s.model.get();
@@ -65,14 +101,19 @@ void BM_OnlinePlayDefaultMap(benchmark::State& bench) {
   o.samples = static_cast<int>(bench.range(1));
   o.lookahead = static_cast<int>(bench.range(2));
   o.threads = static_cast<int>(bench.range(0));
-  RolloutPolicy online(env, o, BasePolicy(std::make_unique<GnnPolicy>(*s.model, model_for(s, "high"), s.taxis), "gnn"));
+  RolloutPolicy online(env, o, BasePolicy(std::make_unique<GnnPolicy>(*s.model, model_for(s, level), s.taxis), "gnn"));
   time_decisions(bench, online, states);
   bench.counters["traj_steps_per_s"] =
       benchmark::Counter(static_cast<double>(online.stats().steps), benchmark::Counter::kIsRate);
+  bench.counters["states"] = static_cast<double>(states.size());
 }
 BENCHMARK(BM_OnlinePlayDefaultMap)
-    ->Args({1, 200, 10})
-    ->Args({2, 200, 10})
+    ->Args({1, 200, 10, 2})
+    ->Args({2, 200, 10, 2})
+    ->Args({2, 100, 10, 2})
+    ->Args({2, 50, 10, 2})
+    ->Args({2, 200, 10, 1})
+    ->Args({2, 200, 10, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -33,12 +33,20 @@ void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel
   bench.counters["states"] = static_cast<double>(states.size());
 }
 
+// Threads, demand level (0 low, 1 medium, 2 high).
 void BM_RolloutDefaultMap(benchmark::State& bench) {
   static const Scenario s = build_scenario(load_scenario_config(default_config_path()));
   RolloutOptions o;  // 5000 x 10, the paper's
-  run_decisions(bench, s, s.demand("high"), o, BasePolicy(std::make_unique<GreedyPolicy>(*s.model), "greedy"));
+  const std::string level = std::vector<std::string>{"low", "medium", "high"}.at(bench.range(1));
+  run_decisions(bench, s, s.demand(level), o, BasePolicy(std::make_unique<GreedyPolicy>(*s.model), "greedy"));
 }
-BENCHMARK(BM_RolloutDefaultMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RolloutDefaultMap)
+    ->Args({1, 2})
+    ->Args({2, 2})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_RolloutCeLargeMap(benchmark::State& bench) {
   const std::string config = std::string(FLEETPLAY_SOURCE_DIR) + "/configs/sf-mission-large.toml";

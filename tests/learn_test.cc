@@ -157,8 +157,21 @@ TEST(GnnNetwork, LibtorchAndEigenForwardsAgree) {
   const GcnAdjacency a = gcn_adjacency(g);
   const int batch = 7;
   const FeatureShape s{g.num_nodes(), 3};
-  const std::vector<float> node = random_inputs(batch * s.node_values(), 1), global = random_inputs(batch * 3, 2);
-  for (const GnnNetwork* net : {&m.pickup, &m.move}) {
+  std::vector<float> node = random_inputs(batch * s.node_values(), 1);
+  const std::vector<float> global = random_inputs(batch * 3, 2);
+  std::fill(node.begin() + s.node_values(), node.begin() + 2 * s.node_values(), 0.0f);  // a sample of empty nodes
+  // Widths the inference has no unrolled loop for, next to the default architecture's.
+  GnnArchitecture odd;
+  odd.nodes = g.num_nodes(), odd.node_channels = s.node_channels(), odd.global = 3, odd.outputs = 2;
+  odd.gcn_widths = {5, 3}, odd.mlp_widths = {7};
+  GnnNetwork odd_net(odd);
+  Rng rng(9);
+  for (auto* layers : {&odd_net.gcn_layers(), &odd_net.mlp_layers()})
+    for (DenseLayer& l : *layers) {
+      for (float& w : l.weight) w = static_cast<float>(rng.uniform() - 0.5);
+      for (float& b : l.bias) b = static_cast<float>(rng.uniform() - 0.5);
+    }
+  for (const GnnNetwork* net : {&m.pickup, &m.move, static_cast<const GnnNetwork*>(&odd_net)}) {
     std::vector<float> eigen(batch * net->architecture().outputs);
     GnnNetwork::Workspace ws;
     net->forward(a, node.data(), global.data(), batch, eigen.data(), ws);

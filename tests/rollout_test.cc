@@ -136,6 +136,94 @@ TEST(Rollout, DecisionEqualsBruteForceOneStepLookahead) {
   }
 }
 
+// Greedy as a base policy that asks for batches: the lookahead then runs its lock-step path.
+class BatchedGreedy : public GreedyPolicy {
+ public:
+  using GreedyPolicy::GreedyPolicy;
+  int preferred_batch() const override { return 7; }
+  std::unique_ptr<Policy> clone() const override { return std::make_unique<BatchedGreedy>(*this); }
+};
+
+// Exact Q-factor of first controls `u` and `t` greedy steps after, every arrival outcome of
+// every step enumerated (B = 1), plus the terminal |r| when `truncated`.
+double exact_q_steps(const Tiny& tiny, const State& x, const Controls& u, int t, bool truncated) {
+  std::vector<std::pair<double, std::vector<Request>>> outcomes = {{tiny.demand.eta.probability(0), {}}};
+  for (int p = 0; p < 9; ++p)
+    for (int d = 0; d < 9; ++d) {
+      const double pr = tiny.demand.eta.probability(1) * tiny.demand.pickup.probability(p) * tiny.demand.dropoff.probability(d);
+      if (pr == 0) continue;
+      Request r;
+      r.pickup = p, r.dropoff = d;
+      outcomes.push_back({pr, {r}});
+    }
+  std::function<double(const State&, const Controls&, int)> q = [&](const State& s0, const Controls& c, int left) {
+    double sum = 0;
+    for (const auto& [p, w] : outcomes) {
+      State s = s0;
+      double cost = tiny.model.step(s, c, w);
+      if (left > 0) {
+        Controls g(s.agents.size());
+        GreedyPolicy::decide_all(tiny.g, s, g.data());
+        cost += q(s, g, left - 1);
+      } else if (truncated) {
+        cost += static_cast<double>(s.outstanding.size());
+      }
+      sum += p * cost;
+    }
+    return sum;
+  };
+  return q(x, u, t);
+}
+
+TEST(Rollout, TrajectoriesThatFinishEarlyKeepTheirExactQFactors) {
+  // Rare requests: most trajectories board the waiting one and then have nothing left to
+  // wait for, and stop being simulated. Their Q-factors must stay exact, in both the
+  // one-after-another and the lock-step lookahead, and equal between them.
+  const Tiny tiny(0.1);
+  const State x = tiny.state({1, 6}, {{2, 0}});
+  RolloutOptions o;
+  o.samples = 200000;
+  o.lookahead = 3;
+  std::vector<int64_t> q_of[2];
+  for (int batched = 0; batched < 2; ++batched) {
+    BasePolicy base = batched ? BasePolicy(std::make_unique<BatchedGreedy>(tiny.model), "greedy")
+                              : tiny.greedy();
+    RolloutPolicy rollout(tiny.env(), o, base);
+    Rng rng(5);
+    Controls decided;
+    rollout.decide(x, rng, decided);
+    q_of[batched] = rollout.last_q();
+    // The last agent decided is taxi 1, taxi 0 on its decided control.
+    const Controls& candidates = rollout.last_candidates();
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      const Controls u = {decided[0], candidates[c]};
+      EXPECT_NEAR(double(rollout.last_q()[c]) / o.samples, exact_q_steps(tiny, x, u, o.lookahead, true), 0.02)
+          << "candidate " << c << (batched ? " (lock-step)" : "");
+    }
+    // Every sample run in full on the same futures (drawn first from the same seed) gives the
+    // very same totals.
+    Rng same(5);
+    LookaheadScenarios futures;
+    futures.sample_stochastic(tiny.demand, same, o.samples, o.lookahead + 1);
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      int64_t total = 0;
+      for (int k = 0; k < o.samples; ++k) {
+        State st = x;
+        Controls u = {decided[0], candidates[c]};
+        for (int i = 0; i <= o.lookahead; ++i) {
+          if (i > 0) GreedyPolicy::decide_all(tiny.g, st, u.data());
+          total += tiny.model.step(st, u.data(), futures.arrivals(k, i), futures.count(k, i));
+        }
+        total += static_cast<int64_t>(st.outstanding.size());
+      }
+      EXPECT_EQ(rollout.last_q()[c], total) << "candidate " << c << (batched ? " (lock-step)" : "");
+    }
+    // Fewer steps than every trajectory's full length were simulated (3.13 of 4 on average).
+    EXPECT_LT(rollout.stats().steps, rollout.stats().trajectories * (o.lookahead + 1) * 9 / 10);
+  }
+  EXPECT_EQ(q_of[0], q_of[1]);
+}
+
 TEST(Rollout, SameDecisionForAnyThreadCount) {
   const Scenario s = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
   Tiny tiny(0.3);

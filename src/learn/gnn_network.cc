@@ -113,6 +113,47 @@ int64_t GnnNetwork::parameter_count() const {
   return k;
 }
 
+namespace {
+
+// dst = relu(bias + sum_k a_ik t_k) for every node i of one sample: the sparse aggregation
+// of a graph convolution, over rows of `width` floats. `nonzero` (or null) marks the rows of
+// t that are not zero (layer 0, whose input is mostly empty nodes); the others are not read.
+// kWidth > 0 fixes the width at compile time (the common widths): Eigen keeps the row in
+// vector registers (GCC left the plain loop scalar).
+template <int kWidth>
+void aggregate_rows(const GcnAdjacency& a, const float* t, const uint8_t* nonzero, const float* bias, int runtime_width,
+                    float* dst) {
+  using Row = Eigen::Array<float, 1, (kWidth > 0 ? kWidth : Eigen::Dynamic)>;
+  const int width = kWidth > 0 ? kWidth : runtime_width;
+  const int32_t* offset = a.offset.data();
+  const int32_t* index = a.index.data();
+  const float* value = a.value.data();
+  const Eigen::Map<const Row> b(bias, width);
+  Row sum(width);  // a local (registers for a fixed width), stored once per node
+  for (int i = 0; i < a.nodes; ++i, dst += width) {
+    sum = b;
+    for (int k = offset[i]; k < offset[i + 1]; ++k) {
+      const int j = index[k];
+      if (nonzero && !nonzero[j]) continue;
+      sum += value[k] * Eigen::Map<const Row>(t + static_cast<size_t>(j) * width, width);
+    }
+    Eigen::Map<Row>(dst, width) = sum.max(0.0f);
+  }
+}
+
+void aggregate(const GcnAdjacency& a, const float* t, const uint8_t* nonzero, const float* bias, int width, float* dst) {
+  switch (width) {
+    case 4: return aggregate_rows<4>(a, t, nonzero, bias, width, dst);
+    case 8: return aggregate_rows<8>(a, t, nonzero, bias, width, dst);
+    case 16: return aggregate_rows<16>(a, t, nonzero, bias, width, dst);
+    case 32: return aggregate_rows<32>(a, t, nonzero, bias, width, dst);
+    case 64: return aggregate_rows<64>(a, t, nonzero, bias, width, dst);
+    default: return aggregate_rows<0>(a, t, nonzero, bias, width, dst);
+  }
+}
+
+}  // namespace
+
 void GnnNetwork::forward(const GcnAdjacency& a, const float* node, const float* global, int batch, float* out,
                          Workspace& ws) const {
   const int n = arch_.nodes, c = arch_.node_channels, last = arch_.gcn_widths.back();
@@ -125,39 +166,58 @@ void GnnNetwork::forward(const GcnAdjacency& a, const float* node, const float* 
   auto reserve = [](std::vector<float>& v, size_t size) {
     if (v.size() < size) v.resize(size);
   };
-  reserve(ws.h, static_cast<size_t>(n) * widest);
-  reserve(ws.t, std::max(static_cast<size_t>(n) * widest, static_cast<size_t>(batch) * widest_mlp));
+  const size_t rows = static_cast<size_t>(batch) * n;  // every sample's nodes, stacked
+  reserve(ws.h, rows * widest);
+  reserve(ws.t, std::max(rows * widest, static_cast<size_t>(batch) * widest_mlp));
   reserve(ws.z, static_cast<size_t>(batch) * readout);
-  reserve(ws.y, static_cast<size_t>(batch) * widest_mlp);
+  reserve(ws.y, std::max(static_cast<size_t>(batch) * widest_mlp, static_cast<size_t>(c) * gcn_.front().out));
+  if (ws.nonzero.size() < static_cast<size_t>(n)) ws.nonzero.resize(n);
   Eigen::Map<Matrix> z(ws.z.data(), batch, readout);
-  for (int b = 0; b < batch; ++b) {
-    for (size_t li = 0; li < gcn_.size(); ++li) {
-      const DenseLayer& l = gcn_[li];
+  for (size_t li = 0; li < gcn_.size(); ++li) {
+    const DenseLayer& l = gcn_[li];
+    const bool into_readout = li + 1 == gcn_.size();
+    // t = H W^T. Layer 0 reads the features, a few nonzero entries per sample (agents,
+    // requests): only those are multiplied (W^T's rows gathered once per call), and only
+    // the nonzero rows of t are aggregated. Later layers: one product for all samples.
+    if (li == 0) {
+      float* wt = ws.y.data();  // c x out
+      for (int k = 0; k < c; ++k)
+        for (int o = 0; o < l.out; ++o) wt[k * l.out + o] = l.weight[static_cast<size_t>(o) * c + k];
+      for (int b = 0; b < batch; ++b) {
+        const float* x = node + static_cast<size_t>(b) * n * c;
+        float* t = ws.t.data() + static_cast<size_t>(b) * n * l.out;
+        for (int i = 0; i < n; ++i) {
+          float* __restrict ti = t + static_cast<size_t>(i) * l.out;
+          ws.nonzero[i] = 0;
+          for (int k = 0; k < c; ++k) {
+            const float v = x[static_cast<size_t>(i) * c + k];
+            if (v == 0.0f) continue;
+            const float* __restrict wk = wt + static_cast<size_t>(k) * l.out;
+            if (!ws.nonzero[i]) {
+              for (int o = 0; o < l.out; ++o) ti[o] = v * wk[o];
+              ws.nonzero[i] = 1;
+            } else {
+              for (int o = 0; o < l.out; ++o) ti[o] += v * wk[o];
+            }
+          }
+        }
+        float* dst = into_readout ? ws.z.data() + static_cast<size_t>(b) * readout : ws.h.data() + static_cast<size_t>(b) * n * l.out;
+        aggregate(a, t, ws.nonzero.data(), l.bias.data(), l.out, dst);
+      }
+    } else {
       ConstMap w(l.weight.data(), l.out, l.in);
-      // t = H W^T, then H' = relu(A_hat t + b), row by row over the sparse A_hat.
-      Eigen::Map<Matrix> t(ws.t.data(), n, l.out);
-      if (li == 0)
-        t.noalias() = ConstMap(node + static_cast<size_t>(b) * n * c, n, c) * w.transpose();
-      else
-        t.noalias() = Eigen::Map<const Matrix>(ws.h.data(), n, l.in) * w.transpose();
-      const bool into_readout = li + 1 == gcn_.size();
-      Eigen::Map<Matrix> h(ws.h.data(), n, l.out);
-      Eigen::Map<const RowVec> bias(l.bias.data(), l.out);
-      auto aggregate = [&](int i, auto&& row) {
-        row = bias;
-        for (int k = a.offset[i]; k < a.offset[i + 1]; ++k) row += a.value[k] * t.row(a.index[k]);
-        row = row.cwiseMax(0.0f);
-      };
-      for (int i = 0; i < n; ++i) {
-        if (into_readout)
-          aggregate(i, z.block(b, static_cast<Eigen::Index>(i) * last, 1, last));
-        else
-          aggregate(i, h.row(i));
+      Eigen::Map<Matrix>(ws.t.data(), static_cast<Eigen::Index>(rows), l.out).noalias() =
+          ConstMap(ws.h.data(), static_cast<Eigen::Index>(rows), l.in) * w.transpose();
+      for (int b = 0; b < batch; ++b) {
+        const float* t = ws.t.data() + static_cast<size_t>(b) * n * l.out;
+        float* dst = into_readout ? ws.z.data() + static_cast<size_t>(b) * readout : ws.h.data() + static_cast<size_t>(b) * n * l.out;
+        aggregate(a, t, nullptr, l.bias.data(), l.out, dst);
       }
     }
+  }
+  for (int b = 0; b < batch; ++b)
     for (int k = 0; k < arch_.global; ++k)
       z(b, static_cast<Eigen::Index>(n) * last + k) = global[static_cast<size_t>(b) * arch_.global + k];
-  }
   const float* in = ws.z.data();
   for (size_t li = 0; li < mlp_.size(); ++li) {
     const DenseLayer& l = mlp_[li];

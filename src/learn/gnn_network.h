@@ -48,6 +48,7 @@ class GnnNetwork {
   // machine's vector units (Eigen types in a header would differ in layout between files).
   struct Workspace {
     std::vector<float> h, t, z, y;
+    std::vector<uint8_t> nonzero;  // per node: layer 0's product row is not zero
   };
 
   GnnNetwork() = default;

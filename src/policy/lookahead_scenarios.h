@@ -21,7 +21,9 @@ class LookaheadScenarios {
     return offset_[k + 1] - offset_[k];
   }
   // No request in any step of this sample.
-  bool empty(int sample) const { return offset_[index(sample, 0)] == offset_[index(sample, steps_)]; }
+  bool empty(int sample) const { return empty_from(sample, 0); }
+  // No request in steps `step`..steps()-1 of this sample.
+  bool empty_from(int sample, int step) const { return offset_[index(sample, step)] == offset_[index(sample, steps_)]; }
 
   // Independent draws from the demand model in every step (the paper's rollout).
   void sample_stochastic(const DemandModel& demand, Rng& rng, int samples, int steps);

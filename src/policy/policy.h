@@ -58,6 +58,8 @@ class Policy {
 
   // As a base policy of the rollout lookahead: an independent copy for another thread, or
   // nullptr when this policy cannot be one (clairvoyant, or solving a program per step).
+  // A base policy's controls depend on the state alone, not on its rng: the lookahead runs
+  // the trajectories of identical futures once.
   virtual std::unique_ptr<Policy> clone() const { return nullptr; }
   // Controls for n states at once, states[i]'s m agents in out[i*m .. i*m+m). The lookahead
   // steps its samples in lock-step and calls this once per step, so a learned policy can

@@ -73,9 +73,22 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
     const int begin = static_cast<int>(static_cast<int64_t>(samples) * w / threads);
     const int end = static_cast<int>(static_cast<int64_t>(samples) * (w + 1) / threads);
     wk.active.clear();
-    for (int s = begin; s < end; ++s)
-      // Without any request now or in this future the cost is 0 whatever the control.
-      if (!(no_requests && futures_.empty(s))) wk.active.push_back(s);
+    wk.weight.clear();
+    int empty_at = -1;  // index in active of this block's first future without requests
+    for (int s = begin; s < end; ++s) {
+      if (!futures_.empty(s)) {
+        wk.active.push_back(s);
+        wk.weight.push_back(1);
+      } else if (no_requests) {
+        continue;  // without any request now or in this future the cost is 0 whatever the control
+      } else if (empty_at >= 0) {
+        ++wk.weight[empty_at];  // the same trajectories as the first empty future's: counted, not run
+      } else {
+        empty_at = static_cast<int>(wk.active.size());
+        wk.active.push_back(s);
+        wk.weight.push_back(1);
+      }
+    }
     // Trajectory j is (sample active[j / candidates], candidate j % candidates).
     const int trajectories = static_cast<int>(wk.active.size()) * num_candidates;
     const int batch = std::max(1, wk.base->preferred_batch());
@@ -104,19 +117,21 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
   if (wk.states.empty()) wk.states.resize(1);
   State& st = wk.states[0];
   wk.controls.resize(x.agents.size());
-  for (const int s : wk.active)
+  for (size_t a = 0; a < wk.active.size(); ++a)
     for (int c = 0; c < num_candidates; ++c) {
+      const int s = wk.active[a];
       wk.first[agent] = candidates_[c];
       st = x;
       int64_t cost = model_->step(st, wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
-      for (int i = 1; i < steps; ++i) {
+      int i = 1;
+      for (; i < steps && !finished(st, s, i); ++i) {
         wk.base->controls(st, wk.controls.data());
         cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
       }
       if (truncated) cost += static_cast<int64_t>(st.outstanding.size());
-      sums[c] += cost;
+      sums[c] += cost * wk.weight[a];
+      wk.steps += i;
     }
-  wk.steps += static_cast<int64_t>(wk.active.size()) * num_candidates * steps;
 }
 
 // Trajectories first .. first+n-1 advanced together: the first step under the candidate's
@@ -130,6 +145,7 @@ void RolloutPolicy::score_block(Worker& wk, const State& x, int agent, int steps
     wk.views.resize(n);
     wk.cost.resize(n);
     wk.sample.resize(n);
+    wk.live.resize(n);
   }
   wk.controls.resize(static_cast<size_t>(n) * m);
   // Locals: the steps write through State pointers, so members of wk would be reloaded.
@@ -148,16 +164,30 @@ void RolloutPolicy::score_block(Worker& wk, const State& x, int agent, int steps
     cost[j] = model.step(states[j], wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
     views[j] = &states[j];
   }
+  // live[0..alive): the trajectories still running; a finished one leaves the batch, so the
+  // base policy (a GNN forward per agent) is asked only for the others.
+  int32_t* live = wk.live.data();
+  int alive = n;
+  for (int j = 0; j < n; ++j) live[j] = j;
+  wk.steps += n;
   for (int i = 1; i < steps; ++i) {
-    base.controls(views, n, controls);
-    for (int j = 0; j < n; ++j)
-      cost[j] += model.step(states[j], controls + j * m, futures_.arrivals(sample[j], i), futures_.count(sample[j], i));
+    int kept = 0;
+    for (int r = 0; r < alive; ++r)
+      if (!finished(states[live[r]], sample[live[r]], i)) live[kept++] = live[r];
+    alive = kept;
+    if (alive == 0) break;
+    for (int r = 0; r < alive; ++r) views[r] = &states[live[r]];
+    base.controls(views, alive, controls);
+    for (int r = 0; r < alive; ++r) {
+      const int j = live[r];
+      cost[j] += model.step(states[j], controls + r * m, futures_.arrivals(sample[j], i), futures_.count(sample[j], i));
+    }
+    wk.steps += alive;
   }
   for (int j = 0; j < n; ++j) {
     if (truncated) cost[j] += static_cast<int64_t>(states[j].outstanding.size());
-    sums[(first + j) % num_candidates] += cost[j];
+    sums[(first + j) % num_candidates] += cost[j] * wk.weight[(first + j) / num_candidates];
   }
-  wk.steps += static_cast<int64_t>(n) * steps;
 }
 
 }  // namespace fleetplay

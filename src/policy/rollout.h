@@ -8,7 +8,12 @@
 // The base policy is any policy that can serve as one (rollout.base); the futures are
 // independent demand draws or certainty-equivalent ones (rollout.futures, Sec. IV-H).
 // `rollout-ce` is the preset auction base + certainty-equivalent futures + 2000 samples.
-// All candidates are scored on the same sampled futures (common random numbers). Samples
+// All candidates are scored on the same sampled futures (common random numbers). A base
+// policy's controls depend on the state alone (greedy, auction, the GNN), so the samples
+// without any request in the lookahead (most of them at low demand: 57% at 3 requests an
+// hour and t = 10) all give one trajectory per candidate: it is run once and counted for
+// each. A trajectory stops once nothing waits and nothing more arrives (its later costs
+// are 0). Both leave every Q-factor exactly as if each sample had run in full. Samples
 // are split over threads in fixed blocks and costs are integers, so the decision is the
 // same for any thread count. Within a thread, blocks of the base policy's preferred batch
 // size of trajectories advance in lock-step, one batched base-policy call per step, so a
@@ -56,12 +61,18 @@ class RolloutPolicy : public Policy {
     std::vector<State> states;  // one trajectory per (sample, candidate) of a block
     std::vector<const State*> views;
     std::vector<int64_t> cost;
-    std::vector<int32_t> active, sample;  // samples with something to score; sample per trajectory
+    std::vector<int32_t> active, sample, live;  // samples with something to score; sample per trajectory
+    std::vector<int64_t> weight;                // per active sample: how many samples it stands for
     Controls first, controls;
     std::vector<int64_t> q;
     int64_t steps = 0;
   };
   void score(const State& x, int agent, int steps, bool truncated);
+  // A trajectory of `sample` is finished before step i when nothing waits and nothing more
+  // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
+  bool finished(const State& st, int sample, int i) const {
+    return st.outstanding.empty() && futures_.empty_from(sample, i);
+  }
   void score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums);
   void score_block(Worker& wk, const State& x, int agent, int steps, bool truncated, int first, int n, int64_t* sums);
 
