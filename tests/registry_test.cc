@@ -161,8 +161,11 @@ TEST(Rollout, LockStepBatchesGiveExactlyTheSameQFactors) {
     ASSERT_EQ(plain.last_q(), batched.last_q()) << "epoch " << k;
     s.model->step(x, ua, draw.arrivals[k]);
   }
-  EXPECT_EQ(largest, 64);
-  EXPECT_EQ(plain.stats().steps, batched.stats().steps);
+  // The batched base decides a whole level of the futures' tree at once, and the tree's
+  // shared prefixes spare steps (one sample's trajectory each in the plain lookahead).
+  EXPECT_GT(largest, 64);
+  EXPECT_LE(largest, o.samples);
+  EXPECT_LT(batched.stats().steps, plain.stats().steps);
 }
 
 struct Recorder : EpisodeObserver {

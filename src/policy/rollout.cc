@@ -89,16 +89,12 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
         wk.weight.push_back(1);
       }
     }
-    // Trajectory j is (sample active[j / candidates], candidate j % candidates).
-    const int trajectories = static_cast<int>(wk.active.size()) * num_candidates;
     const int batch = std::max(1, wk.base->preferred_batch());
     wk.first = chosen_;
-    if (batch == 1) {
+    if (batch == 1)
       score_sequential(wk, x, agent, steps, truncated, sums);
-    } else {
-      for (int first = 0; first < trajectories; first += batch)
-        score_block(wk, x, agent, steps, truncated, first, std::min(batch, trajectories - first), sums);
-    }
+    else if (!wk.active.empty())
+      score_tree(wk, x, agent, steps, truncated, sums);
     wk.q.assign(sums, sums + num_candidates);
   });
   last_q_.assign(num_candidates, 0);
@@ -134,59 +130,122 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
     }
 }
 
-// Trajectories first .. first+n-1 advanced together: the first step under the candidate's
-// controls, then `steps - 1` base-policy steps, one batched call for all n per step.
-void RolloutPolicy::score_block(Worker& wk, const State& x, int agent, int steps, bool truncated, int first, int n,
-                                int64_t* sums) {
+// The samples of this worker as a tree of shared futures: a node of level i stands for the
+// samples whose arrivals in steps 0..i-1 are the same, hence (for any candidate) the same
+// state before step i. Level i's nodes are ordered by their parent at level i-1.
+void RolloutPolicy::build_prefix_tree(Worker& wk, int steps) const {
+  const int n = static_cast<int>(wk.active.size());
+  wk.levels.resize(steps + 1);
+  wk.levels[0].assign(1, PrefixNode{-1, n > 0 ? wk.active[0] : 0, 0, false});
+  for (int a = 0; a < n; ++a) wk.levels[0][0].count += wk.weight[a];
+  wk.node_of.assign(n, 0);
+  wk.order.resize(n);
+  for (int a = 0; a < n; ++a) wk.order[a] = a;
+  // Arrivals of step i of two samples: -1, 0 or 1 as the first sorts before, with, after.
+  auto compare = [&](int sa, int sb, int i) {
+    const int ca = futures_.count(sa, i), cb = futures_.count(sb, i);
+    if (ca != cb) return ca < cb ? -1 : 1;
+    const Request* ra = futures_.arrivals(sa, i);
+    const Request* rb = futures_.arrivals(sb, i);
+    for (int k = 0; k < ca; ++k) {
+      if (ra[k].pickup != rb[k].pickup) return ra[k].pickup < rb[k].pickup ? -1 : 1;
+      if (ra[k].dropoff != rb[k].dropoff) return ra[k].dropoff < rb[k].dropoff ? -1 : 1;
+    }
+    return 0;
+  };
+  for (int i = 1; i <= steps; ++i) {
+    std::vector<int32_t>& node_of = wk.node_of;
+    std::sort(wk.order.begin(), wk.order.end(), [&](int a, int b) {
+      if (node_of[a] != node_of[b]) return node_of[a] < node_of[b];
+      return compare(wk.active[a], wk.active[b], i - 1) < 0;
+    });
+    std::vector<PrefixNode>& level = wk.levels[i];
+    level.clear();
+    wk.next_node_of.resize(n);
+    for (int r = 0; r < n; ++r) {
+      const int a = wk.order[r];
+      const int s = wk.active[a];
+      const bool empty_after = futures_.empty_from(s, i);
+      if (r == 0 || node_of[a] != node_of[wk.order[r - 1]] || compare(s, wk.active[wk.order[r - 1]], i - 1) != 0) {
+        level.push_back(PrefixNode{node_of[a], s, wk.weight[a], empty_after});
+      } else {
+        level.back().count += wk.weight[a];
+        level.back().empty_after = level.back().empty_after && empty_after;
+      }
+      wk.next_node_of[a] = static_cast<int32_t>(level.size() - 1);
+    }
+    std::swap(wk.node_of, wk.next_node_of);
+  }
+}
+
+// Every candidate over the prefix tree, level by level: the base policy decides once per
+// node (one batched call per level for all of them), and each child steps its parent's
+// state with its own arrivals. A node whose state has nothing waiting and whose samples have
+// nothing more arriving is finished: its later costs are 0. The totals equal those of
+// running every sample's trajectory on its own.
+void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums) {
   const int num_candidates = static_cast<int>(candidates_.size());
   const size_t m = x.agents.size();
-  if (static_cast<int>(wk.states.size()) < n) {
-    wk.states.resize(n);
-    wk.views.resize(n);
-    wk.cost.resize(n);
-    wk.sample.resize(n);
-    wk.live.resize(n);
-  }
-  wk.controls.resize(static_cast<size_t>(n) * m);
-  // Locals: the steps write through State pointers, so members of wk would be reloaded.
-  State* states = wk.states.data();
-  const State** views = wk.views.data();
-  int64_t* cost = wk.cost.data();
-  int32_t* sample = wk.sample.data();
-  Control* controls = wk.controls.data();
   BasePolicy& base = *wk.base;
   const PlanningModel& model = *model_;
-  for (int j = 0; j < n; ++j) {
-    const int s = wk.active[(first + j) / num_candidates];
-    sample[j] = s;
-    wk.first[agent] = candidates_[(first + j) % num_candidates];
-    states[j] = x;
-    cost[j] = model.step(states[j], wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
-    views[j] = &states[j];
-  }
-  // live[0..alive): the trajectories still running; a finished one leaves the batch, so the
-  // base policy (a GNN forward per agent) is asked only for the others.
-  int32_t* live = wk.live.data();
-  int alive = n;
-  for (int j = 0; j < n; ++j) live[j] = j;
-  wk.steps += n;
-  for (int i = 1; i < steps; ++i) {
-    int kept = 0;
-    for (int r = 0; r < alive; ++r)
-      if (!finished(states[live[r]], sample[live[r]], i)) live[kept++] = live[r];
-    alive = kept;
-    if (alive == 0) break;
-    for (int r = 0; r < alive; ++r) views[r] = &states[live[r]];
-    base.controls(views, alive, controls);
-    for (int r = 0; r < alive; ++r) {
-      const int j = live[r];
-      cost[j] += model.step(states[j], controls + r * m, futures_.arrivals(sample[j], i), futures_.count(sample[j], i));
+  build_prefix_tree(wk, steps);
+  size_t widest = 1;
+  for (const auto& level : wk.levels) widest = std::max(widest, level.size());
+  if (wk.states.size() < widest) wk.states.resize(widest);
+  if (wk.next_states.size() < widest) wk.next_states.resize(widest);
+  wk.views.resize(widest);
+  wk.live.resize(widest);
+  wk.alive.resize(widest);
+  wk.next_alive.resize(widest);
+  wk.controls.resize(widest * m);
+  for (int c = 0; c < num_candidates; ++c) {
+    wk.first[agent] = candidates_[c];
+    int64_t total = 0;
+    wk.states[0] = x;
+    wk.alive[0] = 1;
+    bool all_finished = false;
+    for (int i = 0; i < steps && !all_finished; ++i) {
+      const std::vector<PrefixNode>& level = wk.levels[i];
+      const std::vector<PrefixNode>& children = wk.levels[i + 1];
+      // Controls of this level's live nodes: the candidate's first, then the base policy's.
+      const Control* controls = wk.first.data();
+      if (i > 0) {
+        int n = 0;
+        for (size_t k = 0; k < level.size(); ++k)
+          if (wk.alive[k]) {
+            wk.live[k] = n;
+            wk.views[n++] = &wk.states[k];
+          }
+        if (n == 0) {
+          all_finished = true;  // nothing waits in any node: no cost later, none at truncation
+          break;
+        }
+        base.controls(wk.views.data(), n, wk.controls.data());
+        controls = wk.controls.data();
+      } else {
+        wk.live[0] = 0;
+      }
+      for (size_t k = 0; k < children.size(); ++k) {
+        const PrefixNode& child = children[k];
+        wk.next_alive[k] = 0;
+        if (!wk.alive[child.parent]) continue;
+        State& st = wk.next_states[k];
+        st = wk.states[child.parent];
+        const int cost = model.step(st, controls + static_cast<size_t>(wk.live[child.parent]) * m,
+                                    futures_.arrivals(child.rep, i), futures_.count(child.rep, i));
+        total += cost * child.count;
+        wk.next_alive[k] = !(st.outstanding.empty() && child.empty_after);
+        ++wk.steps;
+      }
+      std::swap(wk.states, wk.next_states);
+      std::swap(wk.alive, wk.next_alive);
     }
-    wk.steps += alive;
-  }
-  for (int j = 0; j < n; ++j) {
-    if (truncated) cost[j] += static_cast<int64_t>(states[j].outstanding.size());
-    sums[(first + j) % num_candidates] += cost[j] * wk.weight[(first + j) / num_candidates];
+    if (truncated && !all_finished) {
+      const std::vector<PrefixNode>& leaves = wk.levels[steps];
+      for (size_t k = 0; k < leaves.size(); ++k)
+        if (wk.alive[k]) total += static_cast<int64_t>(wk.states[k].outstanding.size()) * leaves[k].count;
+    }
+    sums[c] += total;
   }
 }
 

@@ -15,11 +15,13 @@
 // each. A trajectory stops once nothing waits and nothing more arrives (its later costs
 // are 0). Both leave every Q-factor exactly as if each sample had run in full. Samples
 // are split over threads in fixed blocks and costs are integers, so the decision is the
-// same for any thread count. Within a thread, blocks of the base policy's preferred batch
-// size of trajectories advance in lock-step, one batched base-policy call per step, so a
-// learned base policy evaluates them together. A base policy that prefers batches of 1
-// (greedy, auction) has its trajectories run one after another instead: lock-step would
-// cost it ~10% more instructions for nothing.
+// same for any thread count. A base policy that prefers batches (the GNN) is run over a tree
+// of the thread's futures: samples whose arrivals agree up to step i share their state
+// before it, so the base policy decides once per distinct state, all of a level in one
+// batched call (at 9 requests an hour and t = 10, ~half the states of a sample-by-sample
+// lookahead). A base policy that prefers batches of 1 (greedy, auction) has its
+// trajectories run one after another instead: for it the tree's state copies cost more
+// than they save.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -56,13 +58,22 @@ class RolloutPolicy : public Policy {
   const Controls& last_base() const { return mu_; }
 
  private:
+  // A node of the tree of shared futures (build_prefix_tree).
+  struct PrefixNode {
+    int32_t parent;     // node of the level before
+    int32_t rep;        // one of its samples (all have the same arrivals so far)
+    int64_t count;      // how many samples it stands for
+    bool empty_after;   // none of them has an arrival from this level's step on
+  };
   struct alignas(64) Worker {
     std::unique_ptr<BasePolicy> base;
-    std::vector<State> states;  // one trajectory per (sample, candidate) of a block
+    std::vector<State> states, next_states;  // one per node of a level (one trajectory when sequential)
     std::vector<const State*> views;
-    std::vector<int64_t> cost;
-    std::vector<int32_t> active, sample, live;  // samples with something to score; sample per trajectory
-    std::vector<int64_t> weight;                // per active sample: how many samples it stands for
+    std::vector<int32_t> active;   // samples with something to score
+    std::vector<int64_t> weight;   // per active sample: how many samples it stands for
+    std::vector<std::vector<PrefixNode>> levels;
+    std::vector<int32_t> order, node_of, next_node_of, live;
+    std::vector<uint8_t> alive, next_alive;
     Controls first, controls;
     std::vector<int64_t> q;
     int64_t steps = 0;
@@ -74,7 +85,8 @@ class RolloutPolicy : public Policy {
     return st.outstanding.empty() && futures_.empty_from(sample, i);
   }
   void score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums);
-  void score_block(Worker& wk, const State& x, int agent, int steps, bool truncated, int first, int n, int64_t* sums);
+  void build_prefix_tree(Worker& wk, int steps) const;
+  void score_tree(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums);
 
   const PlanningModel* model_;
   const DemandModel* demand_;
