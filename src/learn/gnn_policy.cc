@@ -173,7 +173,7 @@ void register_learned_policies(PolicyRegistry& r) {
         });
   std::vector<PolicyParamInfo> online = lookahead_params(200, 10);
   online.insert(online.begin(), model);
-  online.push_back(PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead trajectories per batched GNN forward"));
+  online.push_back(PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead states per batched GNN forward"));
   online.push_back(switching);
   r.add({"online-play", "one-agent-at-a-time rollout with the GNN as its base policy (online play, Sec. III-A2)",
          online, false, ""},

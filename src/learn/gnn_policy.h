@@ -7,7 +7,7 @@
 // out-neighbours and its own node ("stay") is taken.
 //
 // decide_batch evaluates agent l of every state of the batch in one forward, so online play
-// (rollout with this policy as its base) runs its lock-step lookahead as batched inference.
+// (rollout with this policy as its base) runs each step of its lookahead as batched inference.
 // The model is shared between clones; each clone has its own buffers (allocation-free once
 // warm). set_model() swaps the (pickup, move) pair, e.g. for Wasserstein switching.
 #include <memory>

@@ -1,7 +1,7 @@
 #pragma once
 // A policy as the rollout's lookahead uses it (the base policy mu of Sec. III-A): one
-// independent copy per lookahead thread, and batched calls, one per lock-step of the
-// samples. Any registered policy whose clone() gives a copy can be one (rollout.base=NAME);
+// independent copy per lookahead thread, and batched calls, one per level of the tree of
+// sampled futures. Any registered policy whose clone() gives a copy can be one (rollout.base=NAME);
 // such policies are deterministic, so the fixed stream handed to them changes nothing.
 #include <memory>
 #include <string>

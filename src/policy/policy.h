@@ -61,9 +61,10 @@ class Policy {
   // A base policy's controls depend on the state alone, not on its rng: the lookahead runs
   // the trajectories of identical futures once.
   virtual std::unique_ptr<Policy> clone() const { return nullptr; }
-  // Controls for n states at once, states[i]'s m agents in out[i*m .. i*m+m). The lookahead
-  // steps its samples in lock-step and calls this once per step, so a learned policy can
-  // evaluate them as one batch. The default decides them one by one.
+  // Controls for n states at once, states[i]'s m agents in out[i*m .. i*m+m). For a base
+  // policy that prefers batches the lookahead calls this once per step with every distinct
+  // state of that step (a level of its tree of futures), so a learned policy can evaluate
+  // them as one batch. The default decides them one by one.
   virtual void decide_batch(const State* const* states, int n, Rng& rng, Control* out);
   // How many states decide_batch serves best at once (1: no gain from batching).
   virtual int preferred_batch() const { return 1; }

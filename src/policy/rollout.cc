@@ -106,7 +106,8 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
 }
 
 // A base policy without gain from batches: one trajectory at a time, its state in the first
-// cache level for all its steps (lock-step costs greedy ~10% more instructions, callgrind).
+// cache level for all its steps (stepping them together cost greedy ~10% more
+// instructions, callgrind).
 void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated,
                                      int64_t* sums) {
   const int num_candidates = static_cast<int>(candidates_.size());
