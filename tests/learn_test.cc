@@ -141,6 +141,7 @@ GnnModel untrained_model(const StreetGraph& graph, int agents) {
   for (auto* layers : {&m.pickup.gcn_layers(), &m.pickup.mlp_layers()})
     for (DenseLayer& l : *layers)
       for (float& w : l.weight) w = static_cast<float>(rng.uniform() - 0.5);
+  m.pickup.prepare();  // final weights, as a model read from its files
   return m;
 }
 
@@ -172,12 +173,20 @@ TEST(GnnNetwork, LibtorchAndEigenForwardsAgree) {
       for (float& b : l.bias) b = static_cast<float>(rng.uniform() - 0.5);
     }
   for (const GnnNetwork* net : {&m.pickup, &m.move, static_cast<const GnnNetwork*>(&odd_net)}) {
-    std::vector<float> eigen(batch * net->architecture().outputs);
-    GnnNetwork::Workspace ws;
-    net->forward(a, node.data(), global.data(), batch, eigen.data(), ws);
     const std::vector<float> torch = torch_forward(*net, a, node.data(), global.data(), batch);
-    ASSERT_EQ(torch.size(), eigen.size());
-    for (size_t i = 0; i < eigen.size(); ++i) EXPECT_NEAR(eigen[i], torch[i], 1e-5) << i;
+    // The dense readout and the one over nonzero inputs (prepare()), both against libtorch.
+    GnnNetwork dense = *net, sparse = *net;
+    dense.mlp_layers();  // taking the layers drops the prepared readout
+    sparse.prepare();
+    ASSERT_FALSE(dense.prepared());
+    for (const GnnNetwork* variant : {&dense, &sparse}) {
+      std::vector<float> eigen(batch * net->architecture().outputs);
+      GnnNetwork::Workspace ws;
+      variant->forward(a, node.data(), global.data(), batch, eigen.data(), ws);
+      ASSERT_EQ(torch.size(), eigen.size());
+      for (size_t i = 0; i < eigen.size(); ++i)
+        EXPECT_NEAR(eigen[i], torch[i], 1e-5) << i << (variant == &sparse ? " (sparse readout)" : " (dense)");
+    }
   }
 }
 

@@ -106,6 +106,14 @@ GnnNetwork::GnnNetwork(const GnnArchitecture& arch) : arch_(arch) {
   mlp_.push_back(zero_layer(in, arch.outputs));
 }
 
+void GnnNetwork::prepare() {
+  const DenseLayer& l = mlp_.front();
+  readout_by_input_.resize(static_cast<size_t>(l.in) * l.out);
+  for (int o = 0; o < l.out; ++o)
+    for (int k = 0; k < l.in; ++k)
+      readout_by_input_[static_cast<size_t>(k) * l.out + o] = l.weight[static_cast<size_t>(o) * l.in + k];
+}
+
 int64_t GnnNetwork::parameter_count() const {
   int64_t k = 0;
   for (const auto* layers : {&gcn_, &mlp_})
@@ -149,6 +157,49 @@ void aggregate(const GcnAdjacency& a, const float* t, const uint8_t* nonzero, co
     case 32: return aggregate_rows<32>(a, t, nonzero, bias, width, dst);
     case 64: return aggregate_rows<64>(a, t, nonzero, bias, width, dst);
     default: return aggregate_rows<0>(a, t, nonzero, bias, width, dst);
+  }
+}
+
+// y = relu?(z V^T + bias) for the readout layer, V kept by input (`by_input`, in x out): each
+// row of z adds only its nonzero inputs' rows of weights. kOut > 0 fixes the output width
+// at compile time (the accumulator stays in vector registers).
+template <int kOut>
+void sparse_readout_rows(const float* z, int batch, int in, int runtime_out, const float* by_input, const float* bias,
+                         bool relu, float* y, int32_t* nonzero) {
+  using Row = Eigen::Array<float, 1, (kOut > 0 ? kOut : Eigen::Dynamic)>;
+  const int out = kOut > 0 ? kOut : runtime_out;
+  const Eigen::Map<const Row> b(bias, out);
+  Row sum(out);
+  for (int r = 0; r < batch; ++r) {
+    const float* zr = z + static_cast<size_t>(r) * in;
+    // The nonzero inputs first, without a branch (which ones are zero is unpredictable:
+    // a branch per input mispredicted often enough to cost as much as the sums).
+    int count = 0;
+    for (int k = 0; k < in; ++k) {
+      nonzero[count] = k;
+      count += zr[k] != 0.0f;
+    }
+    sum = b;
+    for (int i = 0; i < count; ++i) {
+      const int k = nonzero[i];
+      sum += zr[k] * Eigen::Map<const Row>(by_input + static_cast<size_t>(k) * out, out);
+    }
+    Eigen::Map<Row> dst(y + static_cast<size_t>(r) * out, out);
+    if (relu)
+      dst = sum.max(0.0f);
+    else
+      dst = sum;
+  }
+}
+
+// `nonzero`: room for l.in indices.
+void sparse_readout(const float* z, int batch, const DenseLayer& l, const float* by_input, bool relu, float* y,
+                    int32_t* nonzero) {
+  switch (l.out) {
+    case 32: return sparse_readout_rows<32>(z, batch, l.in, l.out, by_input, l.bias.data(), relu, y, nonzero);
+    case 64: return sparse_readout_rows<64>(z, batch, l.in, l.out, by_input, l.bias.data(), relu, y, nonzero);
+    case 128: return sparse_readout_rows<128>(z, batch, l.in, l.out, by_input, l.bias.data(), relu, y, nonzero);
+    default: return sparse_readout_rows<0>(z, batch, l.in, l.out, by_input, l.bias.data(), relu, y, nonzero);
   }
 }
 
@@ -221,6 +272,12 @@ void GnnNetwork::forward(const GcnAdjacency& a, const float* node, const float* 
   const float* in = ws.z.data();
   for (size_t li = 0; li < mlp_.size(); ++li) {
     const DenseLayer& l = mlp_[li];
+    if (li == 0 && prepared()) {
+      if (ws.nonzero_inputs.size() < static_cast<size_t>(l.in)) ws.nonzero_inputs.resize(l.in);
+      sparse_readout(in, batch, l, readout_by_input_.data(), mlp_.size() > 1, ws.y.data(), ws.nonzero_inputs.data());
+      in = ws.y.data();
+      continue;
+    }
     ConstMap w(l.weight.data(), l.out, l.in);
     Eigen::Map<const RowVec> bias(l.bias.data(), l.out);
     float* target = (li % 2 == 0) ? ws.y.data() : ws.t.data();
@@ -315,6 +372,7 @@ GnnNetwork GnnNetwork::read(std::istream& in, const std::string& where) {
       for (const auto* v : {&l.weight, &l.bias})
         for (float f : *v)
           if (!std::isfinite(f)) throw InputError(where + ": a weight is not a finite number");
+  net.prepare();
   return net;
 }
 

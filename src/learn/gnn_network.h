@@ -48,7 +48,8 @@ class GnnNetwork {
   // machine's vector units (Eigen types in a header would differ in layout between files).
   struct Workspace {
     std::vector<float> h, t, z, y;
-    std::vector<uint8_t> nonzero;  // per node: layer 0's product row is not zero
+    std::vector<uint8_t> nonzero;          // per node: layer 0's product row is not zero
+    std::vector<int32_t> nonzero_inputs;   // the readout's nonzero inputs of one state
   };
 
   GnnNetwork() = default;
@@ -56,11 +57,25 @@ class GnnNetwork {
   explicit GnnNetwork(const GnnArchitecture& arch);
 
   const GnnArchitecture& architecture() const { return arch_; }
-  std::vector<DenseLayer>& gcn_layers() { return gcn_; }
-  std::vector<DenseLayer>& mlp_layers() { return mlp_; }
+  // Mutable layers: taking them drops what prepare() derived from the weights.
+  std::vector<DenseLayer>& gcn_layers() {
+    readout_by_input_.clear();
+    return gcn_;
+  }
+  std::vector<DenseLayer>& mlp_layers() {
+    readout_by_input_.clear();
+    return mlp_;
+  }
   const std::vector<DenseLayer>& gcn_layers() const { return gcn_; }
   const std::vector<DenseLayer>& mlp_layers() const { return mlp_; }
   int64_t parameter_count() const;
+
+  // For the final weights (read() and the trained or untrained models call it): keeps the
+  // readout layer's weights by input as well, so forward() skips the readout inputs that are
+  // zero (76-86% of them, relu'd embeddings of empty junctions) instead of a dense product.
+  // Without it forward() is the dense product; both agree to float rounding (tested).
+  void prepare();
+  bool prepared() const { return !readout_by_input_.empty(); }
 
   // `batch` samples: node[b * n*c ...], global[b * g ...] -> out[b * outputs ...].
   void forward(const GcnAdjacency& adjacency, const float* node, const float* global, int batch, float* out,
@@ -74,6 +89,7 @@ class GnnNetwork {
  private:
   GnnArchitecture arch_;
   std::vector<DenseLayer> gcn_, mlp_;
+  std::vector<float> readout_by_input_;  // mlp_[0].weight transposed (in x out), or empty
 };
 
 }  // namespace fleetplay

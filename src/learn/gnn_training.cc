@@ -252,6 +252,8 @@ GnnModel untrained_gnn_model(const StreetGraph& graph, int agents) {
   m.info.feature_layout = kFeatureLayoutVersion;
   m.pickup = std::move(r.pickup.net);
   m.move = std::move(r.move.net);
+  m.pickup.prepare();
+  m.move.prepare();
   return m;
 }
 
