@@ -51,10 +51,9 @@ struct Tiny {
   }
 };
 
-// Exact Q-factor of first controls `u` with lookahead t = 1: stage cost of u plus one greedy
-// step plus terminal |r|, the expectation taken by enumerating every arrival outcome of both
-// steps (B = 1).
-double exact_q(const Tiny& tiny, const State& x, const Controls& u) {
+// Exact Q-factor of first controls `u` and `t` greedy steps after, every arrival outcome of
+// every step enumerated (B = 1), plus the terminal |r| when `truncated`.
+double exact_q_steps(const Tiny& tiny, const State& x, const Controls& u, int t, bool truncated) {
   std::vector<std::pair<double, std::vector<Request>>> outcomes = {{tiny.demand.eta.probability(0), {}}};
   for (int p = 0; p < 9; ++p)
     for (int d = 0; d < 9; ++d) {
@@ -64,19 +63,28 @@ double exact_q(const Tiny& tiny, const State& x, const Controls& u) {
       r.pickup = p, r.dropoff = d;
       outcomes.push_back({pr, {r}});
     }
-  double q = 0;
-  for (const auto& [p0, w0] : outcomes)
-    for (const auto& [p1, w1] : outcomes) {
-      State s = x;
-      double cost = tiny.model.step(s, u, w0);
-      Controls g(s.agents.size());
-      GreedyPolicy::decide_all(tiny.g, s, g.data());
-      cost += tiny.model.step(s, g, w1);
-      cost += s.outstanding.size();
-      q += p0 * p1 * cost;
+  std::function<double(const State&, const Controls&, int)> q = [&](const State& s0, const Controls& c, int left) {
+    double sum = 0;
+    for (const auto& [p, w] : outcomes) {
+      State s = s0;
+      double cost = tiny.model.step(s, c, w);
+      if (left > 0) {
+        Controls g(s.agents.size());
+        GreedyPolicy::decide_all(tiny.g, s, g.data());
+        cost += q(s, g, left - 1);
+      } else if (truncated) {
+        cost += static_cast<double>(s.outstanding.size());
+      }
+      sum += p * cost;
     }
-  return q;
+    return sum;
+  };
+  return q(x, u, t);
 }
+
+// Exact Q-factor of first controls `u` with lookahead t = 1: stage cost of u plus one greedy
+// step plus terminal |r|.
+double exact_q(const Tiny& tiny, const State& x, const Controls& u) { return exact_q_steps(tiny, x, u, 1, true); }
 
 TEST(Rollout, QFactorsEqualBruteForceEnumeration) {
   const Tiny tiny(0.4);
@@ -136,7 +144,7 @@ TEST(Rollout, DecisionEqualsBruteForceOneStepLookahead) {
   }
 }
 
-// Greedy as a base policy that asks for batches: the lookahead then runs its lock-step path.
+// Greedy as a base policy that asks for batches: the lookahead then runs over its futures tree.
 class BatchedGreedy : public GreedyPolicy {
  public:
   using GreedyPolicy::GreedyPolicy;
@@ -144,41 +152,11 @@ class BatchedGreedy : public GreedyPolicy {
   std::unique_ptr<Policy> clone() const override { return std::make_unique<BatchedGreedy>(*this); }
 };
 
-// Exact Q-factor of first controls `u` and `t` greedy steps after, every arrival outcome of
-// every step enumerated (B = 1), plus the terminal |r| when `truncated`.
-double exact_q_steps(const Tiny& tiny, const State& x, const Controls& u, int t, bool truncated) {
-  std::vector<std::pair<double, std::vector<Request>>> outcomes = {{tiny.demand.eta.probability(0), {}}};
-  for (int p = 0; p < 9; ++p)
-    for (int d = 0; d < 9; ++d) {
-      const double pr = tiny.demand.eta.probability(1) * tiny.demand.pickup.probability(p) * tiny.demand.dropoff.probability(d);
-      if (pr == 0) continue;
-      Request r;
-      r.pickup = p, r.dropoff = d;
-      outcomes.push_back({pr, {r}});
-    }
-  std::function<double(const State&, const Controls&, int)> q = [&](const State& s0, const Controls& c, int left) {
-    double sum = 0;
-    for (const auto& [p, w] : outcomes) {
-      State s = s0;
-      double cost = tiny.model.step(s, c, w);
-      if (left > 0) {
-        Controls g(s.agents.size());
-        GreedyPolicy::decide_all(tiny.g, s, g.data());
-        cost += q(s, g, left - 1);
-      } else if (truncated) {
-        cost += static_cast<double>(s.outstanding.size());
-      }
-      sum += p * cost;
-    }
-    return sum;
-  };
-  return q(x, u, t);
-}
-
 TEST(Rollout, TrajectoriesThatFinishEarlyKeepTheirExactQFactors) {
   // Rare requests: most trajectories board the waiting one and then have nothing left to
   // wait for, and stop being simulated. Their Q-factors must stay exact, in both the
-  // one-after-another and the lock-step lookahead, and equal between them.
+  // one-after-another lookahead and the one over the tree of shared futures (a base policy
+  // that asks for batches), and equal between them.
   const Tiny tiny(0.1);
   const State x = tiny.state({1, 6}, {{2, 0}});
   RolloutOptions o;
@@ -198,7 +176,7 @@ TEST(Rollout, TrajectoriesThatFinishEarlyKeepTheirExactQFactors) {
     for (size_t c = 0; c < candidates.size(); ++c) {
       const Controls u = {decided[0], candidates[c]};
       EXPECT_NEAR(double(rollout.last_q()[c]) / o.samples, exact_q_steps(tiny, x, u, o.lookahead, true), 0.02)
-          << "candidate " << c << (batched ? " (lock-step)" : "");
+          << "candidate " << c << (batched ? " (tree)" : "");
     }
     // Every sample run in full on the same futures (drawn first from the same seed) gives the
     // very same totals.
@@ -216,7 +194,7 @@ TEST(Rollout, TrajectoriesThatFinishEarlyKeepTheirExactQFactors) {
         }
         total += static_cast<int64_t>(st.outstanding.size());
       }
-      EXPECT_EQ(rollout.last_q()[c], total) << "candidate " << c << (batched ? " (lock-step)" : "");
+      EXPECT_EQ(rollout.last_q()[c], total) << "candidate " << c << (batched ? " (tree)" : "");
     }
     // Fewer steps than every trajectory's full length were simulated (3.13 of 4 on average).
     EXPECT_LT(rollout.stats().steps, rollout.stats().trajectories * (o.lookahead + 1) * 9 / 10);
