@@ -27,11 +27,24 @@ if [ -z "${FUZZ_ONLY:-}" ]; then
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
 fi
 
-# Seeds: the committed ones, the repository's own files, and small cuts of the real data.
+# Seeds: the committed ones, the repository's own files, nets written here, and small cuts
+# of the real data.
 seeds=$BUILD_DIR/fuzz-seeds
 rm -rf "$seeds" && mkdir -p "$seeds"
 for d in tests/fuzz/seeds/*/; do cp -r "$d" "$seeds/"; done
 cp configs/*.toml "$seeds/fuzz_scenario_config/"
+# Nets: the embedded scenario's, and small SUMO grids written here (with and without
+# internal lanes: connections, turns and internal-junction chains for the turn graph).
+mkdir -p "$seeds/fuzz_sumo_net"
+cp nets/downtown.net.xml "$seeds/fuzz_sumo_net/"
+if command -v netgenerate > /dev/null; then
+  export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}  # Debian's SUMO; netgenerate warns without it
+  netgenerate --grid --grid.number=3 --grid.length=100 -o "$seeds/fuzz_sumo_net/grid3-turns.net.xml" > /dev/null
+  netgenerate --grid --grid.number=3 --grid.length=100 --no-internal-links true \
+    -o "$seeds/fuzz_sumo_net/grid3.net.xml" > /dev/null
+else
+  echo "fuzz: netgenerate not found (tools/setup.sh installs SUMO): net seeds are the embedded net only"
+fi
 for m in models/downtown-3taxis/*/; do cp "$m/model.toml" "$seeds/fuzz_gnn_model/$(basename "$m").toml"; done
 if [ -d "$SHARED/data/cabspotting" ]; then
   traces=("$SHARED"/data/cabspotting/new_*.txt.gz)
