@@ -26,41 +26,11 @@ std::string trim(const std::string& s) {
 
 std::string folder() { return testing::source_dir() + "/tests/bad_inputs"; }
 
-// A 3 x 3 grid of 100 m two-way streets as SUMO writes a net (junction r_c at x = 100 c,
-// y = 100 r), an internal lane and a footpath the taxis may not use.
-std::string grid3_net() {
-  std::string net =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<net version=\"1.9\" junctionCornerDetail=\"5\" "
-      "limitTurnSpeed=\"5.50\">\n"
-      "    <location netOffset=\"0.00,0.00\" convBoundary=\"0.00,0.00,200.00,200.00\" "
-      "origBoundary=\"0.00,0.00,200.00,200.00\" projParameter=\"!\"/>\n"
-      "    <edge id=\":1_1_0\" function=\"internal\"><lane id=\":1_1_0_0\" index=\"0\" speed=\"5\" length=\"3\" "
-      "shape=\"0,0 1,1\"/></edge>\n";
-  auto street = [&](const std::string& a, const std::string& b) {
-    net += "    <edge id=\"" + a + ">" + b + "\" from=\"" + a + "\" to=\"" + b + "\" priority=\"1\">\n        <lane id=\"" + a +
-           ">" + b + "_0\" index=\"0\" speed=\"10.00\" length=\"100.00\" shape=\"0,0 100,0\"/>\n    </edge>\n";
-  };
-  auto id = [](int r, int c) { return std::to_string(r) + "_" + std::to_string(c); };
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) {
-      if (r + 1 < 3) street(id(r, c), id(r + 1, c)), street(id(r + 1, c), id(r, c));
-      if (c + 1 < 3) street(id(r, c), id(r, c + 1)), street(id(r, c + 1), id(r, c));
-    }
-  net += "    <edge id=\"walk\" from=\"0_0\" to=\"2_2\"><lane id=\"walk_0\" index=\"0\" allow=\"pedestrian\" speed=\"2\" "
-         "length=\"300\" shape=\"0,0 200,200\"/></edge>\n";
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      net += "    <junction id=\"" + id(r, c) + "\" type=\"priority\" x=\"" + std::to_string(100 * c) + ".00\" y=\"" +
-             std::to_string(100 * r) + ".00\" incLanes=\"\" intLanes=\"\" shape=\"\"/>\n";
-  net += "    <junction id=\":1_1_0\" type=\"internal\" x=\"100\" y=\"100\"/>\n</net>\n";
-  return net;
-}
-
 // The broken SUMO nets are made here, from that grid and a few lines of XML, not committed:
 // files named *.net.xml in the repository read as SUMO data.
 // Inputs the test writes (not kept as files: they look like the shared data).
 std::map<std::string, std::string> broken_nets() {
-  const std::string grid = grid3_net();
+  const std::string grid = testing::grid3_net_xml();
   std::string binary;
   for (int k = 0; k < 1024; ++k) binary += static_cast<char>(k % 256);
   std::string bad_length = grid;

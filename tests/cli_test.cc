@@ -560,8 +560,9 @@ TEST(CliFaults, UnwritableOutputIsAnInputError) {
   r = run_command(bin() + " gen-data --demand high --states 5 --param rollout.samples=50 --out /dev/full");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("/dev/full: cannot write the training data: No space left on device"), std::string::npos) << r.output;
+  testing::write_file(dir + "/grid3.net.xml", testing::grid3_net_xml());
   r = run_command(bin() + " demand --trips " + testing::source_dir() + "/tests/fuzz/seeds/fuzz_trips_csv/grid3-trips.csv --net " +
-                  testing::source_dir() + "/tests/fuzz/seeds/fuzz_sumo_net/grid3.net.xml --hours 3-4 --out /dev/full");
+                  dir + "/grid3.net.xml --hours 3-4 --out /dev/full");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("/dev/full: error while writing"), std::string::npos) << r.output;
 }
@@ -623,7 +624,9 @@ TEST(CliReport, AnEvaluationBecomesOnePageWithPictures) {
       EXPECT_NE(page.find(std::string("(report/") + png + ".png)"), std::string::npos) << png;
     }
   // A map that is not the run's: the page says so instead of drawing nonsense.
-  r = run_command(bin() + " report --results " + dir + " --net " + testing::source_dir() + "/tests/fuzz/seeds/fuzz_sumo_net/grid3.net.xml");
+  const std::string other_map = testing::temp_dir("report_other_map") + "/grid3.net.xml";
+  testing::write_file(other_map, testing::grid3_net_xml());
+  r = run_command(bin() + " report --results " + dir + " --net " + other_map);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no request's pickup junction is in the map"), std::string::npos) << r.output;
 }

@@ -10,6 +10,10 @@ namespace fleetplay::testing {
 // A rows x cols grid, 100 m blocks, every street two-way, one epoch per edge.
 // Node r*cols+c is at (100 c, 100 r); ids "r_c".
 StreetGraph grid_graph(int rows, int cols, const GraphOptions& options = {});
+// The 3 x 3 grid (100 m two-way streets, junction r_c at (100 c, 100 r)) as the text of a
+// SUMO net, with an internal lane and a footpath taxis may not use: the tests write it
+// where they need a net file (none is committed: *.net.xml files read as SUMO data).
+std::string grid3_net_xml();
 
 std::string source_dir();  // the repository
 std::string shared_dir();  // ../shared beside it
