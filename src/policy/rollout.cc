@@ -33,6 +33,7 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     futures_.sample_certainty_equivalent(*demand_, rng, options_.samples, steps);
   else
     futures_.sample_stochastic(*demand_, rng, options_.samples, steps);
+  ++futures_drawn_;
 
   for (int l = 0; l < m; ++l) {
     const Agent& a = x.agents[l];
@@ -70,26 +71,32 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
     std::vector<int64_t> q_heap(num_candidates > 64 ? num_candidates : 0, 0);
     int64_t* sums = num_candidates > 64 ? q_heap.data() : q;
     wk.steps = 0;
-    const int begin = static_cast<int>(static_cast<int64_t>(samples) * w / threads);
-    const int end = static_cast<int>(static_cast<int64_t>(samples) * (w + 1) / threads);
-    wk.active.clear();
-    wk.weight.clear();
-    int empty_at = -1;  // index in active of this block's first future without requests
-    for (int s = begin; s < end; ++s) {
-      if (!futures_.empty(s)) {
-        wk.active.push_back(s);
-        wk.weight.push_back(1);
-      } else if (no_requests) {
-        continue;  // without any request now or in this future the cost is 0 whatever the control
-      } else if (empty_at >= 0) {
-        ++wk.weight[empty_at];  // the same trajectories as the first empty future's: counted, not run
-      } else {
-        empty_at = static_cast<int>(wk.active.size());
-        wk.active.push_back(s);
-        wk.weight.push_back(1);
-      }
-    }
     const int batch = std::max(1, wk.base->preferred_batch());
+    // This thread's samples (and their tree), once per decision: every agent's scoring uses
+    // the same futures and the same x.
+    if (wk.futures_of != futures_drawn_) {
+      wk.futures_of = futures_drawn_;
+      const int begin = static_cast<int>(static_cast<int64_t>(samples) * w / threads);
+      const int end = static_cast<int>(static_cast<int64_t>(samples) * (w + 1) / threads);
+      wk.active.clear();
+      wk.weight.clear();
+      int empty_at = -1;  // index in active of this block's first future without requests
+      for (int s = begin; s < end; ++s) {
+        if (!futures_.empty(s)) {
+          wk.active.push_back(s);
+          wk.weight.push_back(1);
+        } else if (no_requests) {
+          continue;  // without any request now or in this future the cost is 0 whatever the control
+        } else if (empty_at >= 0) {
+          ++wk.weight[empty_at];  // the same trajectories as the first empty future's: counted, not run
+        } else {
+          empty_at = static_cast<int>(wk.active.size());
+          wk.active.push_back(s);
+          wk.weight.push_back(1);
+        }
+      }
+      if (batch > 1) build_prefix_tree(wk, steps);
+    }
     wk.first = chosen_;
     if (batch == 1)
       score_sequential(wk, x, agent, steps, truncated, sums);
@@ -179,7 +186,7 @@ void RolloutPolicy::build_prefix_tree(Worker& wk, int steps) const {
   }
 }
 
-// Every candidate over the prefix tree, level by level: the base policy decides once per
+// Every candidate over the prefix tree (built by score for this decision), level by level: the base policy decides once per
 // node (one batched call per level for all of them), and each child steps its parent's
 // state with its own arrivals. A node whose state has nothing waiting and whose samples have
 // nothing more arriving is finished: its later costs are 0. The totals equal those of
@@ -189,7 +196,6 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
   const size_t m = x.agents.size();
   BasePolicy& base = *wk.base;
   const PlanningModel& model = *model_;
-  build_prefix_tree(wk, steps);
   size_t widest = 1;
   for (const auto& level : wk.levels) widest = std::max(widest, level.size());
   if (wk.states.size() < widest) wk.states.resize(widest);

@@ -69,6 +69,7 @@ class RolloutPolicy : public Policy {
     std::unique_ptr<BasePolicy> base;
     std::vector<State> states, next_states;  // one per node of a level (one trajectory when sequential)
     std::vector<const State*> views;
+    int64_t futures_of = -1;       // the futures_drawn_ that active, weight and levels are of
     std::vector<int32_t> active;   // samples with something to score
     std::vector<int64_t> weight;   // per active sample: how many samples it stands for
     std::vector<std::vector<PrefixNode>> levels;
@@ -96,6 +97,7 @@ class RolloutPolicy : public Policy {
   std::unique_ptr<ThreadPool> pool_;
   std::vector<Worker> workers_;
   LookaheadScenarios futures_;
+  int64_t futures_drawn_ = 0;  // counts decide()'s draws of futures_
   Controls mu_, chosen_, candidates_;
   std::vector<int64_t> last_q_;
   RolloutStats stats_;
