@@ -113,6 +113,7 @@ target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlp
 add_library(fleetplay_learn_core STATIC
   src/learn/gnn_features.cc
   src/learn/gnn_network.cc
+  src/learn/nonzero_inputs.cc
   src/learn/gnn_model.cc
   src/learn/gnn_policy.cc
   src/learn/model_library.cc

@@ -3,6 +3,7 @@
 // play's decision as an exact one-agent-at-a-time argmin over the GNN base policy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "learn/gnn_features.h"
 #include "learn/gnn_model.h"
 #include "learn/gnn_network.h"
+#include "learn/nonzero_inputs.h"
 #include "learn/gnn_policy.h"
 #include "learn/gnn_samples.h"
 #include "learn/gnn_training.h"
@@ -161,6 +163,9 @@ TEST(GnnNetwork, LibtorchAndEigenForwardsAgree) {
   std::vector<float> node = random_inputs(batch * s.node_values(), 1);
   const std::vector<float> global = random_inputs(batch * 3, 2);
   std::fill(node.begin() + s.node_values(), node.begin() + 2 * s.node_values(), 0.0f);  // a sample of empty nodes
+  // A sample with one taxi alone: most junctions are then out of the convolutions' reach.
+  std::fill(node.begin() + 2 * s.node_values(), node.begin() + 3 * s.node_values(), 0.0f);
+  node[2 * s.node_values() + 17 * s.node_channels()] = 1.0f;
   // Widths the inference has no unrolled loop for, next to the default architecture's.
   GnnArchitecture odd;
   odd.nodes = g.num_nodes(), odd.node_channels = s.node_channels(), odd.global = 3, odd.outputs = 2;
@@ -179,14 +184,70 @@ TEST(GnnNetwork, LibtorchAndEigenForwardsAgree) {
     dense.mlp_layers();  // taking the layers drops the prepared readout
     sparse.prepare();
     ASSERT_FALSE(dense.prepared());
-    for (const GnnNetwork* variant : {&dense, &sparse}) {
-      std::vector<float> eigen(batch * net->architecture().outputs);
-      GnnNetwork::Workspace ws;
-      variant->forward(a, node.data(), global.data(), batch, eigen.data(), ws);
-      ASSERT_EQ(torch.size(), eigen.size());
-      for (size_t i = 0; i < eigen.size(); ++i)
-        EXPECT_NEAR(eigen[i], torch[i], 1e-5) << i << (variant == &sparse ? " (sparse readout)" : " (dense)");
+    // And the sparse one leaving out the junctions no feature reaches (their share precomputed).
+    const GcnSharedRows shared = sparse.shared_rows(a);
+    EXPECT_EQ(shared.nodes, g.num_nodes());
+    for (const GcnSharedRows* rows : {static_cast<const GcnSharedRows*>(nullptr), &shared})
+      for (const GnnNetwork* variant : {&dense, &sparse}) {
+        if (rows && variant == &dense) continue;
+        std::vector<float> eigen(batch * net->architecture().outputs);
+        GnnNetwork::Workspace ws;
+        variant->forward(a, node.data(), global.data(), batch, eigen.data(), ws, rows);
+        ASSERT_EQ(torch.size(), eigen.size());
+        for (size_t i = 0; i < eigen.size(); ++i)
+          EXPECT_NEAR(eigen[i], torch[i], 1e-5)
+              << i << (rows ? " (shared rows)" : variant == &sparse ? " (sparse readout)" : " (dense)");
+      }
+  }
+}
+
+TEST(GnnNetwork, SharedRowsOfAnotherOrChangedNetworkAreIgnored) {
+  const StreetGraph g = load_street_graph(testing::source_dir() + "/nets/downtown.net.xml");
+  GnnModel m = untrained_model(g, 3);
+  const GcnAdjacency a = gcn_adjacency(g);
+  const FeatureShape s{g.num_nodes(), 3};
+  std::vector<float> node(s.node_values(), 0.0f), global(3, 0.0f);
+  node[5 * s.node_channels()] = 1.0f;
+  std::vector<float> plain(m.move.architecture().outputs), with(plain.size());
+  GnnNetwork::Workspace ws;
+  // The pickup network's rows given to the move network: not used, the output is the plain one.
+  const GcnSharedRows foreign = m.pickup.shared_rows(a);
+  ASSERT_GT(foreign.nodes, 0);
+  m.move.forward(a, node.data(), global.data(), 1, plain.data(), ws);
+  m.move.forward(a, node.data(), global.data(), 1, with.data(), ws, &foreign);
+  EXPECT_EQ(plain, with);
+  // Rows computed before the weights changed (and were prepared again) are stale.
+  const GcnSharedRows before = m.move.shared_rows(a);
+  ASSERT_GT(before.nodes, 0);
+  for (float& b : m.move.gcn_layers()[0].bias) b += 1.0f;
+  m.move.prepare();
+  m.move.forward(a, node.data(), global.data(), 1, plain.data(), ws);
+  m.move.forward(a, node.data(), global.data(), 1, with.data(), ws, &before);
+  EXPECT_EQ(plain, with);
+  // A network of one graph convolution has no shared rows.
+  GnnArchitecture one;
+  one.nodes = g.num_nodes(), one.node_channels = s.node_channels(), one.global = 3, one.outputs = 1;
+  one.gcn_widths = {4}, one.mlp_widths = {8};
+  GnnNetwork single(one);
+  single.prepare();
+  EXPECT_EQ(single.shared_rows(a).nodes, 0);
+}
+
+TEST(NonzeroInputs, TheVectorAndScalarListsAgree) {
+  Rng rng(3);
+  for (int n : {0, 1, 15, 16, 17, 32, 1347}) {
+    std::vector<float> z(n);
+    for (float& x : z) {
+      const double u = rng.uniform();
+      x = u < 0.6 ? 0.0f : u < 0.65 ? -0.0f : u < 0.7 ? std::nanf("") : static_cast<float>(u - 0.8);
     }
+    std::vector<int32_t> fast(n + kNonzeroSlack), scalar(n + kNonzeroSlack);
+    const int found = nonzero_indices(z.data(), n, fast.data());
+    ASSERT_EQ(found, nonzero_indices_scalar(z.data(), n, scalar.data())) << n;
+    fast.resize(found), scalar.resize(found);
+    EXPECT_EQ(fast, scalar) << n;
+    for (int k : fast) EXPECT_TRUE(z[k] != 0.0f) << k;  // NaN is kept, -0 is not
+    EXPECT_EQ(found, std::count_if(z.begin(), z.end(), [](float x) { return x != 0.0f; })) << n;
   }
 }
 

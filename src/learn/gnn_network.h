@@ -41,6 +41,16 @@ struct GnnArchitecture {
   std::string describe() const;  // "3 GCN (16,16,16) + 3 linear (64,32 -> 1)"
 };
 
+// What a network computes for the junctions no feature reaches within its graph
+// convolutions: the same for every sample on a map, so forward() leaves them out and adds
+// their precomputed share of the readout (GnnNetwork::shared_rows; about 40-90% of the
+// default map's junctions at high to low demand).
+struct GcnSharedRows {
+  int nodes = 0;
+  uint64_t generation = 0;     // the prepare() of the network it was computed for
+  std::vector<float> readout;  // nodes x readout width: each junction's unreached rows times their weights
+};
+
 class GnnNetwork {
  public:
   // Scratch space of one caller (thread): forward() allocates nothing once it has grown.
@@ -49,7 +59,12 @@ class GnnNetwork {
   struct Workspace {
     std::vector<float> h, t, z, y;
     std::vector<uint8_t> nonzero;          // per node: layer 0's product row is not zero
-    std::vector<int32_t> nonzero_inputs;   // the readout's nonzero inputs of one state
+    std::vector<uint8_t> reached;          // per sample and node: a feature within one hop
+    std::vector<float> packed, packed_t;   // layer 1's reached rows and their product
+    std::vector<const float*> row_of;      // per sample and node: its row of that product
+    std::vector<uint8_t> reached_last;     // per sample and node: a feature within all the convolutions' hops
+    std::vector<uint8_t> hop;              // two rows of nodes, for spreading reached_last
+    std::vector<int32_t> nonzero_inputs;   // one state's nonzero features, or readout inputs
   };
 
   GnnNetwork() = default;
@@ -77,9 +92,13 @@ class GnnNetwork {
   void prepare();
   bool prepared() const { return !readout_by_input_.empty(); }
 
-  // `batch` samples: node[b * n*c ...], global[b * g ...] -> out[b * outputs ...].
+  // `batch` samples: node[b * n*c ...], global[b * g ...] -> out[b * outputs ...]. With
+  // `shared` (this network's shared_rows for `adjacency`), the junctions no feature reaches
+  // are not computed; another network's, or a stale one, is ignored.
   void forward(const GcnAdjacency& adjacency, const float* node, const float* global, int batch, float* out,
-               Workspace& ws) const;
+               Workspace& ws, const GcnSharedRows* shared = nullptr) const;
+  // For a prepared network of two or more graph convolutions; else empty (forward ignores it).
+  GcnSharedRows shared_rows(const GcnAdjacency& adjacency) const;
 
   // A text header (architecture) and the weights as little-endian float32.
   void write(std::ostream& out) const;
@@ -90,6 +109,7 @@ class GnnNetwork {
   GnnArchitecture arch_;
   std::vector<DenseLayer> gcn_, mlp_;
   std::vector<float> readout_by_input_;  // mlp_[0].weight transposed (in x out), or empty
+  uint64_t generation_ = 0;              // distinct for every prepare() in this process
 };
 
 }  // namespace fleetplay

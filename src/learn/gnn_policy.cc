@@ -21,8 +21,8 @@ namespace fleetplay {
 
 GnnPolicy::GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel> gnn, int agents, int batch)
     : model_(&model), features_(model.graph(), agents), batch_(std::max(1, batch)) {
-  set_model(std::move(gnn));
   adjacency_ = std::make_shared<const GcnAdjacency>(gcn_adjacency(model.graph()));
+  set_model(std::move(gnn));
   const FeatureShape& s = features_.shape();
   node_.resize(static_cast<size_t>(batch_) * s.node_values());
   global_.resize(static_cast<size_t>(batch_) * s.global());
@@ -35,6 +35,8 @@ void GnnPolicy::set_model(std::shared_ptr<const GnnModel> gnn) {
   check_model_fits(*gnn, model_->graph(), features_.shape().agents,
                    gnn->info.dir.empty() ? "model of " + gnn->info.map_name : gnn->info.dir);
   gnn_ = std::move(gnn);
+  pickup_shared_ = std::make_shared<const GcnSharedRows>(gnn_->pickup.shared_rows(*adjacency_));
+  move_shared_ = std::make_shared<const GcnSharedRows>(gnn_->move.shared_rows(*adjacency_));
 }
 
 void GnnPolicy::decide(const State& state, Rng& rng, Controls& out) {
@@ -82,7 +84,7 @@ void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
     int decided = 0;  // rows_[0..can_board) that board
     boards_.assign(rows, 0);
     if (can_board > 0) {
-      gnn_->pickup.forward(*adjacency_, node_.data(), global_.data(), can_board, logits_.data(), ws_);
+      gnn_->pickup.forward(*adjacency_, node_.data(), global_.data(), can_board, logits_.data(), ws_, pickup_shared_.get());
       for (int r = 0; r < can_board; ++r)
         if (logits_[r] > 0.0f) {
           out[static_cast<size_t>(rows_[r]) * m + l] = Control::pickup();
@@ -91,7 +93,7 @@ void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
         }
     }
     if (decided == rows) continue;
-    gnn_->move.forward(*adjacency_, node_.data(), global_.data(), rows, logits_.data(), ws_);
+    gnn_->move.forward(*adjacency_, node_.data(), global_.data(), rows, logits_.data(), ws_, move_shared_.get());
     for (int r = 0; r < rows; ++r) {
       if (boards_[r]) continue;
       const int i = rows_[r];

@@ -39,6 +39,8 @@ class GnnPolicy : public Policy {
   const PlanningModel* model_;
   std::shared_ptr<const GnnModel> gnn_;
   std::shared_ptr<const GcnAdjacency> adjacency_;
+  // The networks' rows of junctions no feature reaches (GnnNetwork::shared_rows), per model.
+  std::shared_ptr<const GcnSharedRows> pickup_shared_, move_shared_;
   GnnFeatures features_;
   int batch_;
   // Per-call buffers.
