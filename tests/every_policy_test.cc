@@ -98,6 +98,7 @@ TEST_P(EveryPolicy, ServesEveryRequestConsistentlyAndReproducibly) {
   EXPECT_EQ(r.requests, u.requests());
   EXPECT_EQ(r.served, r.requests) << c.policy << " in world " << c.world;
   EXPECT_EQ(r.illegal_controls, 0) << c.policy << " in world " << c.world << " gave controls the model does not allow";
+  EXPECT_EQ(r.detoured_moves, 0) << c.policy << " in world " << c.world << " asked for turns SUMO does not permit";
   EXPECT_EQ(r.policy_fallbacks, 0) << c.policy << " in world " << c.world << " fell back to a simpler rule";
   EXPECT_EQ(r.state_drift, 0) << c.policy << " in world " << c.world << ": the planning state drifted from the world's";
   ASSERT_EQ(static_cast<int>(r.waits_min.size()), r.requests);

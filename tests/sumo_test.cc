@@ -147,6 +147,7 @@ TEST(SumoWorld, EdgeTimesRefreshedFromSumo) {
   const EpisodeResult r = sumo_episode(s, s.demand("high"), "rollout", 11, o);
   EXPECT_GT(r.served, 0);
   EXPECT_EQ(r.unhonoured_controls, 0);
+  EXPECT_EQ(r.detoured_moves, 0);  // every move a permitted turn from the street the taxi came by
   // A world that ran an episode starts the next from the scenario's times, not from what the
   // last one measured: the same episode twice on one world is the same.
   SumoWorld world(s, o);

@@ -3,11 +3,14 @@
 // add up, and streets SUMO cannot drive around from are reported and avoided.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "graph/street_graph.h"
 #include "graph/turn_graph.h"
+#include "model/planning_model.h"
+#include "policy/greedy.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -173,6 +176,60 @@ TEST(TurnGraphErrors, BadConnectionsNameTheLine) {
   xml = t_junction();
   xml.replace(xml.find("via=\":v0_0\""), 11, "via=\":zz_0\"");
   EXPECT_THROW(parse_sumo_net(xml, "t.net.xml"), InputError);
+}
+
+
+// The planning state is the junction; the street a taxi came by decides which moves SUMO can
+// drive from there without a detour around the block (world sumo measured 20-36 km of such
+// detours an hour on Bologna before moves were checked against it).
+TEST(TurnGraph, AMoveIsLegalOnlyWhereSumoTurnsFromTheStreetTheTaxiCameBy) {
+  const StreetGraph g(parse_sumo_net(t_junction(), "t.net.xml"), turn_options());
+  const int w = g.find_node("w"), c = g.find_node("c"), e = g.find_node("e"), n = g.find_node("n");
+  const int from_w = g.edge_between(w, c), from_e = g.edge_between(e, c);
+  // Came from w: straight on to e only (the left turn to n and the u-turn are not in the net).
+  auto allowed = [&](int street) {
+    std::vector<int> v;
+    for (int k = 0; k < g.out_degree(c); ++k)
+      if (g.may_take(street, c, k)) v.push_back(g.neighbour(c, k));
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  EXPECT_EQ(allowed(from_w), std::vector<int>{e});
+  std::vector<int> from_east = {w, n}, any = {w, e, n};
+  std::sort(from_east.begin(), from_east.end());
+  std::sort(any.begin(), any.end());
+  EXPECT_EQ(allowed(from_e), from_east);
+  EXPECT_EQ(allowed(-1), any);  // unknown street: every move
+  // The way toward n from there: not the forbidden turn, the permitted neighbour nearest n.
+  EXPECT_EQ(g.next_hop(c, n), n);
+  EXPECT_EQ(g.next_hop_after(from_w, c, n), e);
+  EXPECT_EQ(g.next_hop_after(from_e, c, n), n);
+  EXPECT_EQ(g.next_hop_after(-1, c, n), n);
+
+  const PlanningModel model(g);
+  State s = initial_state({c});
+  s.agents[0].street = from_w;
+  s.outstanding.push_back({0, n, w, 0});
+  s.next_request_id = 1;
+  Controls legal;
+  model.legal_controls(s, 0, true, legal);
+  EXPECT_EQ(legal, (Controls{Control::stay(), Control::move(e)}));
+  EXPECT_FALSE(model.is_legal(s, 0, Control::move(n)));
+  EXPECT_EQ(model.illegal_controls(s, {Control::move(n)}), 1);
+  // Greedy heads for the request the way SUMO can drive.
+  Controls out(1);
+  GreedyPolicy::decide_all(g, s, out.data());
+  EXPECT_EQ(out[0], Control::move(e));
+  s.agents[0].street = -1;
+  GreedyPolicy::decide_all(g, s, out.data());
+  EXPECT_EQ(out[0], Control::move(n));
+  // A move records the street: at e, come from c, the u-turn back is permitted.
+  model.step(s, Controls{Control::move(e)}, {});
+  EXPECT_EQ(s.agents[0].street, g.edge_between(c, e));
+  // Without turns (the model world's graph) every move stays legal whatever the street.
+  const StreetGraph plain(parse_sumo_net(t_junction(), "t.net.xml"), turn_options(false));
+  EXPECT_EQ(plain.turns_after(plain.edge_between(w, c)), ~0u);
+  EXPECT_EQ(plain.next_hop_after(plain.edge_between(w, c), c, n), n);
 }
 
 }  // namespace

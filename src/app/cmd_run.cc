@@ -209,6 +209,9 @@ Command add_run_command(CLI::App& app) {
     if (r.unhonoured_controls)
       std::printf("controls   %d not carried out as given (a street too short to park on, a refused dispatch; "
                   "--verbose lists them)\n", r.unhonoured_controls);
+    if (r.detoured_moves)
+      std::printf("detours    %d moves SUMO drove by a longer way than the street asked for (--verbose lists them)\n",
+                  r.detoured_moves);
     if (sumo_world)
       std::printf("timing     %.3f s wall for the episode, %.3f s inside SUMO, controller %.2f ms per simulated minute\n",
                   r.wall_s, r.simulator_s, 1000.0 * (r.wall_s - r.simulator_s) / (scenario.horizon * scenario.epoch_s / 60.0));

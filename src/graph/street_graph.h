@@ -97,6 +97,7 @@ class StreetGraph {
   const int32_t* neighbours_begin(int i) const { return adj_target_.data() + adj_offset_[i]; }
   const int32_t* neighbours_end(int i) const { return adj_target_.data() + adj_offset_[i + 1]; }
   int out_degree(int i) const { return adj_offset_[i + 1] - adj_offset_[i]; }
+  int32_t neighbour(int i, int k) const { return adj_target_[adj_offset_[i] + k]; }
   int32_t neighbour_edge(int i, int k) const { return adj_edge_[adj_offset_[i] + k]; }
   // Edge index from i to j, or -1. Inline and linear: street degrees are small, and the
   // planning model's step asks for every move.
@@ -119,6 +120,19 @@ class StreetGraph {
 
   // Whether distances follow the net's turns (GraphOptions::turns and the net had them).
   bool turn_aware() const { return turns_ != nullptr; }
+  // Which streets out of junction edge(e).to a vehicle that came by street e may take next:
+  // bit k for neighbour k (SUMO's permitted turns). Every bit without turns, for e < 0, and
+  // past the 32nd neighbour. The planning state is the junction; the street a taxi came by
+  // decides which moves SUMO can drive without a detour around the block.
+  uint32_t turns_after(int e) const { return e < 0 || turns_after_.empty() ? ~0u : turns_after_[e]; }
+  // Whether a vehicle at `node` that came by street e (-1: unknown) may take neighbour k.
+  bool may_take(int e, int node, int k) const {
+    return e < 0 || k >= 32 || edges_[e].to != node || (turns_after(e) >> k & 1u);
+  }
+  // The first node toward j from i for a vehicle that came to i by street e: next_hop(i, j)
+  // where that turn is permitted, else the permitted neighbour v of least epochs(i, v) +
+  // distance(v, j) (the lower index on ties); next_hop(i, j) if none is.
+  int32_t next_hop_after(int e, int i, int j) const;
   // Planned seconds from i to j before rounding to epochs: with turns the permitted way from
   // i's parking edge, else the sum of the path's street times.
   double travel_s(int i, int j) const { return seconds_[static_cast<size_t>(i) * nodes_.size() + j]; }
@@ -170,6 +184,7 @@ class StreetGraph {
   std::vector<char> street_kept_;
   std::vector<char> turn_routed_;  // n * n
   std::vector<int32_t> edge_street_;
+  std::vector<uint32_t> turns_after_;  // per edge, with turns
   // Uniform grid of node indices for nearest-node queries.
   double grid_x0_ = 0, grid_y0_ = 0, grid_cell_ = 1;
   int grid_w_ = 1, grid_h_ = 1;

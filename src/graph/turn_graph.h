@@ -17,6 +17,12 @@ class TurnGraph {
   explicit TurnGraph(const SumoNet& net);
 
   int num_streets() const { return static_cast<int>(offset_.size()) - 1; }
+  // Whether SUMO lets the vehicle class turn from the end of street `from` into `to`.
+  bool permits(int from, int to) const {
+    for (int k = offset_[from]; k < offset_[from + 1]; ++k)
+      if (to_[k] == to) return true;
+    return false;
+  }
   int num_turns() const { return static_cast<int>(to_.size()); }
 
   // Per street whether it lies in the largest set of streets that can all reach each other

@@ -99,9 +99,12 @@ void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
       const int i = rows_[r];
       const int node = states[i]->agents[l].node;
       const float* score = logits_.data() + static_cast<size_t>(r) * s.nodes;
+      const int32_t street = states[i]->agents[l].street;
       int best = node;  // stay first: ties keep it
-      for (const int32_t* j = g.neighbours_begin(node); j != g.neighbours_end(node); ++j)
-        if (score[*j] > score[best]) best = *j;
+      for (int k = 0; k < g.out_degree(node); ++k) {
+        const int32_t j = g.neighbour(node, k);
+        if (score[j] > score[best] && g.may_take(street, node, k)) best = j;
+      }
       out[static_cast<size_t>(i) * m + l] = best == node ? Control::stay() : Control::move(best);
     }
   }

@@ -26,6 +26,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
       } else {
         const int32_t h = g.next_hop(a.node, a.dropoff);
         a.transit = g.distance(a.node, a.dropoff) - g.distance(h, a.dropoff) - 1;
+        a.street = g.edge_between(a.node, h);
         a.node = h;
       }
       if (--a.tau == 0) a.dropoff = -1;
@@ -41,6 +42,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
       if (e >= 0) {
         a.transit = g.edge(e).epochs - 1;
         a.node = c.target;
+        a.street = e;
       }
     } else if (c.type == ControlType::kPickup) {
       const int i = pickup_index(state, a.node, c.target);
@@ -70,7 +72,9 @@ bool PlanningModel::is_legal(const State& state, int l, const Control& c) const 
     case ControlType::kStay:
       return true;
     case ControlType::kMove:
-      return graph_->edge_between(a.node, c.target) >= 0;
+      for (int k = 0; k < graph_->out_degree(a.node); ++k)
+        if (graph_->neighbour(a.node, k) == c.target) return graph_->may_take(a.street, a.node, k);
+      return false;
     case ControlType::kPickup:
       return pickup_index(state, a.node, c.target) >= 0;
   }
@@ -85,7 +89,7 @@ int PlanningModel::illegal_controls(const State& state, const Controls& controls
     const Agent& a = state.agents[l];
     if (!a.available()) continue;
     const Control& c = controls[l];
-    if (c.type == ControlType::kMove && graph_->edge_between(a.node, c.target) < 0) ++illegal;
+    if (c.type == ControlType::kMove && !is_legal(state, static_cast<int>(l), c)) ++illegal;
     if (c.type == ControlType::kPickup) {
       const int i = pickup_index(left, a.node, c.target);
       if (i < 0) ++illegal;
@@ -105,8 +109,8 @@ void PlanningModel::legal_controls(const State& state, int l, bool pickup_allowe
   }
   if (pickup_allowed && pickup_index(state, a.node, -1) >= 0) out.push_back(Control::pickup());
   out.push_back(Control::stay());
-  for (const int32_t* n = graph_->neighbours_begin(a.node); n != graph_->neighbours_end(a.node); ++n)
-    out.push_back(Control::move(*n));
+  for (int k = 0; k < graph_->out_degree(a.node); ++k)
+    if (graph_->may_take(a.street, a.node, k)) out.push_back(Control::move(graph_->neighbour(a.node, k)));
 }
 
 State initial_state(const std::vector<int32_t>& nodes) {

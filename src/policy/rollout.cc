@@ -47,7 +47,8 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     if (mu_[l].type != ControlType::kPickup && PlanningModel::can_board(x, l, chosen_.data())) add(Control::pickup());
     add(Control::stay());
     const StreetGraph& g = model_->graph();
-    for (const int32_t* n = g.neighbours_begin(a.node); n != g.neighbours_end(a.node); ++n) add(Control::move(*n));
+    for (int k = 0; k < g.out_degree(a.node); ++k)
+      if (g.may_take(a.street, a.node, k)) add(Control::move(g.neighbour(a.node, k)));
     if (candidates_.size() == 1) continue;
     score(x, l, steps, truncated);
     size_t best = 0;

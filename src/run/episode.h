@@ -28,6 +28,8 @@ struct EpisodeResult {
   int teleports = 0;               // taxis the world moved on its own (SUMO's teleports)
   int unhonoured_controls = 0;     // controls the world could not carry out as given (SUMO:
                                    // moves parked elsewhere, dispatches it refused)
+  int detoured_moves = 0;          // moves SUMO drove by a way longer than the one street asked
+                                   // for (a turn not permitted from the street the taxi came by)
   int illegal_controls = 0;        // controls the planning model does not allow (a policy bug;
                                    // the taxi stays): tests require 0
   int state_drift = 0;             // taxi-epochs where the planning state read back from the

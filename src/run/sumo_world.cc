@@ -142,6 +142,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   synced_epoch_ = -1;
   teleports_ = 0;
   unhonoured_ = 0;
+  detoured_ = 0;
   illegal_ = 0;
   drift_ = 0;
   shown_colour_.assign(scenario_->taxis, -1);
@@ -237,6 +238,8 @@ void SumoWorld::read_taxis() {
     // one becomes free again (the planning model lets it wait there for tau).
     const auto e = edge_index_.find(s.target_edge.empty() ? s.edge : s.target_edge);
     a.node = e != edge_index_.end() ? g.edge(e->second).to : last_node_[l];
+    // The street it arrives by: which moves SUMO can drive from there without a detour.
+    a.street = e != edge_index_.end() ? e->second : -1;
     // Drift: what SUMO shows that the planning state cannot say (a street the graph lacks,
     // a passenger on board of a taxi with no ride recorded).
     if (e == edge_index_.end() || ((s.taxi_state & 2) && carrying_[l] < 0)) ++drift_;
@@ -299,7 +302,14 @@ void SumoWorld::apply(const Controls& controls) {
     } else if (c.type == ControlType::kMove) {
       const int e = g.edge_between(a.node, c.target);
       if (e < 0) continue;
-      if (!sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)), streets_into_[c.target])) {
+      const bool honoured = sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)), streets_into_[c.target]);
+      if (honoured && detoured(a, sumo_->route_ahead(taxi_id_[l]))) {
+        ++detoured_;
+        if (options_.verbose)
+          std::fprintf(stderr, "sumo: %s drives to %s at %.0f s by a detour\n", taxi_id_[l].c_str(), g.edge(e).id.c_str(),
+                       k_ * scenario_->epoch_s);
+      }
+      if (!honoured) {
         ++unhonoured_;
         if (options_.verbose)
           std::fprintf(stderr, "sumo: %s cannot park on %s at %.0f s: parked at the nearest place ahead\n",
@@ -307,6 +317,15 @@ void SumoWorld::apply(const Controls& controls) {
       }
     }
   }
+}
+
+// A move is driven as asked when the taxi's route goes from where it is, by the street it
+// arrives at its junction by, straight onto the street asked for.
+bool SumoWorld::detoured(const Agent& a, const std::vector<std::string>& route) const {
+  const std::string* incoming = a.street >= 0 ? &graph().edge(a.street).id : nullptr;
+  for (size_t i = 1; i + 1 < route.size(); ++i)
+    if (!incoming || route[i] != *incoming) return true;
+  return false;
 }
 
 void SumoWorld::inject(const std::vector<Request>& arrivals) {
@@ -360,6 +379,7 @@ EpisodeResult SumoWorld::finish() {
     measure_waits(requests_, out_dir_ + "/tripinfo.xml", scenario_->horizon * scenario_->epoch_s, r);
   r.teleports = teleports_;
   r.unhonoured_controls = unhonoured_;
+  r.detoured_moves = detoured_;
   r.illegal_controls = illegal_;
   r.state_drift = drift_;
   r.simulator_s = simulator_s_;

@@ -73,6 +73,7 @@ class SumoWorld : public World {
   void read_taxis();       // (a)
   void show_state(int l, const TaxiSnapshot& s);  // taxi colours in sumo-gui
   void inject(const std::vector<Request>& arrivals);  // (d)
+  bool detoured(const Agent& a, const std::vector<std::string>& route) const;
   void close_simulation();
   // Whether SUMO can drive from the hub to `edge` and back (cached per episode).
   bool fleet_can_reach(const std::string& edge);
@@ -97,7 +98,7 @@ class SumoWorld : public World {
   SumoRequests requests_;
   std::string hub_edge_;
   std::unordered_map<std::string, bool> reachable_;
-  int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0, illegal_ = 0, drift_ = 0;
+  int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0, detoured_ = 0, illegal_ = 0, drift_ = 0;
   std::vector<int> shown_colour_;  // per taxi, what sumo-gui draws (-1: not set yet)
   bool screenshot_taken_ = false;
   State state_;

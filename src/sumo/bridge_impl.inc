@@ -184,6 +184,14 @@ class BRIDGE_CLASS : public SumoBridge {
   std::vector<std::string> teleporting() override {
     return guarded("reading teleports", [] { return API::Simulation::getStartingTeleportIDList(); });
   }
+  std::vector<std::string> route_ahead(const std::string& vehicle) override {
+    return guarded("reading a route", [&] {
+      std::vector<std::string> route = API::Vehicle::getRoute(vehicle);
+      const int at = API::Vehicle::getRouteIndex(vehicle);  // negative before it departs
+      if (at > 0) route.erase(route.begin(), route.begin() + std::min<size_t>(at, route.size()));
+      return route;
+    });
+  }
   double edge_travel_time(const std::string& edge) override {
     return guarded("reading an edge travel time", [&] { return API::Edge::getTraveltime(edge); });
   }

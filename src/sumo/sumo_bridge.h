@@ -77,6 +77,8 @@ class SumoBridge {
   // skipped) it can reach serves.
   virtual bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos,
                              const std::vector<std::string>& same_junction = {}) = 0;
+  // The streets left on a vehicle's route, the one it is on (or departs from) first.
+  virtual std::vector<std::string> route_ahead(const std::string& vehicle) = 0;
   // Vehicles that began a teleport in the last step.
   virtual std::vector<std::string> teleporting() = 0;
   // sumo-gui: draws `vehicle` in this colour (what the viewer sees of a taxi's state).
