@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "config/scenario_config.h"
+#include "policy/core_policies.h"
 #include "policy/greedy.h"
 #include "policy/registry.h"
 #include "policy/rollout.h"
@@ -247,6 +249,68 @@ TEST(Rollout, ImprovesOnGreedyOverTwentyEpisodes) {
   double greedy = 0, rollout = 0;
   for (const auto& r : rows) (r.policy == "greedy" ? greedy : rollout) += r.total_wait_min / 20;
   EXPECT_LT(rollout, greedy * 0.95) << "rollout " << rollout << " greedy " << greedy;
+}
+
+// A request no taxi can reach within the lookahead: the paper's |r| at truncation charges
+// every first control alike (its Q-factors tie, so nothing draws a taxi toward it), the
+// nearest-taxi cost charges the way still to go and prefers heading there.
+TEST(Rollout, TheNearestTaxiTruncationCostSeesRequestsBeyondTheLookahead) {
+  const StreetGraph line = testing::grid_graph(1, 10);  // 0 - 1 - ... - 9, one epoch a street
+  const PlanningModel model(line);
+  DemandModel demand;
+  demand.name = "none";
+  demand.epoch_s = 60;
+  demand.eta = Categorical({1.0, 0.0});  // no more arrivals
+  demand.pickup = Categorical(std::vector<double>(10, 0.1));
+  demand.dropoff = Categorical(std::vector<double>(10, 0.1));
+  PolicyEnv env;
+  env.model = &model;
+  env.demand = &demand;
+  env.horizon = 60;
+  State x = initial_state({0});
+  model.step(x, Controls(1), {Request{-1, 9, 5, 0}});
+  for (TerminalCost terminal : {TerminalCost::kCount, TerminalCost::kNearest}) {
+    RolloutOptions o;
+    o.samples = 4, o.lookahead = 1, o.terminal = terminal;
+    RolloutPolicy rollout(env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
+    Rng rng(1);
+    Controls out;
+    rollout.decide(x, rng, out);
+    const Controls& c = rollout.last_candidates();
+    const std::vector<int64_t>& q = rollout.last_q();
+    ASSERT_EQ(c.size(), q.size());
+    ASSERT_EQ(c[0], Control::move(1));  // the base control first
+    const int stay = static_cast<int>(std::find(c.begin(), c.end(), Control::stay()) - c.begin());
+    ASSERT_LT(stay, static_cast<int>(c.size()));
+    if (terminal == TerminalCost::kCount) {
+      // Two steps of 1 and |r| = 1 at the end, whatever the first control.
+      EXPECT_EQ(q[0], 4 * 3);
+      EXPECT_EQ(q[stay], 4 * 3);
+    } else {
+      // Moving first: at node 2 after greedy's step, 1 + 7 epochs still to wait; staying: 1 + 8.
+      EXPECT_EQ(q[0], 4 * (2 + 1 + 7));
+      EXPECT_EQ(q[stay], 4 * (2 + 1 + 8));
+    }
+    EXPECT_EQ(out[0], Control::move(1));
+  }
+}
+
+TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
+  const Tiny tiny(0.3);
+  PolicyEnv env = tiny.env();
+  env.params.set("rollout.samples", 10);
+  env.params.set("rollout.lookahead", 10);
+  env.params.set("rollout.threads", 1);
+  env.params.set("rollout.terminal", "auto");
+  env.epoch_s = 60;  // 11 steps of a minute: the paper's setting
+  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kCount);
+  env.epoch_s = 8;  // SUMO's epochs: 88 s ahead
+  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kNearest);
+  env.params.set("rollout.terminal", "count");
+  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kCount);
+  env.params.set("rollout.terminal", "nearest");
+  env.epoch_s = 60;
+  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kNearest);
 }
 
 }  // namespace

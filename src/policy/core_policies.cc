@@ -30,7 +30,10 @@ PolicyRegistry::Factory rollout_factory(const std::string& name) {
 std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) {
   return {PolicyParamInfo::number("samples", samples, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
           PolicyParamInfo::number("lookahead", lookahead, 0, 1000, "base-policy steps t before truncation"),
-          PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)")};
+          PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
+          PolicyParamInfo::choice("terminal", "auto", {"auto", "count", "nearest"},
+                                  "cost at truncation: count (the paper's |r|), nearest (each request also waits for its "
+                                  "nearest taxi to reach it), auto: nearest when the lookahead covers under 10 minutes")};
 }
 
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
@@ -41,6 +44,11 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   o.threads = threads > 0 ? threads : env.threads;
   o.certainty_equivalent =
       env.params.has(name + ".futures") && env.params.text(name + ".futures") == "certainty-equivalent";
+  const std::string terminal = env.params.has(name + ".terminal") ? env.params.text(name + ".terminal") : "count";
+  // auto: the paper's |r| where its lookahead reaches (t = 10 one-minute epochs), else a cost
+  // that sees the requests beyond it (RolloutOptions::terminal).
+  const bool short_lookahead = (o.lookahead + 1) * env.epoch_s < kTerminalCountSeconds;
+  o.terminal = terminal == "nearest" || (terminal == "auto" && short_lookahead) ? TerminalCost::kNearest : TerminalCost::kCount;
   return o;
 }
 

@@ -11,11 +11,14 @@
 namespace fleetplay {
 
 // The lookahead's parameters of every rollout-type policy (rollout, rollout-ce, online-play):
-// samples, lookahead, threads.
+// samples, lookahead, threads, terminal.
 std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead);
 // Their values for policy `name` (threads 0: env.threads); certainty-equivalent futures when
 // `name` declares "futures" and it says so.
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name);
+// A lookahead covering at least this many seconds keeps the paper's truncation cost under
+// `terminal = auto` (t = 10 one-minute epochs: 660 s).
+constexpr double kTerminalCountSeconds = 600;
 
 void register_core_policies(PolicyRegistry& registry);
 const PolicyRegistry& core_policies();

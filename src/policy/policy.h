@@ -24,7 +24,7 @@ struct PolicyEnv {
   const PlanningModel* model = nullptr;
   const DemandModel* demand = nullptr;
   int horizon = 60;       // N, in epochs
-  double epoch_s = 60.0;  // for reporting only
+  double epoch_s = 60.0;  // seconds per epoch (reports; rollout's truncation cost under terminal=auto)
   int threads = 1;        // threads a parallel policy may use for one decision
   int agents = 0;         // m, the fleet size (0: not known when the policy is built)
   PolicyParams params;

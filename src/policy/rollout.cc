@@ -113,6 +113,22 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
   stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;
 }
 
+int64_t RolloutPolicy::terminal_cost(const State& st) const {
+  const int64_t waiting = static_cast<int64_t>(st.outstanding.size());
+  if (options_.terminal == TerminalCost::kCount || waiting == 0) return waiting;
+  const StreetGraph& g = model_->graph();
+  int64_t total = waiting;
+  for (const Request& r : st.outstanding) {
+    int64_t best = StreetGraph::kUnreachable;
+    for (const Agent& a : st.agents) {
+      const int64_t reach = a.tau > 0 ? a.tau + g.distance(a.dropoff, r.pickup) : a.transit + g.distance(a.node, r.pickup);
+      best = std::min(best, reach);
+    }
+    total += best;
+  }
+  return total;
+}
+
 // A base policy without gain from batches: one trajectory at a time, its state in the first
 // cache level for all its steps (stepping them together cost greedy ~10% more
 // instructions, callgrind).
@@ -133,7 +149,7 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
         wk.base->controls(st, wk.controls.data());
         cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
       }
-      if (truncated) cost += static_cast<int64_t>(st.outstanding.size());
+      if (truncated) cost += terminal_cost(st);
       sums[c] += cost * wk.weight[a];
       wk.steps += i;
     }
@@ -251,7 +267,7 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
     if (truncated && !all_finished) {
       const std::vector<PrefixNode>& leaves = wk.levels[steps];
       for (size_t k = 0; k < leaves.size(); ++k)
-        if (wk.alive[k]) total += static_cast<int64_t>(wk.states[k].outstanding.size()) * leaves[k].count;
+        if (wk.alive[k]) total += terminal_cost(wk.states[k]) * leaves[k].count;
     }
     sums[c] += total;
   }

@@ -33,11 +33,20 @@
 
 namespace fleetplay {
 
+// The cost charged when the lookahead is truncated: the paper's |r| (each outstanding request
+// waits one more epoch), or `nearest`: each outstanding request waits one epoch plus the time
+// its nearest taxi needs to reach it (free after its trip or street, then the shortest path).
+// |r| is blind to a request no taxi reaches within the lookahead, so with short epochs
+// (SUMO's 8 s: 88 s ahead) rollout leaves far requests waiting (Bologna: 3x greedy's wait in
+// some episodes); with the paper's one-minute epochs the lookahead reaches nearly all of them.
+enum class TerminalCost { kCount, kNearest };
+
 struct RolloutOptions {
   int samples = 5000;
   int lookahead = 10;  // t, base-policy steps after the first
   int threads = 1;
   bool certainty_equivalent = false;
+  TerminalCost terminal = TerminalCost::kCount;
 };
 
 struct RolloutStats {
@@ -80,6 +89,7 @@ class RolloutPolicy : public Policy {
     int64_t steps = 0;
   };
   void score(const State& x, int agent, int steps, bool truncated);
+  int64_t terminal_cost(const State& st) const;
   // A trajectory of `sample` is finished before step i when nothing waits and nothing more
   // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
   bool finished(const State& st, int sample, int i) const {
