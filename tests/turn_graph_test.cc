@@ -140,6 +140,18 @@ TEST(TurnGraph, StreetsSumoCannotDriveAroundFromAreReportedAndAvoided) {
   EXPECT_EQ(g.edge(g.edge_between(e, x)).epochs, StreetGraph::kOutsideTurnsEpochs);
   EXPECT_NE(g.next_hop(w, e), x);
   EXPECT_TRUE(g.turn_routed(w, e));
+  // No move leads into it, whatever street a taxi came by (SUMO removed taxis sent there).
+  for (int k = 0; k < g.out_degree(e); ++k)
+    if (g.neighbour(e, k) == x) {
+      EXPECT_FALSE(g.may_take(-1, e, k));
+      EXPECT_FALSE(g.may_take(g.edge_between(g.find_node("c"), e), e, k));
+    }
+  EXPECT_EQ(g.next_hop_after(-1, e, x), g.find_node("c"));  // the one street it may take
+  // From the dead end itself no move is permitted: the policies stay.
+  State stuck = initial_state({x});
+  stuck.agents[0].street = g.edge_between(e, x);
+  EXPECT_EQ(g.next_hop_after(stuck.agents[0].street, x, w), -1);
+  EXPECT_EQ(move_toward(g, stuck.agents[0], w), Control::stay());
 }
 
 TEST(TurnGraph, NewStreetTimesRecomputeTheDistances) {

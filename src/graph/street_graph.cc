@@ -163,6 +163,10 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
       if (street_from_[f] < 0 || street_to_[f] < 0) street_kept_[f] = 0;
     for (int32_t f : edge_street_) report_.streets_outside_turns += !street_kept_[f];
     turns_after_.assign(edges_.size(), ~0u);
+    enterable_.assign(nodes_.size(), ~0u);
+    for (size_t v = 0; v < nodes_.size(); ++v)
+      for (int k = 0; k < std::min(32, adj_offset_[v + 1] - adj_offset_[v]); ++k)
+        if (!street_kept_[edge_street_[adj_edge_[adj_offset_[v] + k]]]) enterable_[v] &= ~(1u << k);
     for (size_t e = 0; e < edges_.size(); ++e) {
       const int v = edges_[e].to;
       for (int k = 0; k < std::min(32, adj_offset_[v + 1] - adj_offset_[v]); ++k)
@@ -180,19 +184,19 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
 }
 
 int32_t StreetGraph::next_hop_after(int e, int i, int j) const {
+  if (i == j) return -1;
   const int32_t hop = next_hop(i, j);
-  if (e < 0 || i == j || turns_after_.empty() || edges_[e].to != i) return hop;
-  const uint32_t allowed = turns_after_[e];
+  if (turns_after_.empty()) return hop;
   int best = -1;
   int64_t best_d = 0;
   for (int k = 0; k < adj_offset_[i + 1] - adj_offset_[i]; ++k) {
+    if (!may_take(e, i, k)) continue;
     const int32_t v = adj_target_[adj_offset_[i] + k];
-    if (k < 32 && !(allowed >> k & 1u)) continue;
     if (v == hop) return hop;
     const int64_t d = static_cast<int64_t>(edges_[adj_edge_[adj_offset_[i] + k]].epochs) + distance(v, j);
     if (best < 0 || d < best_d) best = v, best_d = d;
   }
-  return best >= 0 ? best : hop;
+  return best;
 }
 
 // The first street into the junction long enough to stop on, else the longest; with turns

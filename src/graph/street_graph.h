@@ -125,13 +125,17 @@ class StreetGraph {
   // past the 32nd neighbour. The planning state is the junction; the street a taxi came by
   // decides which moves SUMO can drive without a detour around the block.
   uint32_t turns_after(int e) const { return e < 0 || turns_after_.empty() ? ~0u : turns_after_[e]; }
-  // Whether a vehicle at `node` that came by street e (-1: unknown) may take neighbour k.
+  // Whether a vehicle at `node` that came by street e (-1: unknown) may take neighbour k:
+  // with turns, a street SUMO can drive on from (never into a dead end it cannot leave),
+  // by a turn SUMO permits from e.
   bool may_take(int e, int node, int k) const {
-    return e < 0 || k >= 32 || edges_[e].to != node || (turns_after(e) >> k & 1u);
+    if (k >= 32 || turns_after_.empty()) return true;
+    if (!(enterable_[node] >> k & 1u)) return false;
+    return e < 0 || edges_[e].to != node || (turns_after_[e] >> k & 1u);
   }
   // The first node toward j from i for a vehicle that came to i by street e: next_hop(i, j)
-  // where that turn is permitted, else the permitted neighbour v of least epochs(i, v) +
-  // distance(v, j) (the lower index on ties); next_hop(i, j) if none is.
+  // where may_take allows it, else the allowed neighbour v of least epochs(i, v) +
+  // distance(v, j) (the lower index on ties); -1 if none is (or i == j).
   int32_t next_hop_after(int e, int i, int j) const;
   // Planned seconds from i to j before rounding to epochs: with turns the permitted way from
   // i's parking edge, else the sum of the path's street times.
@@ -185,6 +189,7 @@ class StreetGraph {
   std::vector<char> turn_routed_;  // n * n
   std::vector<int32_t> edge_street_;
   std::vector<uint32_t> turns_after_;  // per edge, with turns
+  std::vector<uint32_t> enterable_;    // per node, with turns: neighbours whose street is drivable on from
   // Uniform grid of node indices for nearest-node queries.
   double grid_x0_ = 0, grid_y0_ = 0, grid_cell_ = 1;
   int grid_w_ = 1, grid_h_ = 1;

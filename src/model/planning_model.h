@@ -73,4 +73,11 @@ class PlanningModel {
 // A fresh state at time 0 with agents at `nodes`, no requests.
 State initial_state(const std::vector<int32_t>& nodes);
 
+// Agent a's move toward node `target` by a street it may take (StreetGraph::next_hop_after),
+// or stay where it may take none (with turns: no permitted way on from the street it is on).
+inline Control move_toward(const StreetGraph& g, const Agent& a, int32_t target) {
+  const int32_t hop = g.next_hop_after(a.street, a.node, target);
+  return hop >= 0 ? Control::move(hop) : Control::stay();
+}
+
 }  // namespace fleetplay

@@ -74,7 +74,7 @@ void AuctionPolicy::controls(const State& state, Control* out) {
     matched_[l] = q;
     const Request& req = state.outstanding[q];
     const int32_t node = state.agents[l].node;
-    out[l] = node == req.pickup ? Control::pickup(req.id) : Control::move(g_->next_hop_after(state.agents[l].street, node, req.pickup));
+    out[l] = node == req.pickup ? Control::pickup(req.id) : move_toward(*g_, state.agents[l], req.pickup);
   }
 }
 

@@ -19,7 +19,7 @@ Control GreedyPolicy::control_for(const StreetGraph& g, const State& state, int 
     }
   }
   if (best < 0) return Control::stay();
-  return Control::move(g.next_hop_after(a.street, a.node, state.outstanding[best].pickup));
+  return move_toward(g, a, state.outstanding[best].pickup);
 }
 
 void GreedyPolicy::decide_all(const StreetGraph& g, const State& state, Control* out) {

@@ -135,7 +135,7 @@ void OraclePolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
     if (next >= services.size()) continue;
     const OracleService& s = services[next];
     if (a.node != s.pickup) {
-      out[l] = Control::move(g.next_hop_after(a.street, a.node, s.pickup));
+      out[l] = move_toward(g, a, s.pickup);
     } else if (state.time >= s.epoch && PlanningModel::pickup_index(state, s.pickup, s.request_id) >= 0) {
       out[l] = Control::pickup(s.request_id);
       ++next;

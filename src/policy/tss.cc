@@ -89,7 +89,7 @@ void TssPolicy::decide(const State& state, Rng& rng, Controls& out) {
         const int l = taxis[t];
         const Request& req = state.outstanding[q];
         const int32_t node = state.agents[l].node;
-        out[l] = node == req.pickup ? Control::pickup(req.id) : Control::move(g.next_hop_after(state.agents[l].street, node, req.pickup));
+        out[l] = node == req.pickup ? Control::pickup(req.id) : move_toward(g, state.agents[l], req.pickup);
         last_cost_ += g.distance(node, req.pickup);
         ++last_matched_;
       }

@@ -118,20 +118,11 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
     taxi_id_[l] = "taxi" + std::to_string(l);
     // A start SUMO could not leave for the rest of the city moves to the nearest junction
     // that can (same for every policy: the draw decides it).
-    int start = draw.taxi_nodes[l];
-    if (!fleet_can_reach(g.edge(in_edge_[start]).id)) {
-      int best = -1;
-      for (int v = 0; v < g.num_nodes(); ++v)
-        if ((best < 0 || g.distance(draw.taxi_nodes[l], v) < g.distance(draw.taxi_nodes[l], best)) &&
-            fleet_can_reach(g.edge(in_edge_[v]).id))
-          best = v;
-      if (best >= 0) {
-        std::fprintf(stderr, "fleetplay: warning: %s cannot start at junction %s (SUMO cannot drive from there to the "
-                     "rest of the net): starts at %s\n", taxi_id_[l].c_str(), g.node(start).id.c_str(),
-                     g.node(best).id.c_str());
-        start = best;
-      }
-    }
+    const int start = junction_to_hold_at(draw.taxi_nodes[l]);
+    if (start != draw.taxi_nodes[l])
+      std::fprintf(stderr, "fleetplay: warning: %s cannot start at junction %s (SUMO cannot drive from there to the "
+                   "rest of the net): starts at %s\n", taxi_id_[l].c_str(), g.node(draw.taxi_nodes[l]).id.c_str(),
+                   g.node(start).id.c_str());
     last_node_[l] = start;
     const GraphEdge& e = g.edge(in_edge_[start]);
     sumo_->add_taxi(taxi_id_[l], options_.vtype, e.id, parking_position(e));
@@ -197,6 +188,15 @@ void SumoWorld::sync_epoch() {
   }
 }
 
+int SumoWorld::junction_to_hold_at(int node) {
+  const StreetGraph& g = graph();
+  if (fleet_can_reach(g.edge(in_edge_[node]).id)) return node;
+  int best = -1;
+  for (int v = 0; v < g.num_nodes(); ++v)
+    if ((best < 0 || g.distance(node, v) < g.distance(node, best)) && fleet_can_reach(g.edge(in_edge_[v]).id)) best = v;
+  return best >= 0 ? best : node;
+}
+
 bool SumoWorld::fleet_can_reach(const std::string& edge) {
   const auto it = reachable_.find(edge);
   if (it != reachable_.end()) return it->second;
@@ -224,6 +224,7 @@ void SumoWorld::read_taxis() {
   // last seen: the fleet never shrinks.
   for (const std::string& id : sumo_->missing(taxi_id_)) {
     const int l = static_cast<int>(std::find(taxi_id_.begin(), taxi_id_.end(), id) - taxi_id_.begin());
+    last_node_[l] = junction_to_hold_at(last_node_[l]);  // not back into a street SUMO cannot leave
     const GraphEdge& e = g.edge(in_edge_[last_node_[l]]);
     sumo_->add_taxi(id, options_.vtype, e.id, parking_position(e));
     carrying_[l] = -1;
@@ -302,12 +303,17 @@ void SumoWorld::apply(const Controls& controls) {
     } else if (c.type == ControlType::kMove) {
       const int e = g.edge_between(a.node, c.target);
       if (e < 0) continue;
+      const std::vector<std::string> before = sumo_->route_ahead(taxi_id_[l]);
       const bool honoured = sumo_->move_and_hold(taxi_id_[l], g.edge(e).id, parking_position(g.edge(e)), streets_into_[c.target]);
-      if (honoured && detoured(a, sumo_->route_ahead(taxi_id_[l]))) {
+      const std::vector<std::string> route = honoured ? sumo_->route_ahead(taxi_id_[l]) : std::vector<std::string>();
+      if (honoured && detoured(a, before, route)) {
         ++detoured_;
-        if (options_.verbose)
-          std::fprintf(stderr, "sumo: %s drives to %s at %.0f s by a detour\n", taxi_id_[l].c_str(), g.edge(e).id.c_str(),
-                       k_ * scenario_->epoch_s);
+        if (options_.verbose) {
+          std::string way;
+          for (const std::string& street : route) way += " " + street;
+          std::fprintf(stderr, "sumo: %s drives to %s at %.0f s by a detour:%s\n", taxi_id_[l].c_str(),
+                       g.edge(e).id.c_str(), k_ * scenario_->epoch_s, way.c_str());
+        }
       }
       if (!honoured) {
         ++unhonoured_;
@@ -319,13 +325,16 @@ void SumoWorld::apply(const Controls& controls) {
   }
 }
 
-// A move is driven as asked when the taxi's route goes from where it is, by the street it
-// arrives at its junction by, straight onto the street asked for.
-bool SumoWorld::detoured(const Agent& a, const std::vector<std::string>& route) const {
-  const std::string* incoming = a.street >= 0 ? &graph().edge(a.street).id : nullptr;
-  for (size_t i = 1; i + 1 < route.size(); ++i)
-    if (!incoming || route[i] != *incoming) return true;
-  return false;
+// A move is driven as asked when the taxi's new route is its old one up to the street it
+// arrives at its junction by, then straight onto the street asked for.
+bool SumoWorld::detoured(const Agent& a, const std::vector<std::string>& before, const std::vector<std::string>& after) const {
+  if (before.empty() || after.size() < 2) return false;
+  size_t keep = 1;  // the street it is on
+  if (a.street >= 0) {
+    const auto it = std::find(before.begin(), before.end(), graph().edge(a.street).id);
+    if (it != before.end()) keep = static_cast<size_t>(it - before.begin()) + 1;
+  }
+  return after.size() != keep + 1 || !std::equal(before.begin(), before.begin() + keep, after.begin());
 }
 
 void SumoWorld::inject(const std::vector<Request>& arrivals) {

@@ -73,10 +73,13 @@ class SumoWorld : public World {
   void read_taxis();       // (a)
   void show_state(int l, const TaxiSnapshot& s);  // taxi colours in sumo-gui
   void inject(const std::vector<Request>& arrivals);  // (d)
-  bool detoured(const Agent& a, const std::vector<std::string>& route) const;
+  bool detoured(const Agent& a, const std::vector<std::string>& before, const std::vector<std::string>& after) const;
   void close_simulation();
   // Whether SUMO can drive from the hub to `edge` and back (cached per episode).
   bool fleet_can_reach(const std::string& edge);
+  // `node`, or where its parking edge is one the fleet cannot reach and leave, the nearest
+  // junction whose parking edge is (taxi starts, taxis SUMO removed).
+  int junction_to_hold_at(int node);
 
   const Scenario* scenario_;
   SumoWorldOptions options_;
