@@ -45,6 +45,7 @@ struct Uncongested {
     config.params.set("tss.samples", 30);
     config.params.set("online-play.samples", 20);  // a GNN step costs ~100 greedy steps
     config.params.set("online-play.lookahead", 4);
+    config.params.set("online-play.lookahead_s", 0);  // 4 steps in world sumo too (speed)
     config = for_world(config, world);
     scenario = build_scenario(config);
     draw = draw_episode(scenario, scenario.demand("high"), 77);

@@ -313,5 +313,25 @@ TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
   EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kNearest);
 }
 
+TEST(Rollout, TheLookaheadKeepsItsReachInTimeWithShortEpochs) {
+  const Tiny tiny(0.3);
+  PolicyEnv env = tiny.env();
+  env.params.set("rollout.samples", 10);
+  env.params.set("rollout.lookahead", 10);
+  env.params.set("rollout.threads", 1);
+  env.params.set("rollout.lookahead_s", kMinLookaheadSeconds);
+  env.epoch_s = 60;
+  EXPECT_EQ(rollout_options(env, "rollout").lookahead, 10);  // the paper's t: 240 s are 4 steps
+  env.epoch_s = 8;
+  EXPECT_EQ(rollout_options(env, "rollout").lookahead, 30);  // SUMO's epochs: 240 s ahead
+  env.params.set("rollout.lookahead_s", 0);
+  EXPECT_EQ(rollout_options(env, "rollout").lookahead, 10);
+  // Through the registry the default applies (world sumo gets 30 steps unless asked otherwise).
+  PolicyRegistry registry;
+  register_core_policies(registry);
+  const PolicyParams filled = registry.with_defaults("rollout", PolicyParams());
+  EXPECT_DOUBLE_EQ(filled.number("rollout.lookahead_s"), kMinLookaheadSeconds);
+}
+
 }  // namespace
 }  // namespace fleetplay

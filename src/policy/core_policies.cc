@@ -1,5 +1,8 @@
 #include "policy/core_policies.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "policy/auction.h"
 #include "policy/greedy.h"
 #include "policy/oracle.h"
@@ -30,6 +33,9 @@ PolicyRegistry::Factory rollout_factory(const std::string& name) {
 std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) {
   return {PolicyParamInfo::number("samples", samples, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
           PolicyParamInfo::number("lookahead", lookahead, 0, 1000, "base-policy steps t before truncation"),
+          PolicyParamInfo::number("lookahead_s", kMinLookaheadSeconds, 0, 1e6,
+                                  "at least this many seconds ahead: t = max(lookahead, lookahead_s / epoch) "
+                                  "(SUMO's 8-s epochs: 30 steps; 0: lookahead alone)"),
           PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
           PolicyParamInfo::choice("terminal", "auto", {"auto", "count", "nearest"},
                                   "cost at truncation: count (the paper's |r|), nearest (each request also waits for its "
@@ -40,6 +46,10 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   RolloutOptions o;
   o.samples = env.params.integer(name + ".samples");
   o.lookahead = env.params.integer(name + ".lookahead");
+  // Short epochs (world sumo) keep the lookahead's reach in time: 10 steps of 8 s saw too
+  // little of the future to beat greedy (BENCHMARKS.md, "Rollout with short epochs").
+  if (env.params.has(name + ".lookahead_s") && env.epoch_s > 0)
+    o.lookahead = std::max(o.lookahead, static_cast<int>(std::ceil(env.params.number(name + ".lookahead_s") / env.epoch_s - 1e-9)));
   const int threads = env.params.integer(name + ".threads");
   o.threads = threads > 0 ? threads : env.threads;
   o.certainty_equivalent =

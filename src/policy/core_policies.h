@@ -11,7 +11,7 @@
 namespace fleetplay {
 
 // The lookahead's parameters of every rollout-type policy (rollout, rollout-ce, online-play):
-// samples, lookahead, threads, terminal.
+// samples, lookahead, lookahead_s, threads, terminal.
 std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead);
 // Their values for policy `name` (threads 0: env.threads); certainty-equivalent futures when
 // `name` declares "futures" and it says so.
@@ -19,6 +19,9 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name);
 // A lookahead covering at least this many seconds keeps the paper's truncation cost under
 // `terminal = auto` (t = 10 one-minute epochs: 660 s).
 constexpr double kTerminalCountSeconds = 600;
+// The lookahead covers at least this long by default (`lookahead_s`): the paper's t = 10
+// one-minute epochs are unchanged, SUMO's 8-s epochs get 30 steps.
+constexpr double kMinLookaheadSeconds = 240;
 
 void register_core_policies(PolicyRegistry& registry);
 const PolicyRegistry& core_policies();
