@@ -33,6 +33,14 @@ struct Tiny {
     demand.dropoff = Categorical(dropoff);
   }
   BasePolicy greedy() const { return BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"); }
+  // env() with rollout's lookahead parameters set as rollout_options reads them.
+  PolicyEnv rollout_env() const {
+    PolicyEnv e = env();
+    e.params.set("rollout.samples", 10);
+    e.params.set("rollout.lookahead", 10);
+    e.params.set("rollout.threads", 1);
+    return e;
+  }
   PolicyEnv env(int horizon = 60) const {
     PolicyEnv e;
     e.model = &model;
@@ -297,10 +305,7 @@ TEST(Rollout, TheNearestTaxiTruncationCostSeesRequestsBeyondTheLookahead) {
 
 TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
   const Tiny tiny(0.3);
-  PolicyEnv env = tiny.env();
-  env.params.set("rollout.samples", 10);
-  env.params.set("rollout.lookahead", 10);
-  env.params.set("rollout.threads", 1);
+  PolicyEnv env = tiny.rollout_env();
   env.params.set("rollout.terminal", "auto");
   env.epoch_s = 60;  // 11 steps of a minute: the paper's setting
   EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kCount);
@@ -315,10 +320,7 @@ TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
 
 TEST(Rollout, TheLookaheadKeepsItsReachInTimeWithShortEpochs) {
   const Tiny tiny(0.3);
-  PolicyEnv env = tiny.env();
-  env.params.set("rollout.samples", 10);
-  env.params.set("rollout.lookahead", 10);
-  env.params.set("rollout.threads", 1);
+  PolicyEnv env = tiny.rollout_env();
   env.params.set("rollout.lookahead_s", kMinLookaheadSeconds);
   env.epoch_s = 60;
   EXPECT_EQ(rollout_options(env, "rollout").lookahead, 10);  // the paper's t: 240 s are 4 steps

@@ -240,7 +240,7 @@ TEST(TurnGraph, AMoveIsLegalOnlyWhereSumoTurnsFromTheStreetTheTaxiCameBy) {
   EXPECT_EQ(s.agents[0].street, g.edge_between(c, e));
   // Without turns (the model world's graph) every move stays legal whatever the street.
   const StreetGraph plain(parse_sumo_net(t_junction(), "t.net.xml"), turn_options(false));
-  EXPECT_EQ(plain.turns_after(plain.edge_between(w, c)), ~0u);
+  for (int k = 0; k < plain.out_degree(c); ++k) EXPECT_TRUE(plain.may_take(plain.edge_between(w, c), c, k));
   EXPECT_EQ(plain.next_hop_after(plain.edge_between(w, c), c, n), n);
 }
 

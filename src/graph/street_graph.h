@@ -120,14 +120,11 @@ class StreetGraph {
 
   // Whether distances follow the net's turns (GraphOptions::turns and the net had them).
   bool turn_aware() const { return turns_ != nullptr; }
-  // Which streets out of junction edge(e).to a vehicle that came by street e may take next:
-  // bit k for neighbour k (SUMO's permitted turns). Every bit without turns, for e < 0, and
-  // past the 32nd neighbour. The planning state is the junction; the street a taxi came by
-  // decides which moves SUMO can drive without a detour around the block.
-  uint32_t turns_after(int e) const { return e < 0 || turns_after_.empty() ? ~0u : turns_after_[e]; }
   // Whether a vehicle at `node` that came by street e (-1: unknown) may take neighbour k:
   // with turns, a street SUMO can drive on from (never into a dead end it cannot leave),
-  // by a turn SUMO permits from e.
+  // by a turn SUMO permits from e. The planning state is the junction; the street a taxi
+  // came by decides which moves SUMO can drive without a detour around the block. Always
+  // true without turns and past the 32nd neighbour.
   bool may_take(int e, int node, int k) const {
     if (k >= 32 || turns_after_.empty()) return true;
     if (!(enterable_[node] >> k & 1u)) return false;
@@ -188,7 +185,7 @@ class StreetGraph {
   std::vector<char> street_kept_;
   std::vector<char> turn_routed_;  // n * n
   std::vector<int32_t> edge_street_;
-  std::vector<uint32_t> turns_after_;  // per edge, with turns
+  std::vector<uint32_t> turns_after_;  // per edge, with turns: bit k = SUMO permits the turn onto neighbour k of its end
   std::vector<uint32_t> enterable_;    // per node, with turns: neighbours whose street is drivable on from
   // Uniform grid of node indices for nearest-node queries.
   double grid_x0_ = 0, grid_y0_ = 0, grid_cell_ = 1;
