@@ -85,6 +85,7 @@ add_library(fleetplay_core STATIC
   src/run/episode.cc
   src/run/demand_schedule.cc
   src/run/model_world.cc
+  src/run/visited_state.cc
   src/run/run_episode.cc
   src/run/evaluation.cc
   src/run/results_writer.cc

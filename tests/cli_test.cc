@@ -55,6 +55,20 @@ TEST(Cli, GenDataResumesToTheSameFileAndTrainWritesAUsableModel) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"model.toml", "pickup.net", "move.net", "learning_curves.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/model/" + f)) << f;
+  // DAgger: the states the trained network meets, labelled the same way, resumable alike and
+  // named in the header (another visitor cannot resume the file).
+  const std::string visit = gen + dir + "/visited.txt --visit gnn --param gnn.model=" + dir + "/model";
+  r = run_command(visit + " --states 6 --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(visit + " --states 12");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string visited = testing::read_file(dir + "/visited.txt");
+  EXPECT_NE(visited.find("states=visited-by-gnn model=" + dir + "/model"), std::string::npos) << visited;
+  r = run_command(bin() + " train --data " + dir + "/whole.txt " + dir + "/visited.txt --epochs 2 --out " + dir + "/model2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(visit + "2 --states 18");  // the states of another network: another job
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("labeller"), std::string::npos) << r.output;
   r = run_command(bin() + " eval --world model --policies gnn,online-play --demands high --episodes 2 --param gnn.model=" +
                   dir + "/model --param online-play.model=" + dir + "/model --param online-play.samples=20 --out " + dir +
                   "/eval");

@@ -26,6 +26,7 @@
 #include "run/demand_schedule.h"
 #include "run/model_world.h"
 #include "run/run_episode.h"
+#include "run/visited_state.h"
 #include "policy/rollout.h"
 #include "test_support.h"
 #include "util/input_error.h"
@@ -554,6 +555,45 @@ struct SwitchingRun {
   }
 };
 
+bool same_state(const State& a, const State& b) {
+  if (a.time != b.time || a.agents.size() != b.agents.size() || a.outstanding.size() != b.outstanding.size()) return false;
+  for (size_t l = 0; l < a.agents.size(); ++l) {
+    const Agent &x = a.agents[l], &y = b.agents[l];
+    if (x.node != y.node || x.transit != y.transit || x.tau != y.tau || x.dropoff != y.dropoff || x.street != y.street)
+      return false;
+  }
+  for (size_t r = 0; r < a.outstanding.size(); ++r)
+    if (a.outstanding[r].id != b.outstanding[r].id || a.outstanding[r].pickup != b.outstanding[r].pickup) return false;
+  return true;
+}
+
+TEST(VisitedState, IsTheStateTheVisitorsOwnWholeEpisodeReachesAtThatEpoch) {
+  // DAgger's states: the one at epoch k of the visitor's episode, as a whole episode under
+  // the same seed meets it (ending it at k changes nothing before), the same for the same rng.
+  const Scenario scenario = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  const DemandModel& high = scenario.demand("high");
+  GreedyPolicy greedy(*scenario.model);
+  int piled = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    Rng rng(seed), again(seed), peek(seed);
+    const uint64_t episode_seed = peek.next();
+    const int epoch = static_cast<int>(peek.below(static_cast<uint32_t>(scenario.horizon)));
+    const State visited = visited_state(scenario, high, greedy, rng);
+    EXPECT_TRUE(same_state(visited, visited_state(scenario, high, greedy, again))) << seed;
+    ASSERT_EQ(visited.time, epoch) << seed;
+    ModelWorld world(scenario);
+    DecisionLog log;
+    EpisodeOptions o;
+    o.seed = episode_seed;
+    o.observers.push_back(&log);
+    run_episode(world, greedy, draw_episode(scenario, high, episode_seed), o);
+    ASSERT_EQ(static_cast<int>(log.states.size()), scenario.horizon);
+    EXPECT_TRUE(same_state(visited, log.states[epoch])) << "seed " << seed << ", epoch " << epoch;
+    piled += visited.outstanding.size() > 2;
+  }
+  EXPECT_GT(piled, 0) << "high demand under greedy should leave several requests waiting at some epoch";
+}
+
 TEST(Switching, ALowToHighScheduleSwitchesOnceToHighAndDecidesAsEachModelsGnn) {
   SwitchingRun r;
   DecisionLog log;
@@ -609,9 +649,35 @@ TEST(ModelLibrary, ListsModelsByRateAndRefusesWhatIsNotALibrary) {
   EXPECT_EQ(library.models()[0].name, "low");
   EXPECT_EQ(library.models()[2].name, "high");
   EXPECT_EQ(library.max_per_epoch(), 6);
-  EXPECT_EQ(library.epoch_s(), 60);
+  EXPECT_EQ(library.centre_epoch_s(), 60);
   EXPECT_THROW(ModelLibrary::load(testing::source_dir() + "/models/downtown-3taxis/low"), InputError);
   EXPECT_THROW(ModelLibrary::load(testing::source_dir() + "/nets"), InputError);
+}
+
+TEST(ModelLibrary, NetworksThatDecideEvery8SecondsAreComparedByTheirPerMinuteDemand) {
+  // Trained in world sumo (gen-data --world sumo), a network decides every 8 s but its centre
+  // is the demand file's p_eta per minute: the library must bin the estimate per minute.
+  const Grid grid;
+  GnnModel m = untrained_model(grid.g, 2);
+  m.info.eta = {0.5, 0.25, 0.25};
+  m.info.epoch_s = 8;
+  m.info.eta_epoch_s = 60;
+  const std::string lib = testing::temp_dir("library_8s");
+  save_gnn_model(lib + "/low", m);
+  const GnnModel back = load_gnn_model(lib + "/low");
+  EXPECT_EQ(back.info.epoch_s, 8);
+  EXPECT_EQ(back.info.eta_epoch_s, 60);
+  EXPECT_EQ(ModelLibrary::load(lib).centre_epoch_s(), 60);
+  // A file written before eta_epoch_s counted its demand over its decision epoch; beside a
+  // per-minute centre that is a library whose demands cannot be compared.
+  save_gnn_model(lib + "/old", m);
+  std::string meta = testing::read_file(lib + "/old/model.toml");
+  const size_t at = meta.find("eta_epoch_s = 60\n");
+  ASSERT_NE(at, std::string::npos) << meta;
+  meta.erase(at, 17);
+  testing::write_file(lib + "/old/model.toml", meta);
+  EXPECT_EQ(load_gnn_model(lib + "/old").info.eta_epoch_s, 8);
+  EXPECT_THROW(ModelLibrary::load(lib), InputError);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // `fleetplay gen-data`: random states labelled by one-agent-at-a-time rollout, the training
-// data of the GNN (Fig. 2). Appends to the file, so an interrupted run resumes where it
+// data of the GNN (Fig. 2), or with --visit the states a policy meets in its own episodes
+// (DAgger: run/visited_state.h). Appends to the file, so an interrupted run resumes where it
 // stopped; state i depends only on (seed, i), so the file is the same whatever the number of
 // jobs and however often the run was interrupted.
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "policy/rollout.h"
 #include "run/run_episode.h"
 #include "run/scenario.h"
+#include "run/visited_state.h"
 #include "util/input_error.h"
 #include "util/interrupt.h"
 #include "util/output_dir.h"
@@ -34,29 +36,38 @@ namespace {
 struct GenDataOptions {
   ScenarioOptions scenario;
   std::string demand = "medium", out, world = "model";
+  std::string visit;  // empty: random states
   int64_t states = 1000;
   int jobs = 0;
   bool progress = false;
 };
 
 // Labelled state i: the same for any number of jobs, threads or ranks (its own seeds).
+// With a visitor, the state it meets (visited_state); else a random one.
 LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, const DemandModel& demand,
-                          RolloutPolicy& rollout, Controls& chosen) {
+                          RolloutPolicy& rollout, Policy* visitor, Controls& chosen) {
   LabelledState s;
   s.index = i;
   Rng state_rng(mix_seed(seed, static_cast<uint64_t>(i), 0x7374617465ull));  // "state"
   Rng policy_rng(mix_seed(seed, static_cast<uint64_t>(i), 0x6c6162656cull));  // "label"
-  s.state = random_training_state(*scenario.graph, demand, scenario.taxis, scenario.horizon, state_rng);
+  s.state = visitor ? visited_state(scenario, demand, *visitor, state_rng)
+                    : random_training_state(*scenario.graph, demand, scenario.taxis, scenario.horizon, state_rng);
   rollout.decide(s.state, policy_rng, chosen);
   s.base = rollout.last_base();
   s.chosen = chosen;
   return s;
 }
 
-std::string labeller_text(const PolicyParams& p) {
-  return "rollout samples=" + std::to_string(p.integer("rollout.samples")) +
-         " lookahead=" + std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
-         " futures=" + p.text("rollout.futures");
+// Names what made the labels and, with a visitor, the states (resuming must use the same).
+std::string labeller_text(const PolicyParams& p, const std::string& visit) {
+  std::string text = "rollout samples=" + std::to_string(p.integer("rollout.samples")) +
+                     " lookahead=" + std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
+                     " futures=" + p.text("rollout.futures");
+  if (!visit.empty()) {
+    text += " states=visited-by-" + visit;
+    if (p.has(visit + ".model")) text += " model=" + p.text(visit + ".model");
+  }
+  return text;
 }
 
 // Rank 0 of mpirun: hands out blocks of states from `have` on, writes the blocks in order
@@ -104,8 +115,14 @@ int gen_data(const GenDataOptions& o) {
   if (env.params.text("rollout.base") != "greedy")
     throw InputError("gen-data labels with rollout over the greedy base policy (the GNN's features give the later agents "
                      "greedy controls); rollout.base=" + env.params.text("rollout.base") + " is not supported");
-  const TrainingDataHeader header =
-      training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon, labeller_text(env.params), config.seed);
+  const TrainingDataHeader header = training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon,
+                                                         labeller_text(env.params, o.visit), config.seed);
+  // The visitor of --visit, one per labelling job (policies are not shared between threads).
+  auto make_visitor = [&]() -> std::unique_ptr<Policy> {
+    if (o.visit.empty()) return nullptr;
+    return registry.make(o.visit, policy_env(scenario, *scenario.model, demand, 1));
+  };
+  if (!o.visit.empty()) make_visitor();  // an unknown policy or a model of another map fails here, once
 
   // Under mpirun: the ranks label blocks of states; rank 0 owns the file and writes them in
   // order. A rank labels one state at a time with one thread (the ranks are the jobs).
@@ -113,13 +130,14 @@ int gen_data(const GenDataOptions& o) {
   if (farm && o.jobs > 0)
     throw InputError("--jobs under mpirun: each rank labels with one thread and the ranks are the jobs (mpirun -np N); drop --jobs");
   constexpr int64_t kStatesPerJob = 16;  // a message per 16 states: their labelling dwarfs it
-  std::unique_ptr<Policy> farm_policy;
+  std::unique_ptr<Policy> farm_policy, farm_visitor;
   auto farm_work = [&](long first) {
-    if (!farm_policy) farm_policy = registry.make("rollout", env);
+    if (!farm_policy) farm_policy = registry.make("rollout", env), farm_visitor = make_visitor();
     Controls chosen;
     std::string records;
     for (int64_t i = first; i < std::min<int64_t>(first + kStatesPerJob, o.states); ++i)
-      records += format_record(label_state(i, config.seed, scenario, demand, *dynamic_cast<RolloutPolicy*>(farm_policy.get()), chosen));
+      records += format_record(label_state(i, config.seed, scenario, demand, *dynamic_cast<RolloutPolicy*>(farm_policy.get()),
+                                           farm_visitor.get(), chosen));
     return records;
   };
   if (farm && farm->rank() != 0) {
@@ -176,9 +194,10 @@ int gen_data(const GenDataOptions& o) {
     try {
       const std::unique_ptr<Policy> policy = registry.make("rollout", env);
       auto* rollout = dynamic_cast<RolloutPolicy*>(policy.get());
+      const std::unique_ptr<Policy> visitor = make_visitor();
       Controls chosen;
       for (int64_t i; !interrupted() && (i = next.fetch_add(1)) < o.states;) {
-        const LabelledState s = label_state(i, config.seed, scenario, demand, *rollout, chosen);
+        const LabelledState s = label_state(i, config.seed, scenario, demand, *rollout, visitor.get(), chosen);
         int64_t l = 0, p = 0, mv = 0;
         for (int a = 0; a < scenario.taxis; ++a)
           if (s.state.agents[a].available()) {
@@ -253,6 +272,10 @@ Command add_gen_data_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "data file; appended to and resumed when it exists")->required();
   cmd->add_option("--world", o->world, "whose planning model: model (the config's [scenario] epochs) or sumo ([sumo] epochs)")
       ->check(CLI::IsMember({"model", "sumo"}));
+  cmd->add_option("--visit", o->visit,
+                  "label the states POLICY meets in its own model-world episodes (at a decision epoch uniform in "
+                  "[0, horizon); --horizon sets how long they run) instead of random states: DAgger, e.g. --visit gnn "
+                  "--param gnn.model=DIR to teach a network the states it gets itself into");
   cmd->add_option("--jobs", o->jobs, "labelling threads (default: every core)")->check(CLI::Range(1, 256));
   cmd->add_flag("--progress", o->progress, "progress line even when stderr is not a terminal");
   cmd->footer("The labels' rollout is set like any policy: --param rollout.samples=N, rollout.lookahead=T.");

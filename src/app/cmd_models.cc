@@ -28,8 +28,8 @@ int list_library(const ModelsOptions& o) {
   const LogBase base = parse_log_base(o.log);
   const int b = library.max_per_epoch();
   const double theta = q_valid_radius(b, o.q, o.x, base);
-  std::printf("library %s: %zu models, epochs of %g s, B = %d\n", library.dir().c_str(), library.models().size(),
-              library.epoch_s(), b);
+  std::printf("library %s: %zu models, demand counted per %g s, B = %d\n", library.dir().c_str(), library.models().size(),
+              library.centre_epoch_s(), b);
   std::printf("q-valid radius theta = %.4f  ((B + 0.75)(-%s(1-q)/X + 2 sqrt(-%s(1-q)/X)), q = %g, X = %g)\n\n", theta,
               log_base_name(base), log_base_name(base), o.q, o.x);
   std::printf("%-12s %-10s %9s %9s %9s %8s  %s\n", "model", "demand", "E[eta]*60", "req/hour", "pickup", "move", "map, taxis, trained");

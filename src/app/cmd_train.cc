@@ -132,6 +132,7 @@ int train(TrainCommandOptions o) {
   for (const DemandModel& d : scenario.demands)
     if (d.name == demand_name) {
       info.eta = d.eta.probabilities();
+      info.eta_epoch_s = d.epoch_s;
       info.requests_per_hour = d.requests_per_hour();
     }
   info.data = files;

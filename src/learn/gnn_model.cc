@@ -74,7 +74,8 @@ void save_gnn_model(const std::string& dir, const GnnModel& model) {
   t << "demand_name = " << quoted(i.demand_name) << "\nepoch_s = " << i.epoch_s
     << "\nrequests_per_hour = " << i.requests_per_hour << "\neta = [";
   for (size_t k = 0; k < i.eta.size(); ++k) t << (k ? ", " : "") << i.eta[k];
-  t << "]\ndata = " << quoted(i.data) << "\nsamples = " << i.samples << "\ntraining = " << quoted(i.training) << "\n";
+  t << "]\neta_epoch_s = " << i.eta_epoch_s;
+  t << "\ndata = " << quoted(i.data) << "\nsamples = " << i.samples << "\ntraining = " << quoted(i.training) << "\n";
   t << std::setprecision(6) << "pickup_accuracy = " << i.pickup_accuracy << "\nmove_accuracy = " << i.move_accuracy << "\n";
   t << "created = " << quoted(i.created) << "\n";
   t << "pickup_architecture = " << quoted(model.pickup.architecture().describe()) << "\n";
@@ -143,6 +144,9 @@ GnnModel load_gnn_model(const std::string& dir) {
     if (!p || !(*p >= 0 && *p <= 1)) throw InputError(meta + ": 'eta' must hold probabilities in [0, 1]");
     i.eta.push_back(*p);
   }
+  // Older files decided and counted over the same epoch.
+  i.eta_epoch_s = t.contains("eta_epoch_s") ? number("eta_epoch_s") : i.epoch_s;
+  if (!(i.epoch_s > 0) || !(i.eta_epoch_s > 0)) throw InputError(meta + ": 'epoch_s' and 'eta_epoch_s' must be positive");
   i.data = text("data");
   i.samples = integer("samples");
   i.training = text("training");

@@ -21,8 +21,12 @@ struct GnnModelInfo {
   int nodes = 0, agents = 0;
   int feature_layout = 0;
   std::string demand_name;
-  double epoch_s = 60;
+  double epoch_s = 60;      // the decision epoch the labels were made at
   std::vector<double> eta;  // p_eta over {0..B} of the demand the labels were made with
+  // The epoch eta counts requests over: the demand file's (a minute), also for a model that
+  // decides every 8 s in world sumo, so that libraries compare demands per minute as Sec.
+  // III-C does (per 8 s every hour's p_eta is nearly all 0 and 1, closer than theta).
+  double eta_epoch_s = 60;
   double requests_per_hour = 0;
   std::string data;         // the training-data files
   int64_t samples = 0;      // labelled (state, agent) pairs used

@@ -25,9 +25,9 @@ ModelLibrary ModelLibrary::load(const std::string& dir) {
   if (library.models_.empty()) throw InputError(dir + ": the model library holds no model (DIR/NAME/model.toml)");
   const LibraryModel& first = library.models_.front();
   for (const auto& m : library.models_)
-    if (std::abs(m.model->info.epoch_s - first.model->info.epoch_s) > 1e-9)
+    if (std::abs(m.model->info.eta_epoch_s - first.model->info.eta_epoch_s) > 1e-9)
       throw InputError(dir + ": models " + first.name + " and " + m.name + " count requests over different epochs (" +
-                       std::to_string(first.model->info.epoch_s) + " s and " + std::to_string(m.model->info.epoch_s) +
+                       std::to_string(first.model->info.eta_epoch_s) + " s and " + std::to_string(m.model->info.eta_epoch_s) +
                        " s): their demands cannot be compared");
   std::stable_sort(library.models_.begin(), library.models_.end(), [](const LibraryModel& a, const LibraryModel& b) {
     return a.model->info.requests_per_hour < b.model->info.requests_per_hour;

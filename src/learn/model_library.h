@@ -21,13 +21,15 @@ struct LibraryModel {
 
 class ModelLibrary {
  public:
-  // Throws InputError naming the folder when it holds no model, or models trained with
-  // different epoch lengths (their p_eta would count requests over different times).
+  // Throws InputError naming the folder when it holds no model, or models whose p_eta count
+  // requests over different epoch lengths (they could not be compared).
   static ModelLibrary load(const std::string& dir);
 
   const std::string& dir() const { return dir_; }
   const std::vector<LibraryModel>& models() const { return models_; }
-  double epoch_s() const { return models_.front().model->info.epoch_s; }
+  // The epoch the centres count requests over (GnnModelInfo::eta_epoch_s), not the one the
+  // networks decide at.
+  double centre_epoch_s() const { return models_.front().model->info.eta_epoch_s; }
   // B: the largest support of the centres, minus one.
   int max_per_epoch() const;
   // Index of `name`, or -1.

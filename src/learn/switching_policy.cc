@@ -72,7 +72,7 @@ SwitchingPolicy::SwitchingPolicy(const PolicyEnv& env, std::shared_ptr<const Mod
       library_(std::move(library)),
       options_(options),
       initial_(initial_model(*library_, *env.demand, options.initial)),
-      switcher_(centres(*library_), names(*library_), library_->epoch_s(), switcher_options(*library_, options)) {
+      switcher_(centres(*library_), names(*library_), library_->centre_epoch_s(), switcher_options(*library_, options)) {
   if (!options.hourly_eta.empty()) {
     const std::vector<std::vector<double>> hourly = options.hourly_eta;
     const double clock = options.clock_s;
@@ -169,12 +169,12 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
                      "); build one (tools/build_model_library.sh CONFIG K STATES DIR) and pass --param "
                      "switching.library=DIR");
   std::shared_ptr<const ModelLibrary> library = load_once<ModelLibrary>(dir, ModelLibrary::load);
-  if (std::abs(library->epoch_s() - 60.0) > 1e-9) {
+  if (std::abs(library->centre_epoch_s() - 60.0) > 1e-9) {
     // The options count minutes; the estimate bins by the library's epoch.
     if (!o.hourly_eta.empty())
       throw InputError("switching.forecast: the library " + dir + " counts requests per " +
-                       std::to_string(library->epoch_s()) + " s, the forecast's hourly models per minute");
-    const double per_minute = 60.0 / library->epoch_s();
+                       std::to_string(library->centre_epoch_s()) + " s, the forecast's hourly models per minute");
+    const double per_minute = 60.0 / library->centre_epoch_s();
     o.rule.window_epochs = std::max(1, static_cast<int>(std::lround(o.rule.window_epochs * per_minute)));
     o.rule.confirm_epochs *= per_minute;
     o.rule.hold_epochs *= per_minute;
