@@ -246,3 +246,37 @@ TEST(TurnGraph, AMoveIsLegalOnlyWhereSumoTurnsFromTheStreetTheTaxiCameBy) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// With turns, distances are the permitted ways from each junction's parking edge and next
+// hops the street graph's paths: they need not chain (from the next junction the way can be
+// shorter than what is left of the first one's). A passenger trip in the planning model once
+// put the taxi on the next street for dist(i, d) - dist(hop, d) - 1 epochs, which went
+// negative there: the taxi was never free again in rollout's lookahead (world sumo).
+TEST(TurnGraph, APassengerTripEndsWithTheTaxiFreeFromEveryJunctionToEveryOther) {
+  for (bool dead_end : {false, true}) {
+    const StreetGraph g(parse_sumo_net(t_junction(dead_end), "t.net.xml"), turn_options());
+    const PlanningModel model(g);
+    for (int i = 0; i < g.num_nodes(); ++i)
+      for (int d = 0; d < g.num_nodes(); ++d) {
+        if (i == d || g.distance(i, d) >= StreetGraph::kUnreachable) continue;
+        State s = initial_state({i});
+        s.agents[0].tau = g.distance(i, d);
+        s.agents[0].dropoff = d;
+        const Control stay = Control::stay();
+        int epochs = 0;
+        while (!s.agents[0].available() && epochs < 10 * g.distance(i, d) + 100) {
+          model.step(s, &stay, nullptr, 0, nullptr);
+          ++epochs;
+          ASSERT_GE(s.agents[0].transit, 0) << g.node(i).id << " -> " << g.node(d).id << " at epoch " << epochs;
+        }
+        EXPECT_TRUE(s.agents[0].available()) << g.node(i).id << " -> " << g.node(d).id;
+        EXPECT_EQ(epochs, g.distance(i, d)) << g.node(i).id << " -> " << g.node(d).id << ": the trip takes tau";
+      }
+  }
+}
+
+}  // namespace
+}  // namespace fleetplay

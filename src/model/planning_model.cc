@@ -1,5 +1,7 @@
 #include "model/planning_model.h"
 
+#include <algorithm>
+
 namespace fleetplay {
 
 int PlanningModel::pickup_index(const State& state, int node, int32_t request_id) {
@@ -25,11 +27,24 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
         --a.transit;
       } else {
         const int32_t h = g.next_hop(a.node, a.dropoff);
-        a.transit = g.distance(a.node, a.dropoff) - g.distance(h, a.dropoff) - 1;
+        // Without turns the distances chain along next hops and this is the street's time.
+        // With turns they need not (distances are the permitted ways from each junction's
+        // parking edge, next hops the street graph's paths): the difference can be 0 or
+        // negative, and a negative transit would never count down.
+        a.transit = std::max<int32_t>(0, g.distance(a.node, a.dropoff) - g.distance(h, a.dropoff) - 1);
         a.street = g.edge_between(a.node, h);
         a.node = h;
       }
-      if (--a.tau == 0) a.dropoff = -1;
+      if (--a.tau == 0) {
+        // The trip ends at its dropoff after tau epochs, as planned. Without turns the hops
+        // have brought the taxi there; with turns they may not have.
+        if (a.node != a.dropoff || a.transit > 0) {
+          a.node = a.dropoff;
+          a.transit = 0;
+          a.street = g.parking_edge(a.dropoff);
+        }
+        a.dropoff = -1;
+      }
       continue;
     }
     if (a.transit > 0) {  // empty, still on an edge
