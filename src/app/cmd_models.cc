@@ -36,7 +36,7 @@ int list_library(const ModelsOptions& o) {
   for (const auto& m : library.models()) {
     const GnnModelInfo& i = m.model->info;
     std::printf("%-12s %-10s %9.3f %9.1f %9.3f %8.3f  %s, %d taxis, %s\n", m.name.c_str(), i.demand_name.c_str(),
-                i.requests_per_hour * i.epoch_s / 60.0, i.requests_per_hour, i.pickup_accuracy, i.move_accuracy,
+                i.requests_per_hour * i.eta_epoch_s / 60.0, i.requests_per_hour, i.pickup_accuracy, i.move_accuracy,
                 i.map_name.c_str(), i.agents, i.created.c_str());
   }
   std::printf("\nW1 between centres (requests per epoch; * = farther apart than 2 theta: disjoint sets)\n%-12s", "");
