@@ -28,6 +28,11 @@ TEST(ScenarioConfig, DefaultScenarioLoads) {
   EXPECT_EQ(s.demands.size(), 3u);
   EXPECT_NEAR(s.demand("high").requests_per_hour(), 25, 1e-9);
   EXPECT_THROW(s.demand("extreme"), InputError);
+  // The paper's model drops passengers off at once; world sumo plans with SUMO's stop.
+  EXPECT_EQ(s.model->dropoff_epochs(), 0);
+  const ScenarioConfig sumo = for_world(c, "sumo");
+  EXPECT_EQ(sumo.dropoff_s, 60);
+  EXPECT_EQ(build_scenario(sumo).model->dropoff_epochs(), 8);  // 60 s in epochs of 8 s
 }
 
 TEST(ScenarioConfig, ErrorsNameFileLineKeyAndExpectation) {
@@ -56,6 +61,9 @@ TEST(ScenarioConfig, ErrorsNameFileLineKeyAndExpectation) {
 
   e = error_of("[scenario]\n" + net);
   EXPECT_NE(e.find("needs demand"), std::string::npos) << e;
+
+  e = error_of("[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n[sumo]\ndropoff_s = -5\n");
+  EXPECT_NE(e.find("sumo.dropoff_s"), std::string::npos) << e;
 }
 
 TEST(ScenarioConfig, ParamOverridesAreChecked) {

@@ -111,6 +111,37 @@ TEST_F(ModelTest, TripToTheSameNodeEndsAtOnce) {
   EXPECT_TRUE(s.agents[0].available());
 }
 
+// SUMO's taxis stop at each dropoff (device.taxi.dropOffDuration): a model with a dwell of
+// 3 epochs drives the 2 epochs to node 8, then stands there 3 more before it is free.
+TEST_F(ModelTest, ADropoffDwellKeepsTheTaxiAtItsDropoffBeforeItIsFree) {
+  const PlanningModel dwelling(g, 3);
+  State s = initial_state({4});
+  dwelling.step(s, {Control::stay()}, {req(4, 8)});
+  dwelling.step(s, {Control::pickup()}, {});
+  EXPECT_EQ(s.agents[0].tau, 2 + 3);
+  dwelling.step(s, {Control::stay()}, {});
+  EXPECT_EQ(s.agents[0].node, g.next_hop(4, 8));
+  dwelling.step(s, {Control::stay()}, {});
+  EXPECT_EQ(s.agents[0].node, 8);
+  for (int k = 0; k < 2; ++k) {
+    dwelling.step(s, {Control::move(7)}, {});  // ignored: still dropping off
+    EXPECT_EQ(s.agents[0].node, 8);
+    EXPECT_FALSE(s.agents[0].available());
+  }
+  dwelling.step(s, {Control::stay()}, {});
+  EXPECT_TRUE(s.agents[0].available());
+  EXPECT_EQ(s.agents[0].node, 8);
+  EXPECT_EQ(s.agents[0].dropoff, -1);
+  // A trip to the node it boards at is the dwell alone.
+  State t = initial_state({4});
+  dwelling.step(t, {Control::stay()}, {req(4, 4)});
+  dwelling.step(t, {Control::pickup()}, {});
+  EXPECT_EQ(t.agents[0].tau, 3);
+  for (int k = 0; k < 3; ++k) dwelling.step(t, {Control::stay()}, {});
+  EXPECT_TRUE(t.agents[0].available());
+  EXPECT_EQ(t.agents[0].node, 4);
+}
+
 TEST_F(ModelTest, LegalControls) {
   State s = initial_state({4});
   Controls u;

@@ -196,7 +196,8 @@ ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistr
     else r.fail(*t->get("edge_time"), "edge_time", "expected \"one-epoch\" or \"free-flow\", got \"" + edge_time + "\"");
     r.number("refresh_edge_times_s", c.sumo.refresh_edge_times_s, 0, 1e6);
     r.boolean("turns", c.sumo.turns);
-    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time, refresh_edge_times_s, turns");
+    r.number("dropoff_s", c.sumo.dropoff_s, 0, 3600);
+    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time, refresh_edge_times_s, turns, dropoff_s");
   }
   if (const toml::table* t = top.table("run")) {
     TableReader r(*t, path, "run");
@@ -260,6 +261,7 @@ ScenarioConfig for_world(const ScenarioConfig& config, const std::string& world)
   c.epoch_s = config.sumo.epoch_s;
   c.edge_time = config.sumo.edge_time;
   c.turns = config.sumo.turns;
+  c.dropoff_s = config.sumo.dropoff_s;
   return c;
 }
 
@@ -306,7 +308,8 @@ Scenario build_scenario(const ScenarioConfig& c) {
   options.turns = c.turns;
   auto graph = std::make_shared<StreetGraph>(named_by(c, "scenario.net", [&] { return load_street_graph(c.net, options); }));
   s.graph = graph;
-  s.model = std::make_shared<PlanningModel>(*graph);
+  s.dropoff_s = c.dropoff_s;
+  s.model = std::make_shared<PlanningModel>(*graph, dropoff_epochs(c.dropoff_s, c.epoch_s));
   if (!c.demand_file.empty()) {
     std::vector<DemandModel> all = named_by(c, "demand.file", [&] { return read_demand_file(c.demand_file, *graph); });
     // Every model of the file can be asked for by name (--demand h07); the levels are the

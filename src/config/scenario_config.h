@@ -28,6 +28,7 @@ struct ScenarioConfig {
   std::string vehicle_class = "taxi";
   double min_kept_fraction = 0.5;
   bool turns = false;  // GraphOptions::turns; world sumo sets it from [sumo] turns
+  double dropoff_s = 0;  // a taxi's stop at each dropoff (the paper's model: none); world sumo: [sumo] dropoff_s
   // Demand: a demand file, or synthetic levels (requests per hour) on the graph.
   std::string demand_file;
   std::vector<std::string> demand_levels;  // the file's default levels (run, eval); empty = all
@@ -47,6 +48,10 @@ struct ScenarioConfig {
     // route files (background traffic), else 0
     double refresh_edge_times_s = -1;
     bool turns = true;  // plan with the net's lane connections (GraphOptions::turns)
+    // How long a taxi stops at a dropoff for its passenger to pay and alight: fleetplay sets
+    // SUMO's device.taxi.dropOffDuration of the taxi type to it and plans with it. SUMO's own
+    // default is 60 s.
+    double dropoff_s = 60;
   } sumo;
   // Defaults for `run` and `eval`.
   std::string world = "model";

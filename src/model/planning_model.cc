@@ -15,11 +15,21 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
                         int num_arrivals, std::vector<PickupEvent>* pickups) const {
   const StreetGraph& g = *graph_;
   const int m = static_cast<int>(state.agents.size());
+  // Without turns the hops bring a passenger's taxi to its dropoff in tau epochs; with turns
+  // they may not have: the trip still ends there, as planned.
+  auto put_at_dropoff = [&g](Agent& a) {
+    if (a.node == a.dropoff && a.transit == 0) return;
+    a.node = a.dropoff;
+    a.transit = 0;
+    a.street = g.parking_edge(a.dropoff);
+  };
   for (int l = 0; l < m; ++l) {
     Agent& a = state.agents[l];
     if (a.tau > 0) {  // carrying a passenger along the shortest path
-      if (a.transit == 0 && a.node == a.dropoff) {
-        // Already there (a trip time estimated from outside, e.g. SUMO, ran longer): wait.
+      if (a.tau <= dropoff_epochs_ || (a.transit == 0 && a.node == a.dropoff)) {
+        // At the dropoff: its dwell, or a trip time estimated from outside (e.g. SUMO) that
+        // ran longer than the drive.
+        put_at_dropoff(a);
         if (--a.tau == 0) a.dropoff = -1;
         continue;
       }
@@ -36,13 +46,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
         a.node = h;
       }
       if (--a.tau == 0) {
-        // The trip ends at its dropoff after tau epochs, as planned. Without turns the hops
-        // have brought the taxi there; with turns they may not have.
-        if (a.node != a.dropoff || a.transit > 0) {
-          a.node = a.dropoff;
-          a.transit = 0;
-          a.street = g.parking_edge(a.dropoff);
-        }
+        put_at_dropoff(a);
         a.dropoff = -1;
       }
       continue;
@@ -64,7 +68,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
       if (i >= 0) {
         const Request r = state.outstanding[i];
         state.outstanding.erase(state.outstanding.begin() + i);
-        a.tau = g.distance(a.node, r.dropoff);
+        a.tau = g.distance(a.node, r.dropoff) + dropoff_epochs_;
         a.dropoff = a.tau > 0 ? r.dropoff : -1;
         if (pickups) pickups->push_back({l, r});
       }

@@ -6,6 +6,9 @@
 //     node; the boarding takes this epoch, then tau = d(node, dropoff)), move to a
 //     neighbour (taking the edge's epochs), or stay; busy agents advance one epoch along
 //     the shortest path to their dropoff (tau counts down), agents on an edge advance;
+//     a model with a drop-off dwell (SUMO's taxis stop dropoff_epochs at the dropoff to let
+//     the passenger pay and alight) adds it to every trip: tau = d(node, dropoff) + dwell,
+//     the last dwell epochs spent standing at the dropoff;
 //  2. the epoch's new requests join the outstanding list;
 //  3. the stage cost is g_k = |r_k| after 1 and 2: a request counts in the epoch it
 //     arrives and in every later epoch until it is picked up, so sum_k g_k is the total
@@ -28,9 +31,12 @@ struct PickupEvent {
 
 class PlanningModel {
  public:
-  explicit PlanningModel(const StreetGraph& graph) : graph_(&graph) {}
+  // dropoff_epochs: the dwell at each dropoff (0 in the paper's model).
+  explicit PlanningModel(const StreetGraph& graph, int dropoff_epochs = 0)
+      : graph_(&graph), dropoff_epochs_(dropoff_epochs) {}
 
   const StreetGraph& graph() const { return *graph_; }
+  int dropoff_epochs() const { return dropoff_epochs_; }
 
   // Applies `controls` (one per agent) and the arrivals (their ids are assigned here from
   // state.next_request_id), advances state.time, and returns the stage cost |r_k|.
@@ -68,6 +74,7 @@ class PlanningModel {
 
  private:
   const StreetGraph* graph_;
+  int dropoff_epochs_;
 };
 
 // A fresh state at time 0 with agents at `nodes`, no requests.

@@ -9,7 +9,8 @@
 namespace fleetplay {
 
 OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
-                       const std::vector<std::vector<Request>>& arrivals, int horizon, double time_limit_s) {
+                       const std::vector<std::vector<Request>>& arrivals, int horizon, double time_limit_s,
+                       int dropoff_epochs) {
   const int m = static_cast<int>(starts.size()), N = horizon;
   std::vector<Request> req;
   for (const auto& step : arrivals)
@@ -56,7 +57,7 @@ OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
       out.emplace_back();
       in.emplace_back();
       serve_cols[j].push_back(arc(at, after, -static_cast<double>(N - t), 1, j, t));
-      fan_out(after, req[j].dropoff, t + 1 + g.distance(req[j].pickup, req[j].dropoff));
+      fan_out(after, req[j].dropoff, t + 1 + g.distance(req[j].pickup, req[j].dropoff) + dropoff_epochs);
     }
   for (int v = 0; v < static_cast<int>(out.size()); ++v) {
     std::vector<int> cols;
@@ -113,7 +114,7 @@ void OraclePolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
   if (!planned_) {
     std::vector<int32_t> starts;
     for (const Agent& a : initial_.agents) starts.push_back(a.node);
-    plan_ = plan_oracle(model_->graph(), starts, future_.arrivals, horizon_, time_limit_s_);
+    plan_ = plan_oracle(model_->graph(), starts, future_.arrivals, horizon_, time_limit_s_, model_->dropoff_epochs());
     next_service_.assign(starts.size(), 0);
     planned_ = true;
     if (!plan_.optimal)

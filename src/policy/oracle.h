@@ -32,9 +32,11 @@ struct OraclePlan {
   std::vector<std::vector<OracleService>> services;
 };
 
-// Plans the episode for taxis starting at `starts` and the given arrivals.
+// Plans the episode for taxis starting at `starts` and the given arrivals; a taxi is free
+// again dropoff_epochs after reaching each dropoff (PlanningModel::dropoff_epochs).
 OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
-                       const std::vector<std::vector<Request>>& arrivals, int horizon, double time_limit_s);
+                       const std::vector<std::vector<Request>>& arrivals, int horizon, double time_limit_s,
+                       int dropoff_epochs = 0);
 
 class OraclePolicy : public Policy {
  public:

@@ -2,6 +2,7 @@
 // A scenario: street graph + fleet + demand levels + horizon + policy parameters
 // (DESIGN, Data flow). Built from a ScenarioConfig (src/config/) after command-line
 // overrides are applied.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -21,6 +22,7 @@ struct Scenario {
   int taxis = 3;
   int horizon = 60;  // N, decision epochs per episode
   double epoch_s = 60;
+  double dropoff_s = 0;  // each dropoff's stop; the planning model's dwell is it in whole epochs
   std::vector<DemandModel> demands;  // every model of the demand file (or the synthetic levels)
   std::vector<std::string> levels;   // demand.levels: the default ones (empty: all)
   PolicyParams params;
@@ -30,5 +32,10 @@ struct Scenario {
   // The default levels (demand.levels), else every model's name.
   std::vector<std::string> demand_names() const;
 };
+
+// Epochs a stop of `dropoff_s` keeps a taxi: it is free at the first decision after it.
+inline int dropoff_epochs(double dropoff_s, double epoch_s) {
+  return dropoff_s <= 0 ? 0 : static_cast<int>(std::ceil(dropoff_s / epoch_s - 1e-9));
+}
 
 }  // namespace fleetplay

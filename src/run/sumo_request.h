@@ -14,6 +14,7 @@ namespace fleetplay {
 struct LiveRequest {
   Request request;
   std::string person;
+  int dropoff_edge = -1;  // the street it rides to (ride_edges)
   double injected_s = 0;
   bool rejected = false;
   std::string reservation;  // SUMO's reservation id once seen

@@ -48,7 +48,7 @@ SumoWorld::SumoWorld(const Scenario& scenario, const SumoWorldOptions& options)
   // times follow SUMO's current travel times.
   if (options.refresh_edge_times_s > 0) {
     live_graph_ = std::make_unique<StreetGraph>(*scenario.graph);
-    live_model_ = std::make_unique<PlanningModel>(*live_graph_);
+    live_model_ = std::make_unique<PlanningModel>(*live_graph_, scenario.model->dropoff_epochs());
   }
 }
 
@@ -94,14 +94,24 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
     if (e != in_edge_[g.edge(e).to]) streets_into_[g.edge(e).to].push_back(g.edge(e).id);
   mean_speed_ = 0;
   for (const auto& e : g.edges()) mean_speed_ += e.speed_ms / g.num_edges();
-  // A vType without the parameter has SUMO's default drop-off duration, 0 here.
-  dropoff_s_ = 0;
-  try {
-    dropoff_s_ = std::atof(sumo_->vtype_parameter(options_.vtype, "device.taxi.dropOffDuration").c_str());
-  } catch (const SumoError& e) {
-    // Said, not swallowed: trip times would then leave out the drop-off.
-    std::fprintf(stderr, "fleetplay: warning: cannot read vType %s's device.taxi.dropOffDuration (%s); planning "
-                 "with a drop-off of 0 s\n", options_.vtype.c_str(), e.what());
+  // SUMO's taxis stop at each dropoff for device.taxi.dropOffDuration (SUMO's default 60 s:
+  // "pay and collect bags"); the planning model plans with the scenario's, so SUMO is told it.
+  {
+    const std::string key = "device.taxi.dropOffDuration";
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", scenario_->dropoff_s);
+    std::string own;
+    try {
+      own = sumo_->vtype_parameter(options_.vtype, key);
+    } catch (const SumoError&) {
+      // read only to say that it is overridden
+    }
+    if (!own.empty() && std::abs(std::atof(own.c_str()) - scenario_->dropoff_s) > 1e-9 && !dropoff_noted_) {
+      std::fprintf(stderr, "fleetplay: note: vType %s has %s = %s; fleetplay sets it to [sumo] dropoff_s = %s and plans with it\n",
+                   options_.vtype.c_str(), key.c_str(), own.c_str(), value);
+      dropoff_noted_ = true;
+    }
+    sumo_->set_vtype_parameter(options_.vtype, key, value);
   }
   // The hub: a street of the busiest junction. SUMO can drive between two streets when both
   // reach it and are reached from it (its strongly connected part, turn restrictions and
@@ -128,6 +138,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
     sumo_->add_taxi(taxi_id_[l], options_.vtype, e.id, parking_position(e));
   }
   carrying_.assign(m, -1);
+  dropping_since_s_.assign(m, -1);
   requests_ = SumoRequests();
   k_ = 0;
   synced_epoch_ = -1;
@@ -217,6 +228,7 @@ const State& SumoWorld::observe() {
 void SumoWorld::read_taxis() {
   const StreetGraph& g = graph();
   const double epoch = scenario_->epoch_s;
+  const double now = k_ * epoch;
   const int m = scenario_->taxis;
   state_.time = k_;
   state_.agents.assign(m, Agent());
@@ -228,6 +240,7 @@ void SumoWorld::read_taxis() {
     const GraphEdge& e = g.edge(in_edge_[last_node_[l]]);
     sumo_->add_taxi(id, options_.vtype, e.id, parking_position(e));
     carrying_[l] = -1;
+    dropping_since_s_[l] = -1;
     ++teleports_;
     std::fprintf(stderr, "fleetplay: warning: SUMO removed %s at %.0f s (its route ended); put back at junction %s\n",
                  id.c_str(), k_ * epoch, g.node(last_node_[l]).id.c_str());
@@ -247,9 +260,19 @@ void SumoWorld::read_taxis() {
     const double seconds_left = s.remaining_route_m / (0.8 * mean_speed_);
     const int epochs_left = static_cast<int>(std::lround(seconds_left / epoch));
     if (s.taxi_state != 0 && carrying_[l] >= 0) {
-      const Request& r = requests_.live[carrying_[l]].request;
-      a.dropoff = r.dropoff;
-      a.tau = std::max({1, epochs_left + static_cast<int>(std::ceil(dropoff_s_ / epoch)), g.distance(a.node, r.dropoff)});
+      const LiveRequest& q = requests_.live[carrying_[l]];
+      a.dropoff = q.request.dropoff;
+      // The drive to the dropoff and then its whole stop, or, standing there, what is left of it.
+      double stop_left_s = scenario_->dropoff_s;
+      int drive = std::max(epochs_left, g.distance(a.node, a.dropoff));
+      if (s.stopped && (s.taxi_state & 2) && s.edge == g.edge(q.dropoff_edge).id) {
+        if (dropping_since_s_[l] < 0) dropping_since_s_[l] = now;
+        stop_left_s = std::max(0.0, scenario_->dropoff_s - (now - dropping_since_s_[l]));
+        drive = 0;
+      } else {
+        dropping_since_s_[l] = -1;
+      }
+      a.tau = std::max(1, drive + dropoff_epochs(stop_left_s, epoch));
     } else if (s.taxi_state != 0 || (!s.stopped && seconds_left > epoch)) {
       // Driving to a move target it will not reach this epoch (or finishing a ride we lost
       // track of).
@@ -258,6 +281,7 @@ void SumoWorld::read_taxis() {
       // Parked, or reaching its target within this epoch: free to decide now, so a taxi
       // going on passes the junction without stopping.
       carrying_[l] = -1;
+      dropping_since_s_[l] = -1;
     }
     last_node_[l] = a.node;
     if (options_.gui || !options_.connect.empty()) show_state(l, s);
@@ -350,6 +374,7 @@ void SumoWorld::inject(const std::vector<Request>& arrivals) {
     const RideEdges edges = ride_edges(g, r.pickup, r.dropoff, in_edge_);
     const GraphEdge& from = g.edge(edges.pickup_edge);
     const GraphEdge& to = g.edge(edges.dropoff_edge);
+    q.dropoff_edge = edges.dropoff_edge;
     const char* why = !sumo_->route_exists(from.id, to.id, options_.vtype) ? "has no route in SUMO"
                       : !fleet_can_reach(from.id) || !fleet_can_reach(to.id)
                           ? "starts or ends where SUMO cannot take the fleet (turn restrictions, lanes)"

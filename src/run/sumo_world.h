@@ -95,8 +95,10 @@ class SumoWorld : public World {
   std::vector<int> in_edge_;  // per node the edge taxis park on
   std::vector<std::vector<std::string>> streets_into_;  // per node its streets in, parking edge first
   std::unordered_map<std::string, int> edge_index_;
-  double mean_speed_ = 0, dropoff_s_ = 0, next_refresh_s_ = 0;
+  double mean_speed_ = 0, next_refresh_s_ = 0;
+  bool dropoff_noted_ = false;  // said once that fleetplay overrides the vType's drop-off stop
   std::vector<std::string> taxi_id_;
+  std::vector<double> dropping_since_s_;  // when each taxi was first seen stopped at its dropoff, -1
   std::vector<int> last_node_, carrying_;  // carrying: request dispatched to each taxi, -1
   SumoRequests requests_;
   std::string hub_edge_;

@@ -204,6 +204,9 @@ class BRIDGE_CLASS : public SumoBridge {
   std::string vtype_parameter(const std::string& vtype, const std::string& key) override {
     return guarded("reading a vehicle type parameter", [&] { return API::VehicleType::getParameter(vtype, key); });
   }
+  void set_vtype_parameter(const std::string& vtype, const std::string& key, const std::string& value) override {
+    guarded("setting a vehicle type parameter", [&] { API::VehicleType::setParameter(vtype, key, value); });
+  }
 
  private:
   // Lets a held taxi go: resumes it where it is parked, or drops the parking stop it is

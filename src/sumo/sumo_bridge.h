@@ -87,6 +87,7 @@ class SumoBridge {
   // SumoError elsewhere).
   virtual void screenshot(const std::string& path) = 0;
   virtual std::string vtype_parameter(const std::string& vtype, const std::string& key) = 0;
+  virtual void set_vtype_parameter(const std::string& vtype, const std::string& key, const std::string& value) = 0;
   // SUMO's current travel time estimate of an edge (s), from the vehicles on it now.
   virtual double edge_travel_time(const std::string& edge) = 0;
 };
