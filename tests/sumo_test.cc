@@ -172,7 +172,8 @@ TEST(SumoWorld, EdgeTimesRefreshedFromSumo) {
 
 // SUMO's taxis stop at each dropoff ([sumo] dropoff_s, set as the taxi type's
 // device.taxi.dropOffDuration): the planning state keeps the taxi busy for that stop,
-// counting it down while the taxi stands there, and frees it within an epoch of SUMO.
+// counting it down while the taxi stands there, and its trip as first planned ends within a
+// few epochs of SUMO's.
 TEST(SumoWorld, TheDropoffStopKeepsTheTaxiBusyAsLongAsSumoDoes) {
   ScenarioConfig c = default_sumo_config(12);
   c.taxis = 1;
