@@ -303,6 +303,49 @@ TEST(Rollout, TheNearestTaxiTruncationCostSeesRequestsBeyondTheLookahead) {
   }
 }
 
+// Two requests far along a line and one taxi: the nearest-taxi cost counts on the taxi for
+// both at once, the queue cost has the second wait for the first one's trip.
+TEST(Rollout, TheQueueTruncationCostMakesLaterRequestsWaitForABusyTaxi) {
+  const StreetGraph line = testing::grid_graph(1, 10);  // 0 - 1 - ... - 9, one epoch a street
+  const PlanningModel model(line, /*dropoff_epochs=*/2);
+  DemandModel demand;
+  demand.name = "none";
+  demand.epoch_s = 60;
+  demand.eta = Categorical({1.0, 0.0});  // no more arrivals
+  demand.pickup = Categorical(std::vector<double>(10, 0.1));
+  demand.dropoff = Categorical(std::vector<double>(10, 0.1));
+  PolicyEnv env;
+  env.model = &model;
+  env.demand = &demand;
+  env.horizon = 60;
+  State x = initial_state({0});
+  model.step(x, Controls(1), {Request{-1, 9, 5, 0}, Request{-1, 8, 9, 0}});
+  for (TerminalCost terminal : {TerminalCost::kNearest, TerminalCost::kQueue}) {
+    RolloutOptions o;
+    o.samples = 4, o.lookahead = 0, o.terminal = terminal;
+    RolloutPolicy rollout(env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
+    Rng rng(1);
+    Controls out;
+    rollout.decide(x, rng, out);
+    const Controls& c = rollout.last_candidates();
+    const std::vector<int64_t>& q = rollout.last_q();
+    const int move = static_cast<int>(std::find(c.begin(), c.end(), Control::move(1)) - c.begin());
+    const int stay = static_cast<int>(std::find(c.begin(), c.end(), Control::stay()) - c.begin());
+    ASSERT_LT(move, static_cast<int>(c.size()));
+    ASSERT_LT(stay, static_cast<int>(c.size()));
+    // One step (both wait: 2), then 2 more at truncation plus the way to each request.
+    if (terminal == TerminalCost::kNearest) {
+      EXPECT_EQ(q[move], 4 * (2 + 2 + 8 + 7));  // from node 1: 8 to the first, 7 to the second
+      EXPECT_EQ(q[stay], 4 * (2 + 2 + 9 + 8));
+    } else {
+      // The first at 8, boarded in 1, 4 to its dropoff 5 and 2 there: free at 15, then 3 to 8.
+      EXPECT_EQ(q[move], 4 * (2 + 2 + 8 + 18));
+      EXPECT_EQ(q[stay], 4 * (2 + 2 + 9 + 19));
+    }
+    EXPECT_EQ(out[0], Control::move(1));
+  }
+}
+
 TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
   const Tiny tiny(0.3);
   PolicyEnv env = tiny.rollout_env();
@@ -310,12 +353,14 @@ TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
   env.epoch_s = 60;  // 11 steps of a minute: the paper's setting
   EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kCount);
   env.epoch_s = 8;  // SUMO's epochs: 88 s ahead
-  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kNearest);
+  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kQueue);
   env.params.set("rollout.terminal", "count");
   EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kCount);
   env.params.set("rollout.terminal", "nearest");
   env.epoch_s = 60;
   EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kNearest);
+  env.params.set("rollout.terminal", "queue");
+  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kQueue);
 }
 
 TEST(Rollout, TheLookaheadKeepsItsReachInTimeWithShortEpochs) {

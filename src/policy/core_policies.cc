@@ -37,9 +37,11 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) 
                                   "at least this many seconds ahead: t = max(lookahead, lookahead_s / epoch) "
                                   "(SUMO's 8-s epochs: 30 steps; 0: lookahead alone)"),
           PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
-          PolicyParamInfo::choice("terminal", "auto", {"auto", "count", "nearest"},
+          PolicyParamInfo::choice("terminal", "auto", {"auto", "count", "nearest", "queue"},
                                   "cost at truncation: count (the paper's |r|), nearest (each request also waits for its "
-                                  "nearest taxi to reach it), auto: nearest when the lookahead covers under 10 minutes")};
+                                  "nearest taxi to reach it), queue (oldest first, each by the taxi free to reach it "
+                                  "first, which is then busy with its trip), auto: queue when the lookahead covers "
+                                  "under 10 minutes, else count")};
 }
 
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
@@ -58,7 +60,9 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   // auto: the paper's |r| where its lookahead reaches (t = 10 one-minute epochs), else a cost
   // that sees the requests beyond it (RolloutOptions::terminal).
   const bool short_lookahead = (o.lookahead + 1) * env.epoch_s < kTerminalCountSeconds;
-  o.terminal = terminal == "nearest" || (terminal == "auto" && short_lookahead) ? TerminalCost::kNearest : TerminalCost::kCount;
+  o.terminal = terminal == "queue" || (terminal == "auto" && short_lookahead) ? TerminalCost::kQueue
+               : terminal == "nearest"                                          ? TerminalCost::kNearest
+                                                                                : TerminalCost::kCount;
   return o;
 }
 

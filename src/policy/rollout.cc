@@ -113,18 +113,33 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
   stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;
 }
 
-int64_t RolloutPolicy::terminal_cost(const State& st) const {
+int64_t RolloutPolicy::terminal_cost(const State& st, Worker& wk) const {
   const int64_t waiting = static_cast<int64_t>(st.outstanding.size());
   if (options_.terminal == TerminalCost::kCount || waiting == 0) return waiting;
   const StreetGraph& g = model_->graph();
+  const size_t m = st.agents.size();
+  // When and where each taxi is next free to drive to a request.
+  wk.free_at.resize(m);
+  wk.free_node.resize(m);
+  for (size_t j = 0; j < m; ++j) {
+    const Agent& a = st.agents[j];
+    wk.free_at[j] = a.tau > 0 ? a.tau : a.transit;
+    wk.free_node[j] = a.tau > 0 ? a.dropoff : a.node;
+  }
+  const bool queue = options_.terminal == TerminalCost::kQueue;
   int64_t total = waiting;
-  for (const Request& r : st.outstanding) {
+  for (const Request& r : st.outstanding) {  // oldest first
     int64_t best = StreetGraph::kUnreachable;
-    for (const Agent& a : st.agents) {
-      const int64_t reach = a.tau > 0 ? a.tau + g.distance(a.dropoff, r.pickup) : a.transit + g.distance(a.node, r.pickup);
-      best = std::min(best, reach);
+    size_t by = 0;
+    for (size_t j = 0; j < m; ++j) {
+      const int64_t reach = wk.free_at[j] + static_cast<int64_t>(g.distance(wk.free_node[j], r.pickup));
+      if (reach < best) best = reach, by = j;
     }
     total += best;
+    if (queue && best < StreetGraph::kUnreachable) {  // busy boarding (one epoch), then with the trip
+      wk.free_at[by] = static_cast<int32_t>(best + 1 + g.distance(r.pickup, r.dropoff) + model_->dropoff_epochs());
+      wk.free_node[by] = r.dropoff;
+    }
   }
   return total;
 }
@@ -149,7 +164,7 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
         wk.base->controls(st, wk.controls.data());
         cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
       }
-      if (truncated) cost += terminal_cost(st);
+      if (truncated) cost += terminal_cost(st, wk);
       sums[c] += cost * wk.weight[a];
       wk.steps += i;
     }
@@ -267,7 +282,7 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
     if (truncated && !all_finished) {
       const std::vector<PrefixNode>& leaves = wk.levels[steps];
       for (size_t k = 0; k < leaves.size(); ++k)
-        if (wk.alive[k]) total += terminal_cost(wk.states[k]) * leaves[k].count;
+        if (wk.alive[k]) total += terminal_cost(wk.states[k], wk) * leaves[k].count;
     }
     sums[c] += total;
   }

@@ -39,7 +39,14 @@ namespace fleetplay {
 // |r| is blind to a request no taxi reaches within the lookahead, so with short epochs
 // (SUMO's 8 s: 88 s ahead) rollout leaves far requests waiting (Bologna: 3x greedy's wait in
 // some episodes); with the paper's one-minute epochs the lookahead reaches nearly all of them.
-enum class TerminalCost { kCount, kNearest };
+// `queue` serves the outstanding requests oldest first, each by the taxi that reaches it
+// first, that taxi then busy with the trip: nearest's estimate when the fleet keeps up, but
+// when requests outnumber the free taxis (high demand) the later ones wait for a taxi's trip
+// to end instead of all counting on the same nearest taxi. Nearest made rollout in Bologna's
+// traffic hold free taxis while requests waited (their nearest taxi "would" come for all of
+// them); queue, the `auto` choice for a short lookahead, cut its wait by a third at medium and
+// high demand (BENCHMARKS.md, "A truncation cost that queues").
+enum class TerminalCost { kCount, kNearest, kQueue };
 
 struct RolloutOptions {
   int samples = 5000;
@@ -86,10 +93,11 @@ class RolloutPolicy : public Policy {
     std::vector<uint8_t> alive, next_alive;
     Controls first, controls;
     std::vector<int64_t> q;
+    std::vector<int32_t> free_at, free_node;  // terminal_cost's queue: when and where each taxi is free
     int64_t steps = 0;
   };
   void score(const State& x, int agent, int steps, bool truncated);
-  int64_t terminal_cost(const State& st) const;
+  int64_t terminal_cost(const State& st, Worker& wk) const;
   // A trajectory of `sample` is finished before step i when nothing waits and nothing more
   // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
   bool finished(const State& st, int sample, int i) const {
