@@ -259,22 +259,33 @@ TEST(Rollout, ImprovesOnGreedyOverTwentyEpisodes) {
   EXPECT_LT(rollout, greedy * 0.95) << "rollout " << rollout << " greedy " << greedy;
 }
 
+// A line 0 - 1 - ... - 9 (one epoch a street) where no more requests arrive, for
+// hand-computed truncation costs.
+struct LineWithoutArrivals {
+  StreetGraph line = testing::grid_graph(1, 10);
+  PlanningModel model;
+  DemandModel demand;
+  PolicyEnv env;
+  LineWithoutArrivals(const LineWithoutArrivals&) = delete;  // model points at line
+  explicit LineWithoutArrivals(int dropoff_epochs) : model(line, dropoff_epochs) {
+    demand.name = "none";
+    demand.epoch_s = 60;
+    demand.eta = Categorical({1.0, 0.0});
+    demand.pickup = Categorical(std::vector<double>(10, 0.1));
+    demand.dropoff = Categorical(std::vector<double>(10, 0.1));
+    env.model = &model;
+    env.demand = &demand;
+    env.horizon = 60;
+  }
+};
+
 // A request no taxi can reach within the lookahead: the paper's |r| at truncation charges
 // every first control alike (its Q-factors tie, so nothing draws a taxi toward it), the
 // nearest-taxi cost charges the way still to go and prefers heading there.
 TEST(Rollout, TheNearestTaxiTruncationCostSeesRequestsBeyondTheLookahead) {
-  const StreetGraph line = testing::grid_graph(1, 10);  // 0 - 1 - ... - 9, one epoch a street
-  const PlanningModel model(line);
-  DemandModel demand;
-  demand.name = "none";
-  demand.epoch_s = 60;
-  demand.eta = Categorical({1.0, 0.0});  // no more arrivals
-  demand.pickup = Categorical(std::vector<double>(10, 0.1));
-  demand.dropoff = Categorical(std::vector<double>(10, 0.1));
-  PolicyEnv env;
-  env.model = &model;
-  env.demand = &demand;
-  env.horizon = 60;
+  const LineWithoutArrivals fixture(0);
+  const PlanningModel& model = fixture.model;
+  const PolicyEnv& env = fixture.env;
   State x = initial_state({0});
   model.step(x, Controls(1), {Request{-1, 9, 5, 0}});
   for (TerminalCost terminal : {TerminalCost::kCount, TerminalCost::kNearest}) {
@@ -306,18 +317,9 @@ TEST(Rollout, TheNearestTaxiTruncationCostSeesRequestsBeyondTheLookahead) {
 // Two requests far along a line and one taxi: the nearest-taxi cost counts on the taxi for
 // both at once, the queue cost has the second wait for the first one's trip.
 TEST(Rollout, TheQueueTruncationCostMakesLaterRequestsWaitForABusyTaxi) {
-  const StreetGraph line = testing::grid_graph(1, 10);  // 0 - 1 - ... - 9, one epoch a street
-  const PlanningModel model(line, /*dropoff_epochs=*/2);
-  DemandModel demand;
-  demand.name = "none";
-  demand.epoch_s = 60;
-  demand.eta = Categorical({1.0, 0.0});  // no more arrivals
-  demand.pickup = Categorical(std::vector<double>(10, 0.1));
-  demand.dropoff = Categorical(std::vector<double>(10, 0.1));
-  PolicyEnv env;
-  env.model = &model;
-  env.demand = &demand;
-  env.horizon = 60;
+  const LineWithoutArrivals fixture(/*dropoff_epochs=*/2);
+  const PlanningModel& model = fixture.model;
+  const PolicyEnv& env = fixture.env;
   State x = initial_state({0});
   model.step(x, Controls(1), {Request{-1, 9, 5, 0}, Request{-1, 8, 9, 0}});
   for (TerminalCost terminal : {TerminalCost::kNearest, TerminalCost::kQueue}) {

@@ -68,7 +68,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
       if (i >= 0) {
         const Request r = state.outstanding[i];
         state.outstanding.erase(state.outstanding.begin() + i);
-        a.tau = g.distance(a.node, r.dropoff) + dropoff_epochs_;
+        a.tau = trip_epochs(a.node, r.dropoff);
         a.dropoff = a.tau > 0 ? r.dropoff : -1;
         if (pickups) pickups->push_back({l, r});
       }

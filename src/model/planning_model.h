@@ -37,6 +37,8 @@ class PlanningModel {
 
   const StreetGraph& graph() const { return *graph_; }
   int dropoff_epochs() const { return dropoff_epochs_; }
+  // Epochs a passenger boarded at `pickup` keeps the taxi busy: the drive and the dwell (tau).
+  int trip_epochs(int pickup, int dropoff) const { return graph_->distance(pickup, dropoff) + dropoff_epochs_; }
 
   // Applies `controls` (one per agent) and the arrivals (their ids are assigned here from
   // state.next_request_id), advances state.time, and returns the stage cost |r_k|.

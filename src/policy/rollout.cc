@@ -137,7 +137,7 @@ int64_t RolloutPolicy::terminal_cost(const State& st, Worker& wk) const {
     }
     total += best;
     if (queue && best < StreetGraph::kUnreachable) {  // busy boarding (one epoch), then with the trip
-      wk.free_at[by] = static_cast<int32_t>(best + 1 + g.distance(r.pickup, r.dropoff) + model_->dropoff_epochs());
+      wk.free_at[by] = static_cast<int32_t>(best + 1 + model_->trip_epochs(r.pickup, r.dropoff));
       wk.free_node[by] = r.dropoff;
     }
   }
