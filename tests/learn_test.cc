@@ -3,6 +3,10 @@
 // play's decision as an exact one-agent-at-a-time argmin over the GNN base policy.
 #include <gtest/gtest.h>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -133,6 +137,41 @@ TEST(GnnNetwork, GraphConvolutionEqualsAHandComputation) {
   net.forward(a, node, global, 1, &out, ws);
   EXPECT_NEAR(out, std::sqrt(6.0f) + 1.0f, 1e-6);
   EXPECT_NEAR(torch_forward(net, a, node, global, 1)[0], std::sqrt(6.0f) + 1.0f, 1e-6);
+}
+
+// The forward takes subnormal values as zero (for speed on Intel cores) and gives the caller
+// its floating-point mode back: SUMO and the planning model run in the same thread.
+TEST(GnnNetwork, SubnormalWeightsCountAsZeroAndTheCallersFloatModeIsKept) {
+  const StreetGraph g = path3();
+  const GcnAdjacency a = gcn_adjacency(g);
+  GnnArchitecture arch;
+  arch.nodes = 3, arch.node_channels = 1, arch.global = 1, arch.outputs = 1;
+  arch.gcn_widths = {1};
+  GnnNetwork net(arch), zeroed(arch);
+  for (GnnNetwork* n : {&net, &zeroed}) {
+    n->gcn_layers()[0].weight = {2.0f};
+    n->gcn_layers()[0].bias = {-1.0f};
+  }
+  net.mlp_layers()[0].weight = {1.0f, 1e-40f, 1.0f, 0.5f};  // node 1's weight subnormal
+  zeroed.mlp_layers()[0].weight = {1.0f, 0.0f, 1.0f, 0.5f};
+  ASSERT_EQ(std::fpclassify(net.mlp_layers()[0].weight[1]), FP_SUBNORMAL);
+  net.prepare();
+  zeroed.prepare();
+  const float node[3] = {1.0f, 0.0f, 2.0f}, global[1] = {2.0f};
+  float out = 0, out_zeroed = 0;
+  GnnNetwork::Workspace ws;
+#if defined(__SSE__)
+  const unsigned mode = _mm_getcsr();
+#endif
+  net.forward(a, node, global, 1, &out, ws);
+  zeroed.forward(a, node, global, 1, &out_zeroed, ws);
+#if defined(__SSE__)
+  EXPECT_EQ(_mm_getcsr(), mode);
+#endif
+  EXPECT_EQ(out, out_zeroed);
+  EXPECT_NEAR(out, 2.0f, 1e-6);  // relu: (0, sqrt(6) - 1, 1); readout 0 + 0 + 1 + 0.5 * 2
+  volatile float tiny = 1e-39f;  // subnormal arithmetic outside the forward still works
+  EXPECT_GT(tiny * 2.0f, 0.0f);
 }
 
 // A model of untrained (libtorch-initialised) networks for `graph` and `agents`, the pickup

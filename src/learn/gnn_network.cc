@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <cstring>
 #include <istream>
 #include <ostream>
@@ -10,6 +9,9 @@
 #include <stdexcept>
 
 #include <Eigen/Core>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include "graph/street_graph.h"
 #include "learn/nonzero_inputs.h"
@@ -126,6 +128,25 @@ int64_t GnnNetwork::parameter_count() const {
 }
 
 namespace {
+
+// Subnormal floats taken and given as zero for the lifetime of this object (the thread's
+// MXCSR flush-to-zero and denormals-are-zero bits, restored after). Weight decay leaves
+// many subnormal weights (13% of the committed default-map move network's) and relu'd
+// activations make more; on Intel cores every multiply-add with a subnormal operand takes
+// a microcode assist, and the forward ran 35x slower there (an Intel Xeon VM, 2026-12-17)
+// than on the AMD machine it was tuned on. A value under 1.2e-38 changes no output at float
+// precision (the libtorch forward agrees to 1e-5, tested).
+class SubnormalsAsZero {
+ public:
+#if defined(__SSE__)
+  SubnormalsAsZero() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | kFlushToZero | kDenormalsAreZero); }
+  ~SubnormalsAsZero() { _mm_setcsr(saved_); }
+
+ private:
+  static constexpr unsigned kFlushToZero = 0x8000, kDenormalsAreZero = 0x0040;
+  unsigned saved_;
+#endif
+};
 
 // Which nodes an aggregation writes: all, or those `mask` marks, either at their own rows
 // (the others left as they are) or one after the other.
@@ -300,6 +321,7 @@ GcnSharedRows GnnNetwork::shared_rows(const GcnAdjacency& a) const {
 
 void GnnNetwork::forward(const GcnAdjacency& a, const float* node, const float* global, int batch, float* out,
                          Workspace& ws, const GcnSharedRows* shared_rows) const {
+  const SubnormalsAsZero subnormals_as_zero;
   const int n = arch_.nodes, c = arch_.node_channels, last = arch_.gcn_widths.back();
   const int readout = arch_.readout_width();
   const int layers = static_cast<int>(gcn_.size());
