@@ -382,5 +382,72 @@ TEST(Rollout, TheLookaheadKeepsItsReachInTimeWithShortEpochs) {
   EXPECT_DOUBLE_EQ(filled.number("rollout.lookahead_s"), kMinLookaheadSeconds);
 }
 
+// A base policy that never moves a taxi: a rollout over it alone sees no candidate matter.
+class StayPolicy : public Policy {
+ public:
+  void decide(const State& state, Rng&, Controls& out) override { out.assign(state.agents.size(), Control::stay()); }
+  std::unique_ptr<Policy> clone() const override { return std::make_unique<StayPolicy>(); }
+};
+
+// One taxi at node 0, a request at node 2 of the line, nothing more arriving, t = 2, |r| at
+// truncation. Over "stay" every first control leaves the request waiting all three steps
+// (3, plus 1 at truncation): a tie, so the base's own control, stay, is kept. Greedy as the
+// second base reaches and boards it, so moving toward it is rated lower, and chosen.
+TEST(Rollout, ASecondBaseRanksEachCandidateByTheBetterOfTheTwo) {
+  const LineWithoutArrivals fixture(0);
+  const PlanningModel& model = fixture.model;
+  State x = initial_state({0});
+  model.step(x, Controls(1), {Request{-1, 2, 5, 0}});
+  RolloutOptions o;
+  o.samples = 4, o.lookahead = 2, o.terminal = TerminalCost::kCount;
+  const BasePolicy stay(std::make_unique<StayPolicy>(), "stay");
+  const BasePolicy greedy(std::make_unique<GreedyPolicy>(model), "greedy");
+  Rng rng(1);
+  Controls alone_out, both_out;
+  RolloutPolicy alone(fixture.env, o, stay);
+  alone.decide(x, rng, alone_out);
+  EXPECT_EQ(alone_out[0], Control::stay());
+  o.second_samples = 3;
+  RolloutPolicy both(fixture.env, o, stay, &greedy);
+  both.decide(x, rng, both_out);
+  const Controls& c = both.last_candidates();
+  const int move = static_cast<int>(std::find(c.begin(), c.end(), Control::move(1)) - c.begin());
+  ASSERT_EQ(c[0], Control::stay());
+  ASSERT_LT(move, static_cast<int>(c.size()));
+  EXPECT_EQ(both.last_q(0)[0], 4 * 4);
+  EXPECT_EQ(both.last_q(0)[move], 4 * 4);
+  EXPECT_EQ(both.last_q(1)[0], 3 * 4);  // stay, then greedy: moves to 1 and 2, |r| = 1 left
+  EXPECT_LT(both.last_q(1)[move], both.last_q(1)[0]);
+  EXPECT_EQ(both_out[0], Control::move(1));
+}
+
+// The second base's Q-factors are those of a rollout over it alone with its number of
+// samples: the first samples of the same futures (common random numbers).
+TEST(Rollout, TheSecondBaseIsScoredOnTheFirstSamplesOfTheSameFutures) {
+  const Tiny tiny(0.4);
+  const State x = tiny.state({4}, {{8, 0}});
+  for (int threads : {1, 2}) {
+    RolloutOptions o;
+    o.lookahead = 3, o.threads = threads, o.terminal = TerminalCost::kCount;
+    auto q_alone = [&](int samples) {
+      o.samples = samples;
+      RolloutPolicy alone(tiny.env(), o, tiny.greedy());
+      Rng rng(7);
+      Controls out;
+      alone.decide(x, rng, out);
+      return alone.last_q();
+    };
+    const std::vector<int64_t> q50 = q_alone(50), q20 = q_alone(20);
+    o.samples = 50, o.second_samples = 20;
+    const BasePolicy greedy = tiny.greedy();
+    RolloutPolicy both(tiny.env(), o, tiny.greedy(), &greedy);
+    Rng rng(7);
+    Controls out;
+    both.decide(x, rng, out);
+    EXPECT_EQ(both.last_q(0), q50) << threads << " thread(s)";
+    EXPECT_EQ(both.last_q(1), q20) << threads << " thread(s)";
+  }
+}
+
 }  // namespace
 }  // namespace fleetplay

@@ -185,7 +185,7 @@ void register_learned_policies(PolicyRegistry& r) {
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
           if (auto switching = make_switching_if_asked(env, "online-play")) return switching;
           BasePolicy base(make_gnn(env, env.params.text("online-play.model"), env.params.integer("online-play.batch")), "gnn");
-          return std::make_unique<RolloutPolicy>(env, rollout_options(env, "online-play"), base);
+          return make_rollout(env, "online-play", base);
         });
   register_switching_policy(r);
 }

@@ -4,10 +4,13 @@
 #include <cmath>
 
 #include "policy/auction.h"
+#include "policy/cover_targets.h"
 #include "policy/greedy.h"
 #include "policy/oracle.h"
 #include "policy/rollout.h"
 #include "policy/tss.h"
+#include "demand/demand_model.h"
+#include "util/input_error.h"
 
 namespace fleetplay {
 namespace {
@@ -24,11 +27,18 @@ std::vector<PolicyParamInfo> rollout_params(double samples, const std::string& b
 PolicyRegistry::Factory rollout_factory(const std::string& name) {
   return [name](const PolicyEnv& env) -> std::unique_ptr<Policy> {
     const std::string& base = env.params.text(name + ".base");
-    return std::make_unique<RolloutPolicy>(env, rollout_options(env, name), BasePolicy(env.registry->make(base, env), base));
+    return make_rollout(env, name, BasePolicy(env.registry->make(base, env), base));
   };
 }
 
 }  // namespace
+
+std::unique_ptr<Policy> make_rollout(const PolicyEnv& env, const std::string& name, const BasePolicy& base) {
+  const RolloutOptions o = rollout_options(env, name);
+  if (o.second_samples == 0) return std::make_unique<RolloutPolicy>(env, o, base);
+  const BasePolicy greedy(std::make_unique<GreedyPolicy>(*env.model), "greedy");
+  return std::make_unique<RolloutPolicy>(env, o, base, &greedy);
+}
 
 std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) {
   return {PolicyParamInfo::number("samples", samples, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
@@ -41,7 +51,11 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) 
                                   "cost at truncation: count (the paper's |r|), nearest (each request also waits for its "
                                   "nearest taxi to reach it), queue (oldest first, each by the taxi free to reach it "
                                   "first, which is then busy with its trip), auto: queue when the lookahead covers "
-                                  "under 10 minutes, else count")};
+                                  "under 10 minutes, else count"),
+          PolicyParamInfo::number("greedy_samples", 0, 0, 1e7,
+                                  "also score each candidate over greedy with this many trajectories (the first of the "
+                                  "same futures) and rank it by the lower of the two bases' mean Q-factors: rollout "
+                                  "with two base heuristics (0: the base alone)")};
 }
 
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
@@ -54,6 +68,7 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
     o.lookahead = std::max(o.lookahead, static_cast<int>(std::ceil(env.params.number(name + ".lookahead_s") / env.epoch_s - 1e-9)));
   const int threads = env.params.integer(name + ".threads");
   o.threads = threads > 0 ? threads : env.threads;
+  o.second_samples = env.params.has(name + ".greedy_samples") ? env.params.integer(name + ".greedy_samples") : 0;
   o.certainty_equivalent =
       env.params.has(name + ".futures") && env.params.text(name + ".futures") == "certainty-equivalent";
   const std::string terminal = env.params.has(name + ".terminal") ? env.params.text(name + ".terminal") : "count";
@@ -75,8 +90,19 @@ void register_core_policies(PolicyRegistry& r) {
   r.add({"rollout-ce", "rollout preset for large maps: auction base, certainty-equivalent futures (Sec. IV-H)",
          rollout_params(2000, "auction", "certainty-equivalent"), false, ""},
         rollout_factory("rollout-ce"));
-  r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)", {}, true, ""},
-        [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });
+  r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)",
+         {PolicyParamInfo::choice("idle", "stay", {"stay", "cover"},
+                                  "taxis left without a request: stay where they are (the paper's baseline), or cover: "
+                                  "head for the greedy k-median spots of the pickup distribution (the first f spots "
+                                  "for f such taxis, matched by travel time)")},
+         true, ""},
+        [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
+          const StreetGraph& g = env.model->graph();
+          if (env.params.text("auction.idle") == "stay") return std::make_unique<AuctionPolicy>(g);
+          if (!env.demand) throw InputError("auction.idle=cover needs a demand model to place the idle taxis by");
+          // One spot per taxi of the fleet (64 when the fleet size is not known when it is built).
+          return std::make_unique<AuctionPolicy>(g, cover_targets(g, env.demand->pickup, env.agents > 0 ? env.agents : 64));
+        });
   r.add({"tss", "two-step stochastic assignment over sampled next-epoch requests (Lowalekar et al. 2018)",
          {PolicyParamInfo::number("samples", 1000, 0, 1e6, "sampled next-epoch request sets"),
           PolicyParamInfo::number("time_limit_s", 30, 0.01, 1e6,

@@ -2,6 +2,7 @@
 // The planning core's policies: greedy, rollout (and its rollout-ce preset), auction, tss,
 // oracle. Registered by an explicit call; core_policies() is a registry holding just them
 // (tests, and tools that need no SUMO and no torch).
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,11 +12,14 @@
 namespace fleetplay {
 
 // The lookahead's parameters of every rollout-type policy (rollout, rollout-ce, online-play):
-// samples, lookahead, lookahead_s, threads, terminal.
+// samples, lookahead, lookahead_s, threads, terminal, greedy_samples.
 std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead);
 // Their values for policy `name` (threads 0: env.threads); certainty-equivalent futures when
 // `name` declares "futures" and it says so.
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name);
+// The rollout-type policy `name` over `base`, with greedy as a second base policy when its
+// greedy_samples say so.
+std::unique_ptr<Policy> make_rollout(const PolicyEnv& env, const std::string& name, const BasePolicy& base);
 // A lookahead covering at least this many seconds keeps the paper's truncation cost under
 // `terminal = auto` (t = 10 one-minute epochs: 660 s).
 constexpr double kTerminalCountSeconds = 600;

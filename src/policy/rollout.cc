@@ -6,20 +6,30 @@
 
 namespace fleetplay {
 
-RolloutPolicy::RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options,
-                             const BasePolicy& base)
-    : model_(env.model), demand_(env.demand), horizon_(env.horizon), options_(options),
-      base_(std::make_unique<BasePolicy>(base.copy())) {
+RolloutPolicy::RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options, const BasePolicy& base,
+                             const BasePolicy* second)
+    : model_(env.model), demand_(env.demand), horizon_(env.horizon), options_(options) {
   options_.threads = std::max(1, options_.threads);
   pool_ = std::make_unique<ThreadPool>(options_.threads);
-  workers_.resize(pool_->size());
-  for (auto& w : workers_) w.base = std::make_unique<BasePolicy>(base.copy());
+  auto add = [&](const BasePolicy& b, int samples) {
+    Lookahead& la = lookaheads_.emplace_back();
+    la.base = std::make_unique<BasePolicy>(b.copy());
+    la.samples = samples;
+    la.workers.resize(pool_->size());
+    for (auto& w : la.workers) w.base = std::make_unique<BasePolicy>(b.copy());
+  };
+  lookaheads_.reserve(2);
+  add(base, options_.samples);
+  if (second && options_.second_samples > 0) add(*second, options_.second_samples);
 }
 
 void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
   const int m = static_cast<int>(x.agents.size());
-  mu_.resize(m);
-  base_->controls(x, mu_.data());
+  for (Lookahead& la : lookaheads_) {
+    la.mu.resize(m);
+    la.base->controls(x, la.mu.data());
+  }
+  mu_ = lookaheads_[0].mu;
   chosen_ = mu_;
   out.resize(m);
   const int steps = std::min(options_.lookahead + 1, horizon_ - x.time);
@@ -29,10 +39,12 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     return;
   }
   const bool truncated = x.time + options_.lookahead + 1 < horizon_;
+  int samples = 0;
+  for (const Lookahead& la : lookaheads_) samples = std::max(samples, la.samples);
   if (options_.certainty_equivalent)
-    futures_.sample_certainty_equivalent(*demand_, rng, options_.samples, steps);
+    futures_.sample_certainty_equivalent(*demand_, rng, samples, steps);
   else
-    futures_.sample_stochastic(*demand_, rng, options_.samples, steps);
+    futures_.sample_stochastic(*demand_, rng, samples, steps);
   ++futures_drawn_;
 
   for (int l = 0; l < m; ++l) {
@@ -50,23 +62,42 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     for (int k = 0; k < g.out_degree(a.node); ++k)
       if (g.may_take(a.street, a.node, k)) add(Control::move(g.neighbour(a.node, k)));
     if (candidates_.size() == 1) continue;
-    score(x, l, steps, truncated);
-    size_t best = 0;
-    for (size_t c = 1; c < candidates_.size(); ++c)
-      if (last_q_[c] < last_q_[best]) best = c;
-    chosen_[l] = candidates_[best];
+    for (Lookahead& la : lookaheads_) score(la, x, l, steps, truncated);
+    chosen_[l] = candidates_[best_candidate()];
   }
   std::copy(chosen_.begin(), chosen_.end(), out.begin());
 }
 
-// Total cost over all samples of each candidate control of `agent`, others as in chosen_.
-void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) {
+size_t RolloutPolicy::best_candidate() const {
+  // A candidate's value q / samples over the base that rates it lowest, compared exactly as
+  // fractions (q_a / n_a < q_b / n_b  <=>  q_a n_b < q_b n_a).
+  struct Value {
+    int64_t q, n;
+    bool operator<(const Value& o) const { return static_cast<__int128>(q) * o.n < static_cast<__int128>(o.q) * n; }
+  };
+  auto value = [&](size_t c) {
+    Value v{lookaheads_[0].q[c], lookaheads_[0].samples};
+    for (size_t h = 1; h < lookaheads_.size(); ++h) v = std::min(v, Value{lookaheads_[h].q[c], lookaheads_[h].samples});
+    return v;
+  };
+  size_t best = 0;
+  Value best_value = value(0);
+  for (size_t c = 1; c < candidates_.size(); ++c) {
+    const Value v = value(c);
+    if (v < best_value) best = c, best_value = v;
+  }
+  return best;
+}
+
+// Total cost over the lookahead's samples of each candidate control of `agent`: the earlier
+// agents as in chosen_, the later ones as its base policy decides at x.
+void RolloutPolicy::score(Lookahead& la, const State& x, int agent, int steps, bool truncated) {
   const int num_candidates = static_cast<int>(candidates_.size());
-  const int samples = futures_.samples();
+  const int samples = la.samples;
   const int threads = pool_->size();
   const bool no_requests = x.outstanding.empty();
   pool_->run_on_all([&](int w) {
-    Worker& wk = workers_[w];
+    Worker& wk = la.workers[w];
     // Sums in locals, written back once: workers' counters share cache lines otherwise.
     int64_t q[64] = {0};
     std::vector<int64_t> q_heap(num_candidates > 64 ? num_candidates : 0, 0);
@@ -99,15 +130,16 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
       if (batch > 1) build_prefix_tree(wk, steps);
     }
     wk.first = chosen_;
+    std::copy(la.mu.begin() + agent + 1, la.mu.end(), wk.first.begin() + agent + 1);
     if (batch == 1)
       score_sequential(wk, x, agent, steps, truncated, sums);
     else if (!wk.active.empty())
       score_tree(wk, x, agent, steps, truncated, sums);
     wk.q.assign(sums, sums + num_candidates);
   });
-  last_q_.assign(num_candidates, 0);
-  for (const Worker& wk : workers_) {
-    for (int c = 0; c < num_candidates; ++c) last_q_[c] += wk.q[c];
+  la.q.assign(num_candidates, 0);
+  for (const Worker& wk : la.workers) {
+    for (int c = 0; c < num_candidates; ++c) la.q[c] += wk.q[c];
     stats_.steps += wk.steps;
   }
   stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;

@@ -22,6 +22,13 @@
 // lookahead). A base policy that prefers batches of 1 (greedy, auction) has its
 // trajectories run one after another instead: for it the tree's state copies cost more
 // than they save.
+//
+// A second base policy (`greedy_samples` > 0 adds greedy beside online play's GNN) makes
+// this rollout with multiple base heuristics (Bertsekas' "superheuristic", "Rollout, Policy
+// Iteration, and Distributed Reinforcement Learning", 2020): each candidate is scored over
+// each base (the later agents and the lookahead following that base, on the first samples of
+// the same futures) and ranked by the lower of its mean Q-factors. With exact Q-factors (a
+// deterministic problem) that improves on each of the bases, not only on the first.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -54,6 +61,7 @@ struct RolloutOptions {
   int threads = 1;
   bool certainty_equivalent = false;
   TerminalCost terminal = TerminalCost::kCount;
+  int second_samples = 0;  // trajectories per candidate over the second base policy, if any
 };
 
 struct RolloutStats {
@@ -63,11 +71,14 @@ struct RolloutStats {
 
 class RolloutPolicy : public Policy {
  public:
-  RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options, const BasePolicy& base);
+  // `second`: a second base policy, scored with options.second_samples (> 0) trajectories.
+  RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options, const BasePolicy& base,
+                const BasePolicy* second = nullptr);
   void decide(const State& state, Rng& rng, Controls& out) override;
   const RolloutStats& stats() const { return stats_; }
-  // Q-factor estimates (total over samples) of the last agent optimised, for tests.
-  const std::vector<int64_t>& last_q() const { return last_q_; }
+  // Q-factor estimates (total over samples) of the last agent optimised, over the first base
+  // policy (base 1: the second), for tests.
+  const std::vector<int64_t>& last_q(int base = 0) const { return lookaheads_[base].q; }
   const Controls& last_candidates() const { return candidates_; }
   // The base policy's controls mu(x) of the last decision (the later agents' controls each
   // agent was scored against; training data records them).
@@ -82,7 +93,7 @@ class RolloutPolicy : public Policy {
     bool empty_after;   // none of them has an arrival from this level's step on
   };
   struct alignas(64) Worker {
-    std::unique_ptr<BasePolicy> base;
+    std::unique_ptr<BasePolicy> base;  // this thread's copy
     std::vector<State> states, next_states;  // one per node of a level (one trajectory when sequential)
     std::vector<const State*> views;
     int64_t futures_of = -1;       // the futures_drawn_ that active, weight and levels are of
@@ -96,7 +107,17 @@ class RolloutPolicy : public Policy {
     std::vector<int32_t> free_at, free_node;  // terminal_cost's queue: when and where each taxi is free
     int64_t steps = 0;
   };
-  void score(const State& x, int agent, int steps, bool truncated);
+  // The lookahead over one base policy: its samples (the first of futures_) and threads.
+  struct Lookahead {
+    std::unique_ptr<BasePolicy> base;
+    int samples = 0;
+    std::vector<Worker> workers;
+    Controls mu;                // its controls at the decision's state
+    std::vector<int64_t> q;     // per candidate of the agent scored last: total over samples
+  };
+  void score(Lookahead& la, const State& x, int agent, int steps, bool truncated);
+  // Index of the candidate with the lowest mean Q-factor over the best base (ties: the first).
+  size_t best_candidate() const;
   int64_t terminal_cost(const State& st, Worker& wk) const;
   // A trajectory of `sample` is finished before step i when nothing waits and nothing more
   // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
@@ -111,13 +132,11 @@ class RolloutPolicy : public Policy {
   const DemandModel* demand_;
   int horizon_;
   RolloutOptions options_;
-  std::unique_ptr<BasePolicy> base_;
   std::unique_ptr<ThreadPool> pool_;
-  std::vector<Worker> workers_;
+  std::vector<Lookahead> lookaheads_;  // the first base policy's, then the second's
   LookaheadScenarios futures_;
   int64_t futures_drawn_ = 0;  // counts decide()'s draws of futures_
-  Controls mu_, chosen_, candidates_;
-  std::vector<int64_t> last_q_;
+  Controls mu_, chosen_, candidates_;  // mu_: the first base policy's controls
   RolloutStats stats_;
 };
 
