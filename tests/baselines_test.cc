@@ -6,6 +6,8 @@
 
 #include "config/scenario_config.h"
 #include "policy/auction.h"
+#include "policy/cover_targets.h"
+#include "demand/categorical.h"
 #include "policy/oracle.h"
 #include "policy/greedy.h"
 #include "policy/tss.h"
@@ -61,6 +63,51 @@ TEST(Auction, MatchesTaxisToRequestsAndBoards) {
   EXPECT_EQ(u[2], Control::pickup(1));
   EXPECT_EQ(u[0].type, ControlType::kMove);
   EXPECT_EQ(u[1], Control::stay());
+}
+
+// 3x3 grid (node r*3+c, 0 bottom left): pickups at 8 (0.7) and 6 (0.3). From 8 the expected
+// way to the next pickup is 0.3 * 2 = 0.6, from 7 1.0, from 6 1.4: 8 first, then 6, which
+// leaves nothing to gain. A uniform distribution's first spot is the centre.
+TEST(CoverTargets, AreTheNestedGreedyKMedianOfThePickups) {
+  const StreetGraph g = testing::grid_graph(3, 3);
+  std::vector<double> corners(9, 0.0);
+  corners[8] = 0.7, corners[6] = 0.3;
+  EXPECT_EQ(cover_targets(g, Categorical(corners), 2), (std::vector<int32_t>{8, 6}));
+  const std::vector<int32_t> three = cover_targets(g, Categorical(corners), 3);
+  ASSERT_EQ(three.size(), 3u);
+  EXPECT_NE(three[2], 8);
+  EXPECT_NE(three[2], 6);
+  EXPECT_EQ(cover_targets(g, Categorical(std::vector<double>(9, 1.0 / 9)), 1), (std::vector<int32_t>{4}));
+}
+
+// A taxi the auction leaves without a request heads for a cover spot instead of staying;
+// with f such taxis the first f spots are shared out by travel time.
+TEST(Auction, WithCoverTargetsUnmatchedTaxisHeadForTheSpots) {
+  const StreetGraph g = testing::grid_graph(3, 3);
+  const PlanningModel model(g);
+  State s = initial_state({0, 2, 7});
+  std::vector<Request> arrivals(1);
+  arrivals[0].pickup = 6, arrivals[0].dropoff = 0;
+  model.step(s, Controls(3), arrivals);
+  AuctionPolicy plain(g), cover(g, {8, 1, 4});
+  Controls u(3);
+  plain.controls(s, u.data());
+  EXPECT_EQ(u[2], Control::move(6));  // taxi at 7 is nearest to the request at 6
+  EXPECT_EQ(u[0], Control::stay());
+  EXPECT_EQ(u[1], Control::stay());
+  cover.controls(s, u.data());
+  EXPECT_EQ(u[2], Control::move(6));
+  // Two idle taxis, the first two spots 8 and 1: taxi at 0 is 1 from 1, taxi at 2 is 2 from 8
+  // (0 to 8 is 4, 2 to 1 is 1: 1 + 4 > 1 + 2).
+  EXPECT_EQ(u[0], Control::move(1));
+  EXPECT_EQ(u[1], Control::move(5));
+  // Nothing waiting: all three idle, spots 8, 1, 4; the two on a spot keep it, the third
+  // goes to 4.
+  State empty = initial_state({1, 8, 5});
+  cover.controls(empty, u.data());
+  EXPECT_EQ(u[0], Control::stay());  // already on spot 1
+  EXPECT_EQ(u[1], Control::stay());  // on spot 8
+  EXPECT_EQ(u[2], Control::move(4));
 }
 
 Scenario default_scenario() {

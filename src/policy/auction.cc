@@ -1,5 +1,6 @@
 #include "policy/auction.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace fleetplay {
@@ -44,6 +45,13 @@ int64_t AuctionSolver::solve(int persons, int objects, const int64_t* benefit, i
   return total;
 }
 
+AuctionPolicy::AuctionPolicy(const StreetGraph& g, std::vector<int32_t> cover) : g_(&g), cover_(std::move(cover)) {
+  const size_t k = cover_.size();
+  to_cover_.resize(static_cast<size_t>(g.num_nodes()) * k);
+  for (int v = 0; v < g.num_nodes(); ++v)
+    for (size_t c = 0; c < k; ++c) to_cover_[v * k + c] = g.distance(v, cover_[c]);
+}
+
 void AuctionPolicy::controls(const State& state, Control* out) {
   const int m = static_cast<int>(state.agents.size());
   const int r = static_cast<int>(state.outstanding.size());
@@ -54,7 +62,11 @@ void AuctionPolicy::controls(const State& state, Control* out) {
     if (state.agents[l].available()) taxis_.push_back(l);
   }
   const int f = static_cast<int>(taxis_.size());
-  if (f == 0 || r == 0) return;
+  if (f == 0) return;
+  if (r == 0) {
+    send_idle_to_cover(state, out);
+    return;
+  }
   const bool taxis_bid = f <= r;
   const int persons = taxis_bid ? f : r, objects = taxis_bid ? r : f;
   benefit_.resize(static_cast<size_t>(persons) * objects);
@@ -75,6 +87,33 @@ void AuctionPolicy::controls(const State& state, Control* out) {
     const Request& req = state.outstanding[q];
     const int32_t node = state.agents[l].node;
     out[l] = node == req.pickup ? Control::pickup(req.id) : move_toward(*g_, state.agents[l], req.pickup);
+  }
+  send_idle_to_cover(state, out);
+}
+
+void AuctionPolicy::send_idle_to_cover(const State& state, Control* out) {
+  if (cover_.empty()) return;
+  idle_.clear();
+  for (int l : taxis_)
+    if (matched_[l] < 0) idle_.push_back(l);
+  const int f = static_cast<int>(idle_.size());
+  const int k = std::min(f, static_cast<int>(cover_.size()));
+  if (k == 0) return;
+  // Spot by spot in greedy order (the most useful first), each the nearest idle taxi not yet
+  // sent: O(k f). The auction for this square assignment cost 4x the plain auction's decision
+  // as a rollout base (its price wars over taxis at equal distances).
+  sent_.assign(f, 0);
+  for (int c = 0; c < k; ++c) {
+    int best = -1;
+    int32_t best_d = 0;
+    for (int t = 0; t < f; ++t) {
+      if (sent_[t]) continue;
+      const int32_t d = to_cover_[static_cast<size_t>(state.agents[idle_[t]].node) * cover_.size() + c];
+      if (best < 0 || d < best_d) best = t, best_d = d;
+    }
+    sent_[best] = 1;
+    const int l = idle_[best];
+    if (state.agents[l].node != cover_[c]) out[l] = move_toward(*g_, state.agents[l], cover_[c]);
   }
 }
 

@@ -2,8 +2,12 @@
 // Instantaneous assignment (the paper's "Inst. assign." baseline, Sec. IV-F): every epoch,
 // available taxis are matched to outstanding requests by shortest-path travel time with
 // Bertsekas' auction algorithm; matched taxis head for (and board) their request,
-// unmatched taxis stay. No look at future requests.
+// unmatched taxis stay. No look at future requests. With cover targets (`auction-cover`)
+// the f unmatched taxis instead head for the first f cover targets, each target in order
+// taking the nearest of them not yet sent: where the next requests are most likely reached
+// from.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "policy/policy.h"
@@ -30,6 +34,8 @@ class AuctionSolver {
 class AuctionPolicy : public Policy {
  public:
   explicit AuctionPolicy(const StreetGraph& g) : g_(&g) {}
+  // Unmatched taxis head for `cover` (cover_targets(), greedy order) instead of staying.
+  AuctionPolicy(const StreetGraph& g, std::vector<int32_t> cover);
   void decide(const State& state, Rng& rng, Controls& out) override;
   std::unique_ptr<Policy> clone() const override { return std::make_unique<AuctionPolicy>(*this); }
   void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
@@ -41,9 +47,16 @@ class AuctionPolicy : public Policy {
   const std::vector<int32_t>& matched() const { return matched_; }
 
  private:
+  void send_idle_to_cover(const State& state, Control* out);
+
   const StreetGraph* g_;
+  std::vector<int32_t> cover_;
+  // to_cover_[v * cover_.size() + c] = distance(v, cover_[c]): a row per node, so a taxi's
+  // ways to every spot are one cache line, not one miss each in the all-pairs table.
+  std::vector<int32_t> to_cover_;
   AuctionSolver solver_;
-  std::vector<int32_t> taxis_, assignment_, matched_;
+  std::vector<int32_t> taxis_, assignment_, matched_, idle_;
+  std::vector<uint8_t> sent_;
   std::vector<int64_t> benefit_;
 };
 

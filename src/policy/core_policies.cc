@@ -90,16 +90,15 @@ void register_core_policies(PolicyRegistry& r) {
   r.add({"rollout-ce", "rollout preset for large maps: auction base, certainty-equivalent futures (Sec. IV-H)",
          rollout_params(2000, "auction", "certainty-equivalent"), false, ""},
         rollout_factory("rollout-ce"));
-  r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)",
-         {PolicyParamInfo::choice("idle", "stay", {"stay", "cover"},
-                                  "taxis left without a request: stay where they are (the paper's baseline), or cover: "
-                                  "head for the greedy k-median spots of the pickup distribution (the first f spots "
-                                  "for f such taxis, matched by travel time)")},
-         true, ""},
+  r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)", {}, true, ""},
+        [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });
+  r.add({"auction-cover",
+         "the auction, and the taxis it leaves without a request head for the greedy k-median spots of the pickup "
+         "distribution (the first f spots for f such taxis, matched by travel time) instead of staying",
+         {}, true, ""},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
+          if (!env.demand) throw InputError("auction-cover needs a demand model to place the idle taxis by");
           const StreetGraph& g = env.model->graph();
-          if (env.params.text("auction.idle") == "stay") return std::make_unique<AuctionPolicy>(g);
-          if (!env.demand) throw InputError("auction.idle=cover needs a demand model to place the idle taxis by");
           // One spot per taxi of the fleet (64 when the fleet size is not known when it is built).
           return std::make_unique<AuctionPolicy>(g, cover_targets(g, env.demand->pickup, env.agents > 0 ? env.agents : 64));
         });

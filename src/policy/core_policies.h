@@ -1,7 +1,7 @@
 #pragma once
-// The planning core's policies: greedy, rollout (and its rollout-ce preset), auction, tss,
-// oracle. Registered by an explicit call; core_policies() is a registry holding just them
-// (tests, and tools that need no SUMO and no torch).
+// The planning core's policies: greedy, rollout (and its rollout-ce preset), auction (and
+// auction-cover), tss, oracle. Registered by an explicit call; core_policies() is a
+// registry holding just them (tests, and tools that need no SUMO and no torch).
 #include <memory>
 #include <string>
 #include <vector>
