@@ -81,7 +81,7 @@ TEST(CoverTargets, AreTheNestedGreedyKMedianOfThePickups) {
 }
 
 // A taxi the auction leaves without a request heads for a cover spot instead of staying;
-// with f such taxis the first f spots are shared out by travel time.
+// with f such taxis the first f spots, each in turn taking the nearest of them.
 TEST(Auction, WithCoverTargetsUnmatchedTaxisHeadForTheSpots) {
   const StreetGraph g = testing::grid_graph(3, 3);
   const PlanningModel model(g);
@@ -97,8 +97,8 @@ TEST(Auction, WithCoverTargetsUnmatchedTaxisHeadForTheSpots) {
   EXPECT_EQ(u[1], Control::stay());
   cover.controls(s, u.data());
   EXPECT_EQ(u[2], Control::move(6));
-  // Two idle taxis, the first two spots 8 and 1: taxi at 0 is 1 from 1, taxi at 2 is 2 from 8
-  // (0 to 8 is 4, 2 to 1 is 1: 1 + 4 > 1 + 2).
+  // Two idle taxis, the first two spots 8 and 1: spot 8 takes the taxi at 2 (2 away; the one
+  // at 0 is 4), spot 1 the taxi at 0.
   EXPECT_EQ(u[0], Control::move(1));
   EXPECT_EQ(u[1], Control::move(5));
   // Nothing waiting: all three idle, spots 8, 1, 4; the two on a spot keep it, the third

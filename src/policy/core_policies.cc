@@ -94,7 +94,8 @@ void register_core_policies(PolicyRegistry& r) {
         [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });
   r.add({"auction-cover",
          "the auction, and the taxis it leaves without a request head for the greedy k-median spots of the pickup "
-         "distribution (the first f spots for f such taxis, matched by travel time) instead of staying",
+         "distribution (the first f spots for f such taxis, each spot in turn taking the nearest of them) instead of "
+         "staying",
          {}, true, ""},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
           if (!env.demand) throw InputError("auction-cover needs a demand model to place the idle taxis by");
