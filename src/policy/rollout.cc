@@ -29,8 +29,8 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     la.mu.resize(m);
     la.base->controls(x, la.mu.data());
   }
-  mu_ = lookaheads_[0].mu;
-  chosen_ = mu_;
+  const Controls& mu = lookaheads_[0].mu;  // the first base policy's: candidates and ties
+  chosen_ = mu;
   out.resize(m);
   const int steps = std::min(options_.lookahead + 1, horizon_ - x.time);
   const bool any_available = std::any_of(x.agents.begin(), x.agents.end(), [](const Agent& a) { return a.available(); });
@@ -51,12 +51,12 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     const Agent& a = x.agents[l];
     if (!a.available()) continue;
     candidates_.clear();
-    candidates_.push_back(mu_[l]);  // the base control first: ties keep it (cost improvement)
+    candidates_.push_back(mu[l]);  // the base control first: ties keep it (cost improvement)
     auto add = [&](const Control& c) {
       if (std::find(candidates_.begin(), candidates_.end(), c) == candidates_.end()) candidates_.push_back(c);
     };
     // Pickup is possible while a request at this node is left after earlier agents' boardings.
-    if (mu_[l].type != ControlType::kPickup && PlanningModel::can_board(x, l, chosen_.data())) add(Control::pickup());
+    if (mu[l].type != ControlType::kPickup && PlanningModel::can_board(x, l, chosen_.data())) add(Control::pickup());
     add(Control::stay());
     const StreetGraph& g = model_->graph();
     for (int k = 0; k < g.out_degree(a.node); ++k)

@@ -82,7 +82,7 @@ class RolloutPolicy : public Policy {
   const Controls& last_candidates() const { return candidates_; }
   // The base policy's controls mu(x) of the last decision (the later agents' controls each
   // agent was scored against; training data records them).
-  const Controls& last_base() const { return mu_; }
+  const Controls& last_base() const { return lookaheads_[0].mu; }
 
  private:
   // A node of the tree of shared futures (build_prefix_tree).
@@ -136,7 +136,7 @@ class RolloutPolicy : public Policy {
   std::vector<Lookahead> lookaheads_;  // the first base policy's, then the second's
   LookaheadScenarios futures_;
   int64_t futures_drawn_ = 0;  // counts decide()'s draws of futures_
-  Controls mu_, chosen_, candidates_;  // mu_: the first base policy's controls
+  Controls chosen_, candidates_;
   RolloutStats stats_;
 };
 
