@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "config/scenario_config.h"
 #include "policy/auction.h"
@@ -48,14 +49,20 @@ TEST(Auction, EqualsBruteForceOptimalMatching) {
   }
 }
 
+// Taxis at `taxis`, then one epoch in which the requests (pickup, dropoff) arrive.
+State with_requests(const PlanningModel& model, const std::vector<int32_t>& taxis,
+                    const std::vector<std::pair<int32_t, int32_t>>& requests) {
+  State s = initial_state(taxis);
+  std::vector<Request> arrivals(requests.size());
+  for (size_t i = 0; i < requests.size(); ++i) arrivals[i].pickup = requests[i].first, arrivals[i].dropoff = requests[i].second;
+  model.step(s, Controls(taxis.size()), arrivals);
+  return s;
+}
+
 TEST(Auction, MatchesTaxisToRequestsAndBoards) {
   const StreetGraph g = testing::grid_graph(3, 3);
   const PlanningModel model(g);
-  State s = initial_state({0, 8, 4});
-  std::vector<Request> arrivals(2);
-  arrivals[0].pickup = 6, arrivals[0].dropoff = 0;
-  arrivals[1].pickup = 4, arrivals[1].dropoff = 0;
-  model.step(s, Controls(3), arrivals);
+  const State s = with_requests(model, {0, 8, 4}, {{6, 0}, {4, 0}});
   AuctionPolicy assign(g);
   Controls u(3);
   assign.controls(s, u.data());
@@ -85,10 +92,7 @@ TEST(CoverTargets, AreTheNestedGreedyKMedianOfThePickups) {
 TEST(Auction, WithCoverTargetsUnmatchedTaxisHeadForTheSpots) {
   const StreetGraph g = testing::grid_graph(3, 3);
   const PlanningModel model(g);
-  State s = initial_state({0, 2, 7});
-  std::vector<Request> arrivals(1);
-  arrivals[0].pickup = 6, arrivals[0].dropoff = 0;
-  model.step(s, Controls(3), arrivals);
+  const State s = with_requests(model, {0, 2, 7}, {{6, 0}});
   AuctionPolicy plain(g), cover(g, {8, 1, 4});
   Controls u(3);
   plain.controls(s, u.data());
