@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "config/scenario_config.h"
@@ -447,6 +448,118 @@ TEST(Rollout, TheSecondBaseIsScoredOnTheFirstSamplesOfTheSameFutures) {
     EXPECT_EQ(both.last_q(0), q50) << threads << " thread(s)";
     EXPECT_EQ(both.last_q(1), q20) << threads << " thread(s)";
   }
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// The gate's paired squares: per candidate, the sum over samples of (its trajectory's cost -
+// the base control's on the same future)^2, checked against every sample run in full, in the
+// one-after-another lookahead and over the tree of shared futures (where trajectories that
+// finish early take their ancestors' costs).
+TEST(RolloutGate, SquaredPairedDifferencesAreExactInBothLookaheads) {
+  const Tiny tiny(0.3);
+  const State x = tiny.state({1, 6}, {{2, 0}});
+  RolloutOptions o;
+  o.samples = 3000, o.lookahead = 3, o.deviate_z = 1, o.terminal = TerminalCost::kCount;
+  std::vector<int64_t> sq_of[2];
+  for (int batched = 0; batched < 2; ++batched) {
+    BasePolicy base = batched ? BasePolicy(std::make_unique<BatchedGreedy>(tiny.model), "greedy") : tiny.greedy();
+    RolloutPolicy rollout(tiny.env(), o, base);
+    Rng rng(5);
+    Controls decided;
+    rollout.decide(x, rng, decided);
+    Rng same(5);
+    LookaheadScenarios futures;
+    futures.sample_stochastic(tiny.demand, same, o.samples, o.lookahead + 1);
+    const Controls& candidates = rollout.last_candidates();
+    std::vector<int64_t> cost(o.samples), base_cost(o.samples);
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      int64_t squares = 0;
+      for (int k = 0; k < o.samples; ++k) {
+        State st = x;
+        Controls u = {decided[0], candidates[c]};
+        int64_t total = 0;
+        for (int i = 0; i <= o.lookahead; ++i) {
+          if (i > 0) GreedyPolicy::decide_all(tiny.g, st, u.data());
+          total += tiny.model.step(st, u.data(), futures.arrivals(k, i), futures.count(k, i));
+        }
+        total += static_cast<int64_t>(st.outstanding.size());
+        if (c == 0) base_cost[k] = total;
+        squares += (total - base_cost[k]) * (total - base_cost[k]);
+      }
+      EXPECT_EQ(rollout.last_sq()[c], squares) << "candidate " << c << (batched ? " (tree)" : "");
+    }
+    EXPECT_EQ(rollout.last_sq()[0], 0);
+    EXPECT_GT(*std::max_element(rollout.last_sq().begin(), rollout.last_sq().end()), 0);  // the candidates differ
+    sq_of[batched] = rollout.last_sq();
+  }
+  EXPECT_EQ(sq_of[0], sq_of[1]);
+}
+
+// Without noise (no arrivals: every sample the same) the gate is the plain argmin whatever
+// z: a stay-put base with a request at the taxi's own node is left for the pickup.
+TEST(RolloutGate, ExactQFactorsAlwaysPassTheGate) {
+  const LineWithoutArrivals fixture(0);
+  State x = initial_state({3});
+  fixture.model.step(x, Controls(1), {Request{-1, 3, 5, 0}});
+  RolloutOptions o;
+  o.samples = 8, o.lookahead = 4, o.deviate_z = 100, o.terminal = TerminalCost::kCount;
+  RolloutPolicy rollout(fixture.env, o, BasePolicy(std::make_unique<StayPolicy>(), "stay"));
+  Rng rng(1);
+  Controls out;
+  rollout.decide(x, rng, out);
+  const Controls& c = rollout.last_candidates();
+  ASSERT_EQ(c[0], Control::stay());
+  for (size_t k = 0; k < c.size(); ++k) {  // each sample differs by the same amount
+    const int64_t d = (rollout.last_q()[k] - rollout.last_q()[0]) / o.samples;
+    EXPECT_EQ(rollout.last_sq()[k], o.samples * d * d) << k;
+  }
+  EXPECT_EQ(out[0], Control::pickup());
+  EXPECT_EQ(rollout.stats().deviations, 1);
+  EXPECT_EQ(rollout.stats().held, 0);
+}
+
+// With noise the gate passes a candidate exactly when its mean gain over the base control
+// exceeds z standard errors of the paired difference: below the best candidate's z-score it
+// deviates as the plain argmin does, above every candidate's it keeps the base control.
+TEST(RolloutGate, DeviatesOnlyBeyondZStandardErrors) {
+  const Tiny tiny(0.4);
+  const State x = tiny.state({4}, {});  // one idle taxi; requests may appear at 6 or 8, greedy stays till then
+  RolloutOptions o;
+  o.samples = 400, o.lookahead = 3, o.terminal = TerminalCost::kCount;
+  auto run = [&](double z, Controls& out) {
+    o.deviate_z = z;
+    auto r = std::make_unique<RolloutPolicy>(tiny.env(), o, tiny.greedy());
+    Rng rng(3);
+    r->decide(x, rng, out);
+    return r;
+  };
+  Controls plain, loose, strict;
+  run(0, plain);
+  ASSERT_NE(plain[0], Control::stay()) << "a move toward the likely pickups should beat staying";
+  // z-scores of every candidate against staying, from the exposed sums.
+  const auto b = run(1e-6, loose);
+  const std::vector<int64_t>& q = b->last_q();
+  const std::vector<int64_t>& sq = b->last_sq();
+  const double n = o.samples;
+  double best_z = 0;
+  for (size_t c = 1; c < q.size(); ++c) {
+    const double mean = double(q[c] - q[0]) / n;
+    const double var = (double(sq[c]) / n - mean * mean) * n / (n - 1);
+    if (mean < 0) best_z = std::max(best_z, -mean / std::sqrt(var / n));
+  }
+  ASSERT_GT(best_z, 0.5);
+  ASSERT_LT(best_z, 50);  // noisy: a gate of 50 standard errors would hold it
+  EXPECT_EQ(loose, plain);
+  EXPECT_EQ(b->stats().deviations, 1);
+  const auto s = run(best_z * 1.01, strict);
+  EXPECT_EQ(strict[0], Control::stay());
+  EXPECT_EQ(s->stats().deviations, 0);
+  EXPECT_EQ(s->stats().held, 1);
 }
 
 }  // namespace

@@ -55,7 +55,11 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) 
           PolicyParamInfo::number("greedy_samples", 0, 0, 1e7,
                                   "also score each candidate over greedy with this many trajectories (the first of the "
                                   "same futures) and rank it by the lower of the two bases' mean Q-factors: rollout "
-                                  "with two base heuristics (0: the base alone)")};
+                                  "with two base heuristics (0: the base alone)"),
+          PolicyParamInfo::number("deviate_z", 0, 0, 100,
+                                  "leave the base policy's control only for a candidate whose mean Q-factor is lower "
+                                  "by more than this many standard errors of the paired difference over the same "
+                                  "futures (0: the plain argmin)")};
 }
 
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
@@ -69,6 +73,7 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   const int threads = env.params.integer(name + ".threads");
   o.threads = threads > 0 ? threads : env.threads;
   o.second_samples = env.params.has(name + ".greedy_samples") ? env.params.integer(name + ".greedy_samples") : 0;
+  o.deviate_z = env.params.has(name + ".deviate_z") ? env.params.number(name + ".deviate_z") : 0;
   o.certainty_equivalent =
       env.params.has(name + ".futures") && env.params.text(name + ".futures") == "certainty-equivalent";
   const std::string terminal = env.params.has(name + ".terminal") ? env.params.text(name + ".terminal") : "count";

@@ -12,7 +12,7 @@
 namespace fleetplay {
 
 // The lookahead's parameters of every rollout-type policy (rollout, rollout-ce, online-play):
-// samples, lookahead, lookahead_s, threads, terminal, greedy_samples.
+// samples, lookahead, lookahead_s, threads, terminal, greedy_samples, deviate_z.
 std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead);
 // Their values for policy `name` (threads 0: env.threads); certainty-equivalent futures when
 // `name` declares "futures" and it says so.

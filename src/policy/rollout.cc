@@ -1,6 +1,7 @@
 #include "policy/rollout.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "demand/demand_model.h"
 
@@ -63,12 +64,17 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
       if (g.may_take(a.street, a.node, k)) add(Control::move(g.neighbour(a.node, k)));
     if (candidates_.size() == 1) continue;
     for (Lookahead& la : lookaheads_) score(la, x, l, steps, truncated);
-    chosen_[l] = candidates_[best_candidate()];
+    bool held = false;
+    const size_t best = best_candidate(held);
+    chosen_[l] = candidates_[best];
+    ++stats_.decided;
+    stats_.deviations += best != 0;
+    stats_.held += held;
   }
   std::copy(chosen_.begin(), chosen_.end(), out.begin());
 }
 
-size_t RolloutPolicy::best_candidate() const {
+size_t RolloutPolicy::best_candidate(bool& held) const {
   // A candidate's value q / samples over the base that rates it lowest, compared exactly as
   // fractions (q_a / n_a < q_b / n_b  <=>  q_a n_b < q_b n_a).
   struct Value {
@@ -86,7 +92,28 @@ size_t RolloutPolicy::best_candidate() const {
     const Value v = value(c);
     if (v < best_value) best = c, best_value = v;
   }
-  return best;
+  if (options_.deviate_z <= 0 || best == 0) return best;
+  // The gate: a candidate may replace the base control only if some base rates it lower by
+  // more than z standard errors of the paired difference (its cost minus the base control's
+  // on the same future, a sample).
+  auto significant = [&](size_t c) {
+    for (const Lookahead& la : lookaheads_) {
+      const double n = static_cast<double>(la.samples);
+      const double mean = static_cast<double>(la.q[c] - la.q[0]) / n;
+      if (mean >= 0) continue;
+      const double var = n > 1 ? std::max(0.0, (static_cast<double>(la.sq[c]) / n - mean * mean) * n / (n - 1)) : 0;
+      if (-mean > options_.deviate_z * std::sqrt(var / n)) return true;
+    }
+    return false;
+  };
+  size_t gated = 0;
+  Value gated_value = value(0);
+  for (size_t c = 1; c < candidates_.size(); ++c) {
+    const Value v = value(c);
+    if (v < gated_value && significant(c)) gated = c, gated_value = v;
+  }
+  held = gated == 0;
+  return gated;
 }
 
 // Total cost over the lookahead's samples of each candidate control of `agent`: the earlier
@@ -99,9 +126,10 @@ void RolloutPolicy::score(Lookahead& la, const State& x, int agent, int steps, b
   pool_->run_on_all([&](int w) {
     Worker& wk = la.workers[w];
     // Sums in locals, written back once: workers' counters share cache lines otherwise.
-    int64_t q[64] = {0};
-    std::vector<int64_t> q_heap(num_candidates > 64 ? num_candidates : 0, 0);
+    int64_t q[64] = {0}, sq[64] = {0};
+    std::vector<int64_t> q_heap(num_candidates > 64 ? 2 * num_candidates : 0, 0);
     int64_t* sums = num_candidates > 64 ? q_heap.data() : q;
+    int64_t* squares = options_.deviate_z <= 0 ? nullptr : num_candidates > 64 ? q_heap.data() + num_candidates : sq;
     wk.steps = 0;
     const int batch = std::max(1, wk.base->preferred_batch());
     // This thread's samples (and their tree), once per decision: every agent's scoring uses
@@ -132,14 +160,18 @@ void RolloutPolicy::score(Lookahead& la, const State& x, int agent, int steps, b
     wk.first = chosen_;
     std::copy(la.mu.begin() + agent + 1, la.mu.end(), wk.first.begin() + agent + 1);
     if (batch == 1)
-      score_sequential(wk, x, agent, steps, truncated, sums);
+      score_sequential(wk, x, agent, steps, truncated, sums, squares);
     else if (!wk.active.empty())
-      score_tree(wk, x, agent, steps, truncated, sums);
+      score_tree(wk, x, agent, steps, truncated, sums, squares);
     wk.q.assign(sums, sums + num_candidates);
+    if (squares) wk.sq.assign(squares, squares + num_candidates);
   });
   la.q.assign(num_candidates, 0);
+  la.sq.assign(num_candidates, 0);
   for (const Worker& wk : la.workers) {
     for (int c = 0; c < num_candidates; ++c) la.q[c] += wk.q[c];
+    if (options_.deviate_z > 0)
+      for (int c = 0; c < num_candidates; ++c) la.sq[c] += wk.sq[c];
     stats_.steps += wk.steps;
   }
   stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;
@@ -180,12 +212,13 @@ int64_t RolloutPolicy::terminal_cost(const State& st, Worker& wk) const {
 // cache level for all its steps (stepping them together cost greedy ~10% more
 // instructions, callgrind).
 void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated,
-                                     int64_t* sums) {
+                                     int64_t* sums, int64_t* squares) {
   const int num_candidates = static_cast<int>(candidates_.size());
   if (wk.states.empty()) wk.states.resize(1);
   State& st = wk.states[0];
   wk.controls.resize(x.agents.size());
-  for (size_t a = 0; a < wk.active.size(); ++a)
+  for (size_t a = 0; a < wk.active.size(); ++a) {
+    int64_t base_cost = 0;  // candidate 0's (scored first) on this sample
     for (int c = 0; c < num_candidates; ++c) {
       const int s = wk.active[a];
       wk.first[agent] = candidates_[c];
@@ -198,8 +231,11 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
       }
       if (truncated) cost += terminal_cost(st, wk);
       sums[c] += cost * wk.weight[a];
+      if (c == 0) base_cost = cost;
+      if (squares) squares[c] += (cost - base_cost) * (cost - base_cost) * wk.weight[a];
       wk.steps += i;
     }
+  }
 }
 
 // The samples of this worker as a tree of shared futures: a node of level i stands for the
@@ -255,7 +291,8 @@ void RolloutPolicy::build_prefix_tree(Worker& wk, int steps) const {
 // state with its own arrivals. A node whose state has nothing waiting and whose samples have
 // nothing more arriving is finished: its later costs are 0. The totals equal those of
 // running every sample's trajectory on its own.
-void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums) {
+void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums,
+                               int64_t* squares) {
   const int num_candidates = static_cast<int>(candidates_.size());
   const size_t m = x.agents.size();
   BasePolicy& base = *wk.base;
@@ -269,11 +306,17 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
   wk.alive.resize(widest);
   wk.next_alive.resize(widest);
   wk.controls.resize(widest * m);
+  if (squares) {  // each leaf's cost (its samples' trajectory cost), for the paired differences
+    wk.path.resize(widest);
+    wk.next_path.resize(widest);
+  }
   for (int c = 0; c < num_candidates; ++c) {
     wk.first[agent] = candidates_[c];
     int64_t total = 0;
     wk.states[0] = x;
     wk.alive[0] = 1;
+    if (squares) wk.path[0] = 0;
+    int level_reached = 0;  // the level whose nodes wk.alive (and wk.path) describe
     bool all_finished = false;
     for (int i = 0; i < steps && !all_finished; ++i) {
       const std::vector<PrefixNode>& level = wk.levels[i];
@@ -299,24 +342,43 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
       for (size_t k = 0; k < children.size(); ++k) {
         const PrefixNode& child = children[k];
         wk.next_alive[k] = 0;
+        if (squares) wk.next_path[k] = wk.path[child.parent];
         if (!wk.alive[child.parent]) continue;
         State& st = wk.next_states[k];
         st = wk.states[child.parent];
         const int cost = model.step(st, controls + static_cast<size_t>(wk.live[child.parent]) * m,
                                     futures_.arrivals(child.rep, i), futures_.count(child.rep, i));
         total += cost * child.count;
+        if (squares) wk.next_path[k] += cost;
         wk.next_alive[k] = !(st.outstanding.empty() && child.empty_after);
         ++wk.steps;
       }
       std::swap(wk.states, wk.next_states);
       std::swap(wk.alive, wk.next_alive);
+      if (squares) std::swap(wk.path, wk.next_path);
+      level_reached = i + 1;
     }
-    if (truncated && !all_finished) {
-      const std::vector<PrefixNode>& leaves = wk.levels[steps];
+    const std::vector<PrefixNode>& leaves = wk.levels[steps];
+    if (truncated && !all_finished)
       for (size_t k = 0; k < leaves.size(); ++k)
-        if (wk.alive[k]) total += terminal_cost(wk.states[k], wk) * leaves[k].count;
-    }
+        if (wk.alive[k]) {
+          const int64_t cost = terminal_cost(wk.states[k], wk);
+          total += cost * leaves[k].count;
+          if (squares) wk.path[k] += cost;
+        }
     sums[c] += total;
+    if (!squares) continue;
+    // Finished early: the leaves' costs are their ancestors' at the level reached.
+    for (int i = level_reached; i < steps; ++i) {
+      const std::vector<PrefixNode>& children = wk.levels[i + 1];
+      for (size_t k = 0; k < children.size(); ++k) wk.next_path[k] = wk.path[children[k].parent];
+      std::swap(wk.path, wk.next_path);
+    }
+    if (c == 0) wk.leaf0.assign(wk.path.begin(), wk.path.begin() + static_cast<std::ptrdiff_t>(leaves.size()));
+    for (size_t k = 0; k < leaves.size(); ++k) {
+      const int64_t d = wk.path[k] - wk.leaf0[k];
+      squares[c] += d * d * leaves[k].count;
+    }
   }
 }
 

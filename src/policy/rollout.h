@@ -29,6 +29,13 @@
 // each base (the later agents and the lookahead following that base, on the first samples of
 // the same futures) and ranked by the lower of its mean Q-factors. With exact Q-factors (a
 // deterministic problem) that improves on each of the bases, not only on the first.
+//
+// A significance gate (`deviate_z` > 0) keeps the base control unless a candidate beats it
+// by more than z standard errors of their paired difference over the same futures. The
+// argmin over sampled Q-factors is biased towards candidates whose noise happened to be low
+// (the winner's curse); where the true differences are small (an idle taxi's moves, SUMO's
+// 8-s epochs) every such deviation moves the taxi off its base policy's course for nothing.
+// With exact Q-factors (zero variance) the gate is the plain argmin.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -62,11 +69,15 @@ struct RolloutOptions {
   bool certainty_equivalent = false;
   TerminalCost terminal = TerminalCost::kCount;
   int second_samples = 0;  // trajectories per candidate over the second base policy, if any
+  double deviate_z = 0;    // > 0: leave the base control only when better by z standard errors
 };
 
 struct RolloutStats {
   int64_t trajectories = 0;
   int64_t steps = 0;  // model steps simulated
+  int64_t decided = 0;     // agents that had more than one candidate
+  int64_t deviations = 0;  // of them, those given another control than the base policy's
+  int64_t held = 0;        // of them, those the significance gate kept on the base control
 };
 
 class RolloutPolicy : public Policy {
@@ -79,6 +90,8 @@ class RolloutPolicy : public Policy {
   // Q-factor estimates (total over samples) of the last agent optimised, over the first base
   // policy (base 1: the second), for tests.
   const std::vector<int64_t>& last_q(int base = 0) const { return lookaheads_[base].q; }
+  // Per candidate: the sum over samples of (its cost - the base control's cost)^2, for tests.
+  const std::vector<int64_t>& last_sq(int base = 0) const { return lookaheads_[base].sq; }
   const Controls& last_candidates() const { return candidates_; }
   // The base policy's controls mu(x) of the last decision (the later agents' controls each
   // agent was scored against; training data records them).
@@ -103,7 +116,8 @@ class RolloutPolicy : public Policy {
     std::vector<int32_t> order, node_of, next_node_of, live;
     std::vector<uint8_t> alive, next_alive;
     Controls first, controls;
-    std::vector<int64_t> q;
+    std::vector<int64_t> q, sq;
+    std::vector<int64_t> path, next_path, leaf0;  // score_tree: cost so far per node, leaves' of candidate 0
     std::vector<int32_t> free_at, free_node;  // terminal_cost's queue: when and where each taxi is free
     int64_t steps = 0;
   };
@@ -114,19 +128,23 @@ class RolloutPolicy : public Policy {
     std::vector<Worker> workers;
     Controls mu;                // its controls at the decision's state
     std::vector<int64_t> q;     // per candidate of the agent scored last: total over samples
+    std::vector<int64_t> sq;    // per candidate: sum of squared differences to candidate 0's cost (deviate_z)
   };
   void score(Lookahead& la, const State& x, int agent, int steps, bool truncated);
-  // Index of the candidate with the lowest mean Q-factor over the best base (ties: the first).
-  size_t best_candidate() const;
+  // Index of the candidate with the lowest mean Q-factor over the best base (ties: the first);
+  // with deviate_z, among those significantly better than candidate 0 (none: 0, and `held`).
+  size_t best_candidate(bool& held) const;
   int64_t terminal_cost(const State& st, Worker& wk) const;
   // A trajectory of `sample` is finished before step i when nothing waits and nothing more
   // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
   bool finished(const State& st, int sample, int i) const {
     return st.outstanding.empty() && futures_.empty_from(sample, i);
   }
-  void score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums);
+  void score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums,
+                        int64_t* squares);
   void build_prefix_tree(Worker& wk, int steps) const;
-  void score_tree(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums);
+  void score_tree(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums,
+                  int64_t* squares);
 
   const PlanningModel* model_;
   const DemandModel* demand_;
