@@ -35,6 +35,25 @@ TEST(ScenarioConfig, DefaultScenarioLoads) {
   EXPECT_EQ(build_scenario(sumo).model->dropoff_epochs(), 8);  // 60 s in epochs of 8 s
 }
 
+// [sumo] signal_delays (default true) reaches the graph of world sumo only (the default grid
+// has no lights: the flag is carried, the distances stay).
+TEST(ScenarioConfig, SignalDelaysAreASumoSetting) {
+  const std::string dir = testing::temp_dir("config_signals");
+  testing::write_file(dir + "/c.toml", "[scenario]\nnet = \"" + testing::source_dir() +
+                                           "/nets/downtown.net.xml\"\n[demand.requests_per_hour]\nlow = 3\n"
+                                           "[sumo]\nsignal_delays = false\n");
+  const ScenarioConfig c = load_scenario_config(dir + "/c.toml");
+  EXPECT_FALSE(c.sumo.signal_delays);
+  EXPECT_FALSE(for_world(c, "sumo").signal_delays);
+  const ScenarioConfig d = load_scenario_config(testing::source_dir() + "/configs/default.toml");
+  EXPECT_TRUE(d.sumo.signal_delays);
+  EXPECT_FALSE(d.signal_delays);  // world model: the paper's planning
+  EXPECT_TRUE(for_world(d, "sumo").signal_delays);
+  testing::write_file(dir + "/c.toml", "[scenario]\nnet = \"x.net.xml\"\n[demand.requests_per_hour]\nlow = 3\n"
+                                       "[sumo]\nsignal_delays = 2\n");
+  EXPECT_THROW(load_scenario_config(dir + "/c.toml"), InputError);
+}
+
 TEST(ScenarioConfig, ErrorsNameFileLineKeyAndExpectation) {
   const std::string net = "net = \"" + testing::source_dir() + "/nets/downtown.net.xml\"\n";
   std::string e = error_of("[scenario]\n" + net + "taxis = \"three\"\n[demand.requests_per_hour]\nlow = 3\n");

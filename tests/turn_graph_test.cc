@@ -101,6 +101,51 @@ TEST(TurnGraph, ReadsConnectionsWithPassageTimes) {
   EXPECT_DOUBLE_EQ(passage("w_c", "c_n"), -1.0);  // forbidden
 }
 
+// The T junction with a traffic light at c over the straight turns: w_c -> c_e (link 0) is
+// green 40 s, yellow 5 s, red 45 s; e_c -> c_w (link 1) red 20 s, green 50 s, red 20 s (one
+// red span of 40 s across the cycle's end).
+std::string signalled_t_junction() {
+  std::string xml = t_junction();
+  for (const auto& [from, link] : {std::make_pair("w_c", "0"), std::make_pair("e_c", "1")}) {
+    const std::string at = std::string("<connection from=\"") + from + "\" to=\"c_";
+    const size_t k = xml.find(at);
+    xml.insert(xml.find("state=", k), std::string("tl=\"c\" linkIndex=\"") + link + "\" ");
+  }
+  const std::string logic =
+      "  <tlLogic id=\"c\" type=\"static\" programID=\"0\" offset=\"0\">\n"
+      "    <phase duration=\"20\" state=\"Gr\"/>\n    <phase duration=\"20\" state=\"GG\"/>\n"
+      "    <phase duration=\"5\" state=\"yG\"/>\n    <phase duration=\"25\" state=\"rG\"/>\n"
+      "    <phase duration=\"20\" state=\"rr\"/>\n  </tlLogic>\n"
+      "  <tlLogic id=\"c\" type=\"static\" programID=\"other\" offset=\"0\">\n"
+      "    <phase duration=\"1\" state=\"rr\"/>\n  </tlLogic>\n";
+  xml.insert(xml.find("  <junction"), logic);
+  return xml;
+}
+
+// The mean wait of a vehicle arriving at a random time: sum over red spans d^2 / (2 C).
+TEST(TurnGraph, TrafficLightsCostTheirMeanWaitWhenAsked) {
+  const SumoNet net = parse_sumo_net(signalled_t_junction(), "t.net.xml");
+  auto signal = [&](const std::string& from, const std::string& to) {
+    for (const NetConnection& c : net.connections)
+      if (net.edges[c.from_edge].id == from && net.edges[c.to_edge].id == to) return c.signal_s;
+    return -1.0;
+  };
+  EXPECT_EQ(net.signalled_connections, 2);
+  EXPECT_NEAR(signal("w_c", "c_e"), 50.0 * 50.0 / (2 * 90), 1e-9);  // yellow and red: 50 s
+  EXPECT_NEAR(signal("e_c", "c_w"), 40.0 * 40.0 / (2 * 90), 1e-9);  // 20 s at the end + 20 s at the start
+  EXPECT_DOUBLE_EQ(signal("e_c", "c_n"), 0.0);  // no light
+  GraphOptions with = turn_options();
+  with.signal_delays = true;
+  const StreetGraph plain(parse_sumo_net(signalled_t_junction(), "t.net.xml"), turn_options());
+  const StreetGraph signalled(parse_sumo_net(signalled_t_junction(), "t.net.xml"), with);
+  const int gw = plain.find_node("w"), ge = plain.find_node("e");
+  // From the end of c_w: u-turn (1) + w_c (10) + straight through the light (1) + c_e (10).
+  EXPECT_NEAR(plain.travel_s(gw, ge), 22.0, 1e-9);
+  EXPECT_NEAR(signalled.travel_s(gw, ge), 22.0 + 2500.0 / 180, 1e-9);
+  EXPECT_NEAR(signalled.travel_s(ge, gw), 22.0 + 1600.0 / 180, 1e-9);
+  EXPECT_EQ(signalled.report().signalled_turns, 2);
+}
+
 TEST(TurnGraph, ForbiddenLeftTurnMakesTheWayLonger) {
   const StreetGraph g(parse_sumo_net(t_junction(), "t.net.xml"), turn_options());
   ASSERT_TRUE(g.turn_aware());

@@ -3,7 +3,9 @@
 // and the free-flow seconds of its path) against SUMO's own route (Simulation::findRoute
 // with the taxi type) from where a taxi parks at one junction to a street entering the
 // other. Turn restrictions and lane permissions that the street graph ignores show up as
-// pairs SUMO cannot route and as SUMO routes longer than the plan.
+// pairs SUMO cannot route and as SUMO routes longer than the plan. SUMO's router counts no
+// traffic light: with [sumo] signal_delays the plan is longer than its route by the lights'
+// mean waits (by design: tools/driven_times.py compares both with what vehicles drive).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -36,12 +38,16 @@ Command add_check_routes_command(CLI::App& app) {
   auto opts = std::make_shared<ScenarioOptions>();
   auto pairs = std::make_shared<int>(1000);
   auto no_turns = std::make_shared<bool>(false);
+  auto no_signals = std::make_shared<bool>(false);
   opts->add_to(*cmd);
   cmd->add_flag("--no-turns", *no_turns, "plan on the street graph alone, ignoring the net's lane connections (the old planning)");
+  cmd->add_flag("--no-signal-delays", *no_signals,
+                "plan without the traffic lights' mean waits (SUMO's router leaves them out too)");
   cmd->add_option("--pairs", *pairs, "random (from, to) junction pairs (default 1000)")->check(CLI::Range(1, 1000000));
   return [=] {
     ScenarioConfig config = for_world(opts->load(), "sumo");
     if (*no_turns) config.turns = false;
+    if (*no_signals) config.signal_delays = false;
     const Scenario scenario = build_scenario(config);
     const StreetGraph& g = *scenario.graph;
     SumoWorldOptions so = sumo_world_options(config);
@@ -107,7 +113,9 @@ Command add_check_routes_command(CLI::App& app) {
     std::filesystem::remove_all(out_dir);
     std::printf("scenario     %s (%d nodes, %d edges), epochs of %.0f s, %s\n", scenario.name.c_str(), g.num_nodes(),
                 g.num_edges(), scenario.epoch_s,
-                g.turn_aware() ? "planning over the net's permitted turns" : "planning on the street graph alone");
+                !g.turn_aware()         ? "planning on the street graph alone"
+                : config.signal_delays ? "planning over the net's permitted turns and its traffic lights' mean waits"
+                                       : "planning over the net's permitted turns");
     std::printf("pairs        %d: %d SUMO cannot route (%.1f%%); SUMO's route > 1.2x the planned path's free flow in %d\n",
                 *pairs, unroutable, 100.0 * unroutable / *pairs, longer);
     if (g.turn_aware())

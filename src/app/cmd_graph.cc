@@ -13,16 +13,20 @@ Command add_graph_command(CLI::App& app) {
   auto epoch = std::make_shared<double>(60);
   auto free_flow = std::make_shared<bool>(false);
   auto turns = std::make_shared<bool>(false);
+  auto signals = std::make_shared<bool>(false);
   cmd->add_option("--net", *net, "SUMO network (.net.xml)")->required();
   cmd->add_option("--epoch-s", *epoch, "decision epoch in seconds (for --free-flow)")->check(CLI::PositiveNumber);
   cmd->add_flag("--free-flow", *free_flow, "edge times from SUMO free-flow travel time instead of one epoch per edge");
   cmd->add_flag("--turns", *turns, "with --free-flow: distances over the lane connections SUMO permits (world sumo's default)");
+  cmd->add_flag("--signal-delays", *signals, "with --turns: each turn through a traffic light also costs its mean wait there");
   return [=] {
     if (*turns && !*free_flow) throw InputError("--turns needs --free-flow (one-epoch streets ignore turns)");
+    if (*signals && !*turns) throw InputError("--signal-delays needs --turns (the waits are the turns' own)");
     GraphOptions options;
     options.epoch_s = *epoch;
     options.edge_time = *free_flow ? EdgeTime::kFreeFlow : EdgeTime::kOneEpoch;
     options.turns = *turns;
+    options.signal_delays = *signals;
     const StreetGraph g = load_street_graph(*net, options);
     const GraphReport& r = g.report();
     int min_out = 1 << 30, max_out = 0, min_in = 1 << 30, max_in = 0, one_way = 0, max_epochs = 0;
@@ -55,9 +59,10 @@ Command add_graph_command(CLI::App& app) {
     std::printf("in-degree    min %d, mean %.2f, max %d\n", min_in, double(g.num_edges()) / g.num_nodes(), max_in);
     if (*turns && !r.turn_aware) std::printf("turns        none in the net: distances on the street graph alone\n");
     if (r.turn_aware)
-      std::printf("turns        %d permitted turns; %d of the graph's streets outside what SUMO can drive around in; "
-                  "%ld of %ld junction pairs without a permitted way (street-graph distance)\n",
-                  r.turns, r.streets_outside_turns, r.pairs_without_turn_route,
+      std::printf("turns        %d permitted turns (%d through a traffic light%s); %d of the graph's streets outside what "
+                  "SUMO can drive around in; %ld of %ld junction pairs without a permitted way (street-graph distance)\n",
+                  r.turns, r.signalled_turns, *signals ? ", with its mean wait" : "", r.streets_outside_turns,
+                  r.pairs_without_turn_route,
                   static_cast<long>(g.num_nodes()) * (g.num_nodes() - 1));
     std::printf("edge epochs  max %d (%s, epoch %.0f s); diameter %d epochs\n", max_epochs,
                 *free_flow ? "free-flow" : "one epoch per edge", *epoch, diameter);

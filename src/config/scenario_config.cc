@@ -196,8 +196,10 @@ ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistr
     else r.fail(*t->get("edge_time"), "edge_time", "expected \"one-epoch\" or \"free-flow\", got \"" + edge_time + "\"");
     r.number("refresh_edge_times_s", c.sumo.refresh_edge_times_s, 0, 1e6);
     r.boolean("turns", c.sumo.turns);
+    r.boolean("signal_delays", c.sumo.signal_delays);
     r.number("dropoff_s", c.sumo.dropoff_s, 0, 3600);
-    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time, refresh_edge_times_s, turns, dropoff_s");
+    r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time, refresh_edge_times_s, turns, signal_delays, "
+             "dropoff_s");
   }
   if (const toml::table* t = top.table("run")) {
     TableReader r(*t, path, "run");
@@ -261,6 +263,7 @@ ScenarioConfig for_world(const ScenarioConfig& config, const std::string& world)
   c.epoch_s = config.sumo.epoch_s;
   c.edge_time = config.sumo.edge_time;
   c.turns = config.sumo.turns;
+  c.signal_delays = config.sumo.signal_delays;
   c.dropoff_s = config.sumo.dropoff_s;
   return c;
 }
@@ -306,6 +309,7 @@ Scenario build_scenario(const ScenarioConfig& c) {
   options.vehicle_class = c.vehicle_class;
   options.min_kept_fraction = c.min_kept_fraction;
   options.turns = c.turns;
+  options.signal_delays = c.signal_delays;
   auto graph = std::make_shared<StreetGraph>(named_by(c, "scenario.net", [&] { return load_street_graph(c.net, options); }));
   s.graph = graph;
   s.dropoff_s = c.dropoff_s;

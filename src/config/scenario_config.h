@@ -28,6 +28,7 @@ struct ScenarioConfig {
   std::string vehicle_class = "taxi";
   double min_kept_fraction = 0.5;
   bool turns = false;  // GraphOptions::turns; world sumo sets it from [sumo] turns
+  bool signal_delays = false;  // GraphOptions::signal_delays; world sumo: [sumo] signal_delays
   double dropoff_s = 0;  // a taxi's stop at each dropoff (the paper's model: none); world sumo: [sumo] dropoff_s
   // Demand: a demand file, or synthetic levels (requests per hour) on the graph.
   std::string demand_file;
@@ -48,6 +49,9 @@ struct ScenarioConfig {
     // route files (background traffic), else 0
     double refresh_edge_times_s = -1;
     bool turns = true;  // plan with the net's lane connections (GraphOptions::turns)
+    // and each traffic light's mean wait (GraphOptions::signal_delays): SUMO's vehicles drive
+    // its free-flow routes 1.3-1.8x slower on real nets, 1.06-1.24x with the waits counted
+    bool signal_delays = true;
     // How long a taxi stops at a dropoff for its passenger to pay and alight: fleetplay sets
     // SUMO's device.taxi.dropOffDuration of the taxi type to it and plans with it. SUMO's own
     // default is 60 s.

@@ -31,9 +31,10 @@ StreetGraph::StreetGraph(const SumoNet& net, const GraphOptions& options) : opti
   for (const auto& e : net.edges) edges.push_back({e.id, e.from, e.to, e.length_m, e.speed_ms, 1});
   location_ = net.location;
   if (options.turns && options.edge_time == EdgeTime::kFreeFlow && !net.connections.empty()) {
-    turns_ = std::make_shared<TurnGraph>(net);
+    turns_ = std::make_shared<TurnGraph>(net, options.signal_delays);
     report_.turn_aware = true;
     report_.turns = turns_->num_turns();
+    report_.signalled_turns = net.signalled_connections;
     for (const auto& e : net.edges) {
       street_from_.push_back(e.from);
       street_to_.push_back(e.to);

@@ -32,6 +32,9 @@ struct GraphOptions {
   // included, in seconds rounded to epochs once per path (not once per street). Needs
   // edge_time = kFreeFlow; the paper's one-epoch streets ignore it.
   bool turns = false;
+  // With turns: each turn through a traffic light also costs its mean wait at the light
+  // (NetConnection::signal_s); SUMO's router, and the planned times without it, leave it out.
+  bool signal_delays = false;
 };
 
 // Streets shorter than this are no place to park a taxi or to wait for one: a taxi cannot
@@ -65,6 +68,7 @@ struct GraphReport {
   // no permitted way between them (planned on the street graph alone).
   bool turn_aware = false;
   int turns = 0;
+  int signalled_turns = 0;  // turns through a traffic light (their waits planned with signal_delays)
   int streets_outside_turns = 0;
   long pairs_without_turn_route = 0;
 };

@@ -67,6 +67,53 @@ bool minor_link(const pugi::xml_node& c) {
   return !*c.attribute("tl").value() && state != '\0' && !(state >= 'A' && state <= 'Z');
 }
 
+// Per traffic light, per link index: the mean wait of a vehicle arriving at a random time
+// (NetConnection::signal_s), from its first program's static phases (an actuated program's
+// nominal durations). A link is passable on G, g (green), s (green after stopping), O and o
+// (signal off); it waits on r, y and u.
+std::unordered_map<std::string, std::vector<double>> signal_waits(const pugi::xml_node& root, const std::string& xml,
+                                                                  const std::string& name) {
+  std::unordered_map<std::string, std::vector<double>> waits;
+  for (const pugi::xml_node tl : root.children("tlLogic")) {
+    const std::string id = tl.attribute("id").value();
+    if (waits.count(id)) continue;  // SUMO starts with the first program loaded
+    std::vector<std::pair<double, std::string>> phases;
+    double cycle = 0;
+    size_t links = 0;
+    for (const pugi::xml_node ph : tl.children("phase")) {
+      const double d = attribute_number(ph, "duration", name, xml, 0, 1e6);
+      phases.emplace_back(d, ph.attribute("state").value());
+      cycle += d;
+      links = std::max(links, phases.back().second.size());
+    }
+    std::vector<double>& w = waits[id];
+    w.assign(links, 0.0);
+    if (cycle <= 0) continue;
+    for (size_t link = 0; link < links; ++link) {
+      auto waiting = [&](size_t p) {
+        const std::string& st = phases[p].second;
+        const char c = link < st.size() ? st[link] : 'O';
+        return c == 'r' || c == 'y' || c == 'u';
+      };
+      // Spans of waiting phases, the last one joined to a first one across the cycle's end.
+      double span = 0, sum = 0, first_span = -1;
+      for (size_t p = 0; p < phases.size(); ++p) {
+        if (waiting(p)) {
+          span += phases[p].first;
+          continue;
+        }
+        if (first_span < 0) first_span = span;
+        else sum += span * span;
+        span = 0;
+      }
+      if (first_span < 0) sum = cycle * cycle;  // never green: the whole cycle (an odd program)
+      else sum += (span + first_span) * (span + first_span);
+      w[link] = sum / (2 * cycle);
+    }
+  }
+  return waits;
+}
+
 // A lane index attribute of <connection>, checked against the edge's lanes.
 int lane_index(const pugi::xml_node& c, const char* attr, size_t lanes, const std::string& file,
                const std::string& text) {
@@ -92,6 +139,7 @@ void read_connections(const pugi::xml_node& root, const std::string& xml, const 
     if (*from == ':' && *c.attribute("via").value())
       next_via[std::string(from) + "_" + c.attribute("fromLane").value()] = {c.attribute("via").value(), minor_link(c)};
   }
+  const std::unordered_map<std::string, std::vector<double>> waits = signal_waits(root, xml, name);
   std::unordered_map<int64_t, size_t> index;  // (from_edge, to_edge) -> connection
   for (const pugi::xml_node c : root.children("connection")) {
     const auto from = kept_lanes.find(c.attribute("from").value());
@@ -114,10 +162,23 @@ void read_connections(const pugi::xml_node& root, const std::string& xml, const 
       via = next->second.first;
       minor = next->second.second;
     }
+    double signal = 0;
+    bool signalled = false;
+    if (const char* tl = c.attribute("tl").value(); *tl) {
+      const auto w = waits.find(tl);
+      const int link = c.attribute("linkIndex").as_int(-1);
+      if (w != waits.end() && link >= 0 && static_cast<size_t>(link) < w->second.size())
+        signal = w->second[link], signalled = true;
+    }
     const int64_t key = static_cast<int64_t>(from->second.first) << 32 | to->second.first;
     const auto [it, fresh] = index.emplace(key, net.connections.size());
-    if (fresh) net.connections.push_back({from->second.first, to->second.first, passage});
-    else net.connections[it->second].passage_s = std::min(net.connections[it->second].passage_s, passage);
+    if (fresh) {
+      net.connections.push_back({from->second.first, to->second.first, passage, signal});
+      net.signalled_connections += signalled;
+    } else {  // several lane pairs: the quickest of each (a driver picks the lane)
+      net.connections[it->second].passage_s = std::min(net.connections[it->second].passage_s, passage);
+      net.connections[it->second].signal_s = std::min(net.connections[it->second].signal_s, signal);
+    }
   }
 }
 

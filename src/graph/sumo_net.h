@@ -21,9 +21,15 @@ struct NetEdge {
 // A turn SUMO lets the vehicle class drive: from the end of one normal edge into another,
 // over a permitted lane of each. The passage is the time on the junction's internal lanes
 // at their speed limit (the fastest of the lane pairs when several connect the two edges).
+//
+// signal_s is the mean wait at its traffic light (0 without one) for a vehicle arriving at a
+// uniformly random time of the cycle: each span of the cycle the link is not green (red,
+// yellow, red-yellow) of d seconds in a cycle of C waits d / 2 on average with probability
+// d / C, d^2 / (2 C) in all. SUMO's router leaves it out; the vehicles do not.
 struct NetConnection {
   int from_edge = -1, to_edge = -1;  // indices into SumoNet::edges
   double passage_s = 0;
+  double signal_s = 0;
 };
 
 // The net's <location>: how network x/y relate to the original (e.g. lon/lat) coordinates.
@@ -40,6 +46,7 @@ struct SumoNet {
   std::vector<NetConnection> connections;  // one per (from_edge, to_edge), in file order
   int skipped_internal_edges = 0;   // function="internal", "crossing", "walkingarea", ...
   int skipped_forbidden_edges = 0;  // no lane allows the vehicle class
+  int signalled_connections = 0;    // connections with a traffic light and a cycle to read
 };
 
 // Reads junctions and the edges usable by `vehicle_class` (SUMO's allow/disallow rules on

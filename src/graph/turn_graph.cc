@@ -9,7 +9,7 @@
 
 namespace fleetplay {
 
-TurnGraph::TurnGraph(const SumoNet& net) {
+TurnGraph::TurnGraph(const SumoNet& net, bool signal_delays) {
   const int n = static_cast<int>(net.edges.size());
   offset_.assign(n + 1, 0);
   for (const NetConnection& c : net.connections) ++offset_[c.from_edge + 1];
@@ -19,7 +19,7 @@ TurnGraph::TurnGraph(const SumoNet& net) {
   std::vector<int32_t> fill(offset_.begin(), offset_.end() - 1);
   for (const NetConnection& c : net.connections) {
     to_[fill[c.from_edge]] = c.to_edge;
-    passage_s_[fill[c.from_edge]++] = c.passage_s;
+    passage_s_[fill[c.from_edge]++] = c.passage_s + (signal_delays ? c.signal_s : 0.0);
   }
 }
 

@@ -13,8 +13,9 @@ namespace fleetplay {
 
 class TurnGraph {
  public:
-  // Streets are net.edges, by index; turns are net.connections.
-  explicit TurnGraph(const SumoNet& net);
+  // Streets are net.edges, by index; turns are net.connections, each costing its passage and,
+  // with signal_delays, its mean wait at a traffic light.
+  explicit TurnGraph(const SumoNet& net, bool signal_delays = false);
 
   int num_streets() const { return static_cast<int>(offset_.size()) - 1; }
   // Whether SUMO lets the vehicle class turn from the end of street `from` into `to`.
