@@ -40,7 +40,7 @@ TEST(Registry, ChecksParametersAgainstTheirDeclaration) {
   e = error_of([&] { r.check_param("rollout", "base", "telepathy", "--param"); });
   EXPECT_NE(e.find("not a registered policy"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "futures", "psychic", "--param"); });
-  EXPECT_NE(e.find("one of stochastic, certainty-equivalent"), std::string::npos) << e;
+  EXPECT_NE(e.find("one of auto, stochastic, certainty-equivalent"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "samples", "0", "--param"); });
   EXPECT_NE(e.find("a number in [1, 10000000]"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "samples", "many", "--param"); });

@@ -366,6 +366,21 @@ TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
   EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kQueue);
 }
 
+TEST(Rollout, AutoFuturesAreCertaintyEquivalentOnlyOverTheTenMinutesOfThePaper) {
+  const Tiny tiny(0.3);
+  PolicyEnv env = tiny.rollout_env();
+  env.params.set("rollout.futures", "auto");
+  env.epoch_s = 60;  // 11 steps of a minute
+  EXPECT_TRUE(rollout_options(env, "rollout").certainty_equivalent);
+  env.epoch_s = 8;  // SUMO's epochs: 88 s ahead
+  EXPECT_FALSE(rollout_options(env, "rollout").certainty_equivalent);
+  env.params.set("rollout.futures", "certainty-equivalent");
+  EXPECT_TRUE(rollout_options(env, "rollout").certainty_equivalent);
+  env.params.set("rollout.futures", "stochastic");
+  env.epoch_s = 60;
+  EXPECT_FALSE(rollout_options(env, "rollout").certainty_equivalent);
+}
+
 TEST(Rollout, TheLookaheadKeepsItsReachInTimeWithShortEpochs) {
   const Tiny tiny(0.3);
   PolicyEnv env = tiny.rollout_env();

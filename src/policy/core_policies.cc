@@ -19,8 +19,10 @@ namespace {
 std::vector<PolicyParamInfo> rollout_params(double samples, const std::string& base, const std::string& futures) {
   std::vector<PolicyParamInfo> p = lookahead_params(samples, 10);
   p.push_back(PolicyParamInfo::base_policy("base", base, "the base policy of the lookahead and of the agents not yet decided"));
-  p.push_back(PolicyParamInfo::choice("futures", futures, {"stochastic", "certainty-equivalent"},
-                                      "sampled futures: independent demand draws, or certainty-equivalent (Sec. IV-H)"));
+  p.push_back(PolicyParamInfo::choice("futures", futures, {"auto", "stochastic", "certainty-equivalent"},
+                                      "sampled futures: independent demand draws, or certainty-equivalent (Sec. IV-H), "
+                                      "auto: certainty-equivalent when the lookahead covers 10 minutes or more, else "
+                                      "stochastic"));
   return p;
 }
 
@@ -74,12 +76,17 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   o.threads = threads > 0 ? threads : env.threads;
   o.second_samples = env.params.has(name + ".greedy_samples") ? env.params.integer(name + ".greedy_samples") : 0;
   o.deviate_z = env.params.has(name + ".deviate_z") ? env.params.number(name + ".deviate_z") : 0;
-  o.certainty_equivalent =
-      env.params.has(name + ".futures") && env.params.text(name + ".futures") == "certainty-equivalent";
+  const bool short_lookahead = (o.lookahead + 1) * env.epoch_s < kTerminalCountSeconds;
+  // auto: certainty equivalence where the paper used it (t = 10 one-minute epochs). A shorter
+  // lookahead holds a few requests (SF large, high demand, 8-s epochs: 5 in 4 minutes), and
+  // certainty equivalence puts those few at the same junctions in every sample and every
+  // decision of the hour, so rollout steered idle taxis towards them (BENCHMARKS.md,
+  // "Certainty-equivalent futures in a short lookahead").
+  const std::string futures = env.params.has(name + ".futures") ? env.params.text(name + ".futures") : "stochastic";
+  o.certainty_equivalent = futures == "certainty-equivalent" || (futures == "auto" && !short_lookahead);
   const std::string terminal = env.params.has(name + ".terminal") ? env.params.text(name + ".terminal") : "count";
   // auto: the paper's |r| where its lookahead reaches (t = 10 one-minute epochs), else a cost
   // that sees the requests beyond it (RolloutOptions::terminal).
-  const bool short_lookahead = (o.lookahead + 1) * env.epoch_s < kTerminalCountSeconds;
   o.terminal = terminal == "queue" || (terminal == "auto" && short_lookahead) ? TerminalCost::kQueue
                : terminal == "nearest"                                          ? TerminalCost::kNearest
                                                                                 : TerminalCost::kCount;
@@ -92,8 +99,10 @@ void register_core_policies(PolicyRegistry& r) {
   r.add({"rollout", "one-agent-at-a-time rollout, Monte-Carlo lookahead over a base policy (Sec. III-A)",
          rollout_params(5000, "greedy", "stochastic"), false, ""},
         rollout_factory("rollout"));
-  r.add({"rollout-ce", "rollout preset for large maps: auction base, certainty-equivalent futures (Sec. IV-H)",
-         rollout_params(2000, "auction", "certainty-equivalent"), false, ""},
+  r.add({"rollout-ce",
+         "rollout preset for large maps: auction base, certainty-equivalent futures where the lookahead covers 10 "
+         "minutes (Sec. IV-H), stochastic ones over SUMO's short epochs",
+         rollout_params(2000, "auction", "auto"), false, ""},
         rollout_factory("rollout-ce"));
   r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)", {}, true, ""},
         [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });

@@ -15,7 +15,7 @@ namespace fleetplay {
 // samples, lookahead, lookahead_s, threads, terminal, greedy_samples, deviate_z.
 std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead);
 // Their values for policy `name` (threads 0: env.threads); certainty-equivalent futures when
-// `name` declares "futures" and it says so.
+// `name` declares "futures" and it says so (or "auto" and the lookahead covers 10 minutes).
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name);
 // The rollout-type policy `name` over `base`, with greedy as a second base policy when its
 // greedy_samples say so.

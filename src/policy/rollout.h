@@ -7,7 +7,8 @@
 //
 // The base policy is any policy that can serve as one (rollout.base); the futures are
 // independent demand draws or certainty-equivalent ones (rollout.futures, Sec. IV-H).
-// `rollout-ce` is the preset auction base + certainty-equivalent futures + 2000 samples.
+// `rollout-ce` is the preset auction base + certainty-equivalent futures + 2000 samples
+// (futures=auto: stochastic when the lookahead covers under 10 minutes, world sumo's 8-s epochs).
 // All candidates are scored on the same sampled futures (common random numbers). A base
 // policy's controls depend on the state alone (greedy, auction, the GNN), so the samples
 // without any request in the lookahead (most of them at low demand: 57% at 3 requests an
