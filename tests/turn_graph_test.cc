@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "demand/demand_model.h"
 #include "graph/street_graph.h"
 #include "graph/turn_graph.h"
 #include "model/planning_model.h"
@@ -197,6 +198,23 @@ TEST(TurnGraph, StreetsSumoCannotDriveAroundFromAreReportedAndAvoided) {
   stuck.agents[0].street = g.edge_between(e, x);
   EXPECT_EQ(g.next_hop_after(stuck.agents[0].street, x, w), -1);
   EXPECT_EQ(move_toward(g, stuck.agents[0], w), Control::stay());
+}
+
+// SUMO rejects a request at a junction the fleet cannot stop at and drive on from; the
+// synthetic demand (the Bologna configs use it) places none there.
+TEST(TurnGraph, SyntheticDemandPlacesNoRequestWhereNoTaxiCanServeIt) {
+  const StreetGraph g(parse_sumo_net(t_junction(true), "t.net.xml"), turn_options());
+  const int x = g.find_node("x");
+  for (int v = 0; v < g.num_nodes(); ++v) EXPECT_EQ(g.servable(v), v != x) << g.node(v).id;
+  // x lies furthest east, so the dropoff "station" bump would be on it.
+  const DemandModel d = synthetic_demand(g, 60, 60, 8, "high");
+  EXPECT_EQ(d.pickup.probabilities()[x], 0.0);
+  EXPECT_EQ(d.dropoff.probabilities()[x], 0.0);
+  double total = 0;
+  for (double p : d.dropoff.probabilities()) total += p;
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  const StreetGraph plain(parse_sumo_net(t_junction(true), "t.net.xml"), turn_options(false));
+  for (int v = 0; v < plain.num_nodes(); ++v) EXPECT_TRUE(plain.servable(v));
 }
 
 TEST(TurnGraph, NewStreetTimesRecomputeTheDistances) {

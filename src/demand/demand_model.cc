@@ -127,8 +127,15 @@ DemandModel synthetic_demand(const StreetGraph& graph, double requests_per_hour,
   m.name = name;
   m.epoch_s = epoch_s;
   m.eta = Categorical(truncated_poisson_with_mean(requests_per_hour * epoch_s / 3600.0, max_per_epoch));
-  m.pickup = Categorical(smoothed_node_distribution(pickups));
-  m.dropoff = Categorical(smoothed_node_distribution(dropoffs));
+  // Only where a taxi can stop and drive on (SUMO would reject a request anywhere else).
+  auto servable_only = [&](std::vector<double> p) {
+    double total = 0;
+    for (int i = 0; i < n; ++i) total += p[i] *= graph.servable(i) ? 1.0 : 0.0;
+    for (double& x : p) x /= total;
+    return p;
+  };
+  m.pickup = Categorical(servable_only(smoothed_node_distribution(pickups)));
+  m.dropoff = Categorical(servable_only(smoothed_node_distribution(dropoffs)));
   return m;
 }
 

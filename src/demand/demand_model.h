@@ -49,7 +49,8 @@ std::vector<double> truncated_poisson_with_mean(double mean, int max_per_epoch);
 
 // The synthetic demand of the embedded default map: pickups concentrated downtown (around
 // the centroid), dropoffs towards a corner "station", both through the paper's smoothing;
-// p_eta a truncated Poisson with E[eta] = requests_per_hour * epoch_s / 3600.
+// p_eta a truncated Poisson with E[eta] = requests_per_hour * epoch_s / 3600. Junctions a
+// taxi cannot serve (StreetGraph::servable) get neither.
 DemandModel synthetic_demand(const StreetGraph& graph, double requests_per_hour, double epoch_s,
                              int max_per_epoch, const std::string& name);
 

@@ -114,6 +114,15 @@ class StreetGraph {
   // The street into i a taxi "at" i parks on, at its end: long enough to stop on where one
   // is (kMinHoldLength_m), with turns one SUMO can drive on from and back to.
   int parking_edge(int i) const { return parking_[i]; }
+  // Whether a taxi can stop at i and drive on from there and back: always without turns;
+  // with them, its parking street and some street out of it lie in the drivable component.
+  bool servable(int i) const {
+    if (!turns_) return true;
+    if (!street_kept_[edge_street_[parking_[i]]]) return false;
+    for (int k = adj_offset_[i]; k < adj_offset_[i + 1]; ++k)
+      if (street_kept_[edge_street_[adj_edge_[k]]]) return true;
+    return false;
+  }
   const std::vector<int32_t>& parking_edges() const { return parking_; }
 
   // Shortest travel time from i to j in epochs (kUnreachable never occurs after restriction).
