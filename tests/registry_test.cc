@@ -46,7 +46,7 @@ TEST(Registry, ChecksParametersAgainstTheirDeclaration) {
   e = error_of([&] { r.check_param("rollout", "samples", "many", "--param"); });
   EXPECT_NE(e.find("got 'many'"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "depth", "3", "--param"); });
-  EXPECT_NE(e.find("known: samples, lookahead, lookahead_s, threads, terminal, greedy_samples, deviate_z, base, futures"), std::string::npos) << e;
+  EXPECT_NE(e.find("known: samples, lookahead, lookahead_s, threads, terminal, greedy_samples, deviate_z, stops, base, futures"), std::string::npos) << e;
   EXPECT_EQ(e.rfind("--param: ", 0), 0u) << e;
 }
 

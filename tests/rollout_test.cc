@@ -381,6 +381,43 @@ TEST(Rollout, AutoFuturesAreCertaintyEquivalentOnlyOverTheTenMinutesOfThePaper) 
   EXPECT_FALSE(rollout_options(env, "rollout").certainty_equivalent);
 }
 
+TEST(Rollout, AutoStopsOnlyWhereTheBaseStopsOverSumosShortEpochs) {
+  const Tiny tiny(0.3);
+  PolicyEnv env = tiny.rollout_env();
+  env.params.set("rollout.stops", "auto");
+  env.epoch_s = 60;  // 11 steps of a minute: the paper's U^l, stay included
+  EXPECT_TRUE(rollout_options(env, "rollout").stop_any);
+  env.epoch_s = 8;  // SUMO's epochs
+  EXPECT_FALSE(rollout_options(env, "rollout").stop_any);
+  env.params.set("rollout.stops", "any");
+  EXPECT_TRUE(rollout_options(env, "rollout").stop_any);
+  env.params.set("rollout.stops", "base");
+  env.epoch_s = 60;
+  EXPECT_FALSE(rollout_options(env, "rollout").stop_any);
+}
+
+// A taxi greedy sends towards a request may be sent elsewhere, not stopped; a taxi greedy
+// leaves standing keeps "stay" (its base control) among its candidates.
+TEST(Rollout, StopsAtTheBaseOnlyKeepsStayOutOfAMovingTaxisCandidates) {
+  const LineWithoutArrivals fixture(0);
+  const PlanningModel& model = fixture.model;
+  State x = initial_state({0, 4});
+  model.step(x, Controls(2), {Request{-1, 9, 5, 0}});
+  for (bool stop_any : {true, false}) {
+    RolloutOptions o;
+    o.samples = 4, o.lookahead = 1, o.stop_any = stop_any;
+    RolloutPolicy rollout(fixture.env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
+    Rng rng(1);
+    Controls out;
+    rollout.decide(x, rng, out);
+    // The last agent decided is taxi 1 at node 4, sent on by greedy (taxi 0 is farther).
+    const Controls& c = rollout.last_candidates();
+    ASSERT_EQ(c[0], Control::move(5));
+    EXPECT_EQ(std::count(c.begin(), c.end(), Control::stay()), stop_any ? 1 : 0);
+    EXPECT_GE(c.size(), 2u);  // the other move is still a candidate
+  }
+}
+
 TEST(Rollout, TheLookaheadKeepsItsReachInTimeWithShortEpochs) {
   const Tiny tiny(0.3);
   PolicyEnv env = tiny.rollout_env();

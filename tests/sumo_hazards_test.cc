@@ -116,33 +116,38 @@ INSTANTIATE_TEST_SUITE_P(Policies, HazardEpisodes,
 namespace fleetplay {
 namespace {
 
-// A third-party scenario with its own background traffic, loaded through [sumo] sumocfg:
-// fleetplay's taxis share Bologna's streets with its 11,000 vehicles and buses for 15
+// Third-party scenarios with their own background traffic, loaded through [sumo] sumocfg:
+// fleetplay's taxis share Bologna's streets with its 8,600-11,000 vehicles and buses for 15
 // simulated minutes, serve requests, and write nothing into the scenario's folder.
-TEST(SumoScenarios, BolognaWithBackgroundTraffic) {
-  const std::string scenario_dir = testing::shared_dir() + "/data/scenarios/bologna-joined";
+class SumoScenarios : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SumoScenarios, BolognaWithBackgroundTraffic) {
+  const std::string scenario_dir = testing::shared_dir() + "/data/scenarios/" + GetParam();
   if (!std::filesystem::exists(scenario_dir + "/run.sumocfg"))
     GTEST_SKIP() << "the Bologna scenario is not at " << scenario_dir;
   size_t files_before = 0;
   for (const auto& f : std::filesystem::directory_iterator(scenario_dir)) files_before += f.is_regular_file();
-  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/bologna-joined.toml", fleetplay_policies());
+  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/" + GetParam() + ".toml", fleetplay_policies());
   c.horizon = 15;
   c = for_world(c, "sumo");
   const Scenario s = build_scenario(c);
   SumoWorldOptions o = sumo_world_options(c);
-  o.out_dir = testing::temp_dir("sumo_bologna");
-  const DemandModel& d = s.demand("medium");
+  o.out_dir = testing::temp_dir("sumo_" + GetParam());
+  const DemandModel& d = s.demand("high");
   // SUMO's own dispatcher too: it once sent a taxi to a person it could not reach (SUMO
   // stopped with "no valid route"); such requests and taxi starts are now kept out.
   for (const std::string name : {"sumo:greedyClosest", "greedy"}) {
     SumoWorld world(s, o);
     const auto policy = fleetplay_policies().make(name, policy_env(s, world, d, 1));
     EpisodeOptions options;
-    options.seed = episode_seed(1, 0);  // `run --config configs/bologna-joined.toml`'s episode
+    options.seed = episode_seed(1, 0);  // `run --config configs/<scenario>.toml`'s episode
     EpisodeResult r;
     ASSERT_NO_THROW(r = run_episode(world, *policy, draw_episode(s, d, options.seed), options)) << name;
     EXPECT_GT(r.requests, 3) << name;
     EXPECT_GT(r.served, r.requests / 2) << name;
+    // The synthetic demand places requests only where a taxi can serve them (fringe
+    // junctions of Andrea Costa had 13% of them rejected).
+    EXPECT_EQ(r.rejected, 0) << name;
   }
   // The background traffic ran: far more vehicles than taxis in SUMO's tripinfo.
   const std::string tripinfo = testing::read_file(o.out_dir + "/tripinfo.xml");
@@ -156,6 +161,14 @@ TEST(SumoScenarios, BolognaWithBackgroundTraffic) {
   for (const auto& f : std::filesystem::directory_iterator(scenario_dir)) files_after += f.is_regular_file();
   EXPECT_EQ(files_after, files_before);
 }
+
+INSTANTIATE_TEST_SUITE_P(Bologna, SumoScenarios, ::testing::Values("bologna-joined", "bologna-acosta"),
+                         [](const ::testing::TestParamInfo<std::string>& p) {
+                           std::string n = p.param;
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace fleetplay

@@ -61,7 +61,13 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) 
           PolicyParamInfo::number("deviate_z", 0, 0, 100,
                                   "leave the base policy's control only for a candidate whose mean Q-factor is lower "
                                   "by more than this many standard errors of the paired difference over the same "
-                                  "futures (0: the plain argmin)")};
+                                  "futures (0: the plain argmin)"),
+          PolicyParamInfo::choice("stops", "auto", {"auto", "any", "base"},
+                                  "which free taxis rollout may stop: any (every control, the paper's), base (only "
+                                  "those the base policy stops; one it sends on may be sent elsewhere), auto: base "
+                                  "when the lookahead covers under 10 minutes (SUMO's 8-s epochs, where a stop costs "
+                                  "a parking manoeuvre and a merge into traffic that the plan does not charge), else "
+                                  "any")};
 }
 
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
@@ -90,6 +96,8 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   o.terminal = terminal == "queue" || (terminal == "auto" && short_lookahead) ? TerminalCost::kQueue
                : terminal == "nearest"                                          ? TerminalCost::kNearest
                                                                                 : TerminalCost::kCount;
+  const std::string stops = env.params.has(name + ".stops") ? env.params.text(name + ".stops") : "any";
+  o.stop_any = stops == "any" || (stops == "auto" && !short_lookahead);
   return o;
 }
 

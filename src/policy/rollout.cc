@@ -58,7 +58,7 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     };
     // Pickup is possible while a request at this node is left after earlier agents' boardings.
     if (mu[l].type != ControlType::kPickup && PlanningModel::can_board(x, l, chosen_.data())) add(Control::pickup());
-    add(Control::stay());
+    if (options_.stop_any) add(Control::stay());  // else only as the base's own control
     const StreetGraph& g = model_->graph();
     for (int k = 0; k < g.out_degree(a.node); ++k)
       if (g.may_take(a.street, a.node, k)) add(Control::move(g.neighbour(a.node, k)));

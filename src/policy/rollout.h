@@ -37,6 +37,13 @@
 // (the winner's curse); where the true differences are small (an idle taxi's moves, SUMO's
 // 8-s epochs) every such deviation moves the taxi off its base policy's course for nothing.
 // With exact Q-factors (zero variance) the gate is the plain argmin.
+//
+// `stops` = base keeps "stay" out of the candidates of a taxi the base policy sends on (to a
+// neighbour or a pickup): rollout may send it elsewhere, not stop it. In SUMO a stop is a
+// parking manoeuvre and a merge back into the traffic, which the planning model does not
+// charge (a stay there costs one epoch); over SUMO's 8-s epochs near-ties made rollout stop
+// taxis on their way hundreds of times an hour (Bologna, BENCHMARKS.md "Stops the plan does
+// not charge").
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -71,6 +78,8 @@ struct RolloutOptions {
   TerminalCost terminal = TerminalCost::kCount;
   int second_samples = 0;  // trajectories per candidate over the second base policy, if any
   double deviate_z = 0;    // > 0: leave the base control only when better by z standard errors
+  // false: a free taxi is stopped only where the base policy stops it (rollout.stops=base).
+  bool stop_any = true;
 };
 
 struct RolloutStats {
