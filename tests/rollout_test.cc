@@ -349,6 +349,40 @@ TEST(Rollout, TheQueueTruncationCostMakesLaterRequestsWaitForABusyTaxi) {
   }
 }
 
+// An old request far along the line and a newer one near the taxi: the queue serves the old
+// one first, the soonest-pair cost the near one first and the far one after its trip.
+TEST(Rollout, TheSoonestTruncationCostServesTheRequestATaxiMeetsFirst) {
+  const LineWithoutArrivals fixture(/*dropoff_epochs=*/2);
+  const PlanningModel& model = fixture.model;
+  const PolicyEnv& env = fixture.env;
+  State x = initial_state({0});
+  model.step(x, Controls(1), {Request{-1, 9, 5, 0}, Request{-1, 2, 3, 0}});
+  for (TerminalCost terminal : {TerminalCost::kQueue, TerminalCost::kSoonest}) {
+    RolloutOptions o;
+    o.samples = 4, o.lookahead = 0, o.terminal = terminal;
+    RolloutPolicy rollout(env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
+    Rng rng(1);
+    Controls out;
+    rollout.decide(x, rng, out);
+    const Controls& c = rollout.last_candidates();
+    const std::vector<int64_t>& q = rollout.last_q();
+    const int move = static_cast<int>(std::find(c.begin(), c.end(), Control::move(1)) - c.begin());
+    const int stay = static_cast<int>(std::find(c.begin(), c.end(), Control::stay()) - c.begin());
+    ASSERT_LT(move, static_cast<int>(c.size()));
+    ASSERT_LT(stay, static_cast<int>(c.size()));
+    // One step (both wait: 2), then 2 more at truncation plus each request's time to pickup.
+    if (terminal == TerminalCost::kQueue) {
+      // From node 1: 8 to the old one, free at 8 + 1 + 4 + 2 = 15 at node 5, then 3 to node 2.
+      EXPECT_EQ(q[move], 4 * (2 + 2 + 8 + 18));
+      EXPECT_EQ(q[stay], 4 * (2 + 2 + 9 + 19));
+    } else {
+      // From node 1: 1 to the near one, free at 1 + 1 + 1 + 2 = 5 at node 3, then 6 to node 9.
+      EXPECT_EQ(q[move], 4 * (2 + 2 + 1 + 11));
+      EXPECT_EQ(q[stay], 4 * (2 + 2 + 2 + 12));
+    }
+  }
+}
+
 TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
   const Tiny tiny(0.3);
   PolicyEnv env = tiny.rollout_env();
@@ -364,6 +398,8 @@ TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
   EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kNearest);
   env.params.set("rollout.terminal", "queue");
   EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kQueue);
+  env.params.set("rollout.terminal", "soonest");
+  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kSoonest);
 }
 
 TEST(Rollout, AutoFuturesAreCertaintyEquivalentOnlyOverTheTenMinutesOfThePaper) {

@@ -49,10 +49,11 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) 
                                   "at least this many seconds ahead: t = max(lookahead, lookahead_s / epoch) "
                                   "(SUMO's 8-s epochs: 30 steps; 0: lookahead alone)"),
           PolicyParamInfo::number("threads", 0, 0, 256, "threads per decision (0 = the evaluation's share of the cores)"),
-          PolicyParamInfo::choice("terminal", "auto", {"auto", "count", "nearest", "queue"},
+          PolicyParamInfo::choice("terminal", "auto", {"auto", "count", "nearest", "queue", "soonest"},
                                   "cost at truncation: count (the paper's |r|), nearest (each request also waits for its "
                                   "nearest taxi to reach it), queue (oldest first, each by the taxi free to reach it "
-                                  "first, which is then busy with its trip), auto: queue when the lookahead covers "
+                                  "first, which is then busy with its trip), soonest (as queue, but each time the request and taxi "
+                                  "that can meet soonest, whatever the request's age), auto: queue when the lookahead covers "
                                   "under 10 minutes, else count"),
           PolicyParamInfo::number("greedy_samples", 0, 0, 1e7,
                                   "also score each candidate over greedy with this many trajectories (the first of the "
@@ -94,6 +95,7 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   // auto: the paper's |r| where its lookahead reaches (t = 10 one-minute epochs), else a cost
   // that sees the requests beyond it (RolloutOptions::terminal).
   o.terminal = terminal == "queue" || (terminal == "auto" && short_lookahead) ? TerminalCost::kQueue
+               : terminal == "soonest"                                          ? TerminalCost::kSoonest
                : terminal == "nearest"                                          ? TerminalCost::kNearest
                                                                                 : TerminalCost::kCount;
   const std::string stops = env.params.has(name + ".stops") ? env.params.text(name + ".stops") : "any";

@@ -190,6 +190,7 @@ int64_t RolloutPolicy::terminal_cost(const State& st, Worker& wk) const {
     wk.free_at[j] = a.tau > 0 ? a.tau : a.transit;
     wk.free_node[j] = a.tau > 0 ? a.dropoff : a.node;
   }
+  if (options_.terminal == TerminalCost::kSoonest) return waiting + soonest_cost(st, wk);
   const bool queue = options_.terminal == TerminalCost::kQueue;
   int64_t total = waiting;
   for (const Request& r : st.outstanding) {  // oldest first
@@ -203,6 +204,38 @@ int64_t RolloutPolicy::terminal_cost(const State& st, Worker& wk) const {
     if (queue && best < StreetGraph::kUnreachable) {  // busy boarding (one epoch), then with the trip
       wk.free_at[by] = static_cast<int32_t>(best + 1 + model_->trip_epochs(r.pickup, r.dropoff));
       wk.free_node[by] = r.dropoff;
+    }
+  }
+  return total;
+}
+
+// The waiting requests' time to pickup when each time the request and the taxi that can meet
+// soonest are paired, the taxi then busy with the boarding and the trip (wk.free_at and
+// wk.free_node hold when and where each taxi is next free).
+int64_t RolloutPolicy::soonest_cost(const State& st, Worker& wk) const {
+  const StreetGraph& g = model_->graph();
+  const size_t m = st.agents.size();
+  const size_t waiting = st.outstanding.size();
+  wk.served.assign(waiting, 0);
+  int64_t total = 0;
+  for (size_t n = 0; n < waiting; ++n) {
+    int64_t best = StreetGraph::kUnreachable;
+    size_t by = 0, which = waiting;
+    for (size_t r = 0; r < waiting; ++r) {
+      if (wk.served[r]) continue;
+      if (which == waiting) which = r;  // an unreachable one is charged kUnreachable, as in queue
+      const int32_t pickup = st.outstanding[r].pickup;
+      for (size_t j = 0; j < m; ++j) {
+        const int64_t reach = wk.free_at[j] + static_cast<int64_t>(g.distance(wk.free_node[j], pickup));
+        if (reach < best) best = reach, by = j, which = r;
+      }
+    }
+    total += best;
+    wk.served[which] = 1;
+    if (best < StreetGraph::kUnreachable) {
+      const Request& req = st.outstanding[which];
+      wk.free_at[by] = static_cast<int32_t>(best + 1 + model_->trip_epochs(req.pickup, req.dropoff));
+      wk.free_node[by] = req.dropoff;
     }
   }
   return total;

@@ -68,7 +68,9 @@ namespace fleetplay {
 // traffic hold free taxis while requests waited (their nearest taxi "would" come for all of
 // them); queue, the `auto` choice for a short lookahead, cut its wait by a third at medium and
 // high demand (BENCHMARKS.md, "A truncation cost that queues").
-enum class TerminalCost { kCount, kNearest, kQueue };
+// `soonest` serves them as a dispatcher without regard to age would: repeatedly the waiting
+// request and taxi that can meet soonest, that taxi then busy with the trip.
+enum class TerminalCost { kCount, kNearest, kQueue, kSoonest };
 
 struct RolloutOptions {
   int samples = 5000;
@@ -129,6 +131,7 @@ class RolloutPolicy : public Policy {
     std::vector<int64_t> q, sq;
     std::vector<int64_t> path, next_path, leaf0;  // score_tree: cost so far per node, leaves' of candidate 0
     std::vector<int32_t> free_at, free_node;  // terminal_cost's queue: when and where each taxi is free
+    std::vector<uint8_t> served;  // terminal_cost's soonest: requests already given a taxi
     int64_t steps = 0;
   };
   // The lookahead over one base policy: its samples (the first of futures_) and threads.
@@ -145,6 +148,7 @@ class RolloutPolicy : public Policy {
   // with deviate_z, among those significantly better than candidate 0 (none: 0, and `held`).
   size_t best_candidate(bool& held) const;
   int64_t terminal_cost(const State& st, Worker& wk) const;
+  int64_t soonest_cost(const State& st, Worker& wk) const;
   // A trajectory of `sample` is finished before step i when nothing waits and nothing more
   // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
   bool finished(const State& st, int sample, int i) const {
