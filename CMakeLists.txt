@@ -101,6 +101,7 @@ add_library(fleetplay_core STATIC
   src/run/ride_edges.cc
   src/run/replay.cc
   src/config/scenario_config.cc
+  src/config/sumocfg.cc
   src/util/progress.cc
   src/util/subprocess.cc
   src/util/interrupt.cc

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "config/scenario_config.h"
+#include "config/sumocfg.h"
 #include "test_support.h"
 #include "util/input_error.h"
 
@@ -52,6 +55,23 @@ TEST(ScenarioConfig, SignalDelaysAreASumoSetting) {
   testing::write_file(dir + "/c.toml", "[scenario]\nnet = \"x.net.xml\"\n[demand.requests_per_hour]\nlow = 3\n"
                                        "[sumo]\nsignal_delays = 2\n");
   EXPECT_THROW(load_scenario_config(dir + "/c.toml"), InputError);
+}
+
+// The files a SUMO configuration loads, resolved against its folder in SUMO's order.
+TEST(ScenarioConfig, SumoConfigurationFilesResolveAgainstItsFolder) {
+  const std::string dir = testing::temp_dir("config_sumocfg");
+  testing::write_file(dir + "/run.sumocfg",
+                      "<configuration>\n  <input>\n    <net-file value=\"n.net.xml\"/>\n"
+                      "    <additional-files value=\"a.add.xml, sub/b.add.xml ../c.add.xml\"/>\n  </input>\n"
+                      "</configuration>\n");
+  const std::vector<std::string> files = sumocfg_files(dir + "/run.sumocfg", "additional-files");
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[0], (std::filesystem::absolute(dir) / "a.add.xml").lexically_normal().string());
+  EXPECT_EQ(files[1], (std::filesystem::absolute(dir) / "sub" / "b.add.xml").lexically_normal().string());
+  EXPECT_EQ(files[2], (std::filesystem::absolute(dir) / ".." / "c.add.xml").lexically_normal().string());
+  EXPECT_TRUE(sumocfg_files(dir + "/run.sumocfg", "route-files").empty());
+  testing::write_file(dir + "/bad.sumocfg", "<configuration>\n  <input>\n");
+  EXPECT_THROW(sumocfg_files(dir + "/bad.sumocfg", "route-files"), InputError);
 }
 
 TEST(ScenarioConfig, ErrorsNameFileLineKeyAndExpectation) {

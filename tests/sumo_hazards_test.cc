@@ -131,6 +131,8 @@ TEST_P(SumoScenarios, BolognaWithBackgroundTraffic) {
   c.horizon = 15;
   c = for_world(c, "sumo");
   const Scenario s = build_scenario(c);
+  // Its lights run the "utopia" programs of its additional file, and so does the plan.
+  EXPECT_EQ(s.graph->report().replaced_programs, GetParam() == "bologna-joined" ? 13 : 7);
   SumoWorldOptions o = sumo_world_options(c);
   o.out_dir = testing::temp_dir("sumo_" + GetParam());
   const DemandModel& d = s.demand("high");

@@ -105,7 +105,7 @@ TEST(TurnGraph, ReadsConnectionsWithPassageTimes) {
 // The T junction with a traffic light at c over the straight turns: w_c -> c_e (link 0) is
 // green 40 s, yellow 5 s, red 45 s; e_c -> c_w (link 1) red 20 s, green 50 s, red 20 s (one
 // red span of 40 s across the cycle's end).
-std::string signalled_t_junction() {
+std::string signalled_t_junction(bool second_program = false) {
   std::string xml = t_junction();
   for (const auto& [from, link] : {std::make_pair("w_c", "0"), std::make_pair("e_c", "1")}) {
     const std::string at = std::string("<connection from=\"") + from + "\" to=\"c_";
@@ -116,10 +116,11 @@ std::string signalled_t_junction() {
       "  <tlLogic id=\"c\" type=\"static\" programID=\"0\" offset=\"0\">\n"
       "    <phase duration=\"20\" state=\"Gr\"/>\n    <phase duration=\"20\" state=\"GG\"/>\n"
       "    <phase duration=\"5\" state=\"yG\"/>\n    <phase duration=\"25\" state=\"rG\"/>\n"
-      "    <phase duration=\"20\" state=\"rr\"/>\n  </tlLogic>\n"
+      "    <phase duration=\"20\" state=\"rr\"/>\n  </tlLogic>\n";
+  const std::string other =
       "  <tlLogic id=\"c\" type=\"static\" programID=\"other\" offset=\"0\">\n"
       "    <phase duration=\"1\" state=\"rr\"/>\n  </tlLogic>\n";
-  xml.insert(xml.find("  <junction"), logic);
+  xml.insert(xml.find("  <junction"), second_program ? logic + other : logic);
   return xml;
 }
 
@@ -145,6 +146,36 @@ TEST(TurnGraph, TrafficLightsCostTheirMeanWaitWhenAsked) {
   EXPECT_NEAR(signalled.travel_s(gw, ge), 22.0 + 2500.0 / 180, 1e-9);
   EXPECT_NEAR(signalled.travel_s(ge, gw), 22.0 + 1600.0 / 180, 1e-9);
   EXPECT_EQ(signalled.report().signalled_turns, 2);
+}
+
+// SUMO runs the program loaded last for each light (checked with SUMO 1.15's TraCI: a second
+// program in the net, or one in an additional file, is the one running): the net's second
+// program, then an additional file's, replace the first.
+TEST(TurnGraph, TheTrafficLightProgramLoadedLastIsTheOnePlanned) {
+  auto signal = [](const SumoNet& net, const std::string& from) {
+    for (const NetConnection& c : net.connections)
+      if (net.edges[c.from_edge].id == from && c.signal_s > 0) return c.signal_s;
+    return -1.0;
+  };
+  const SumoNet two = parse_sumo_net(signalled_t_junction(true), "t.net.xml");
+  EXPECT_NEAR(signal(two, "w_c"), 0.5, 1e-9);  // "other": red for its whole 1-s cycle
+  EXPECT_EQ(two.replaced_programs, 0);         // counts only programs of later files
+  const XmlText utopia{"tls.add.xml",
+                       "<add>\n  <tlLogic id=\"c\" type=\"static\" programID=\"utopia\" offset=\"0\">\n"
+                       "    <phase duration=\"30\" state=\"Gr\"/>\n    <phase duration=\"10\" state=\"rG\"/>\n"
+                       "  </tlLogic>\n  <tlLogic id=\"elsewhere\" programID=\"x\"><phase duration=\"5\" state=\"r\"/></tlLogic>\n"
+                       "</add>\n"};
+  const SumoNet net = parse_sumo_net(signalled_t_junction(), "t.net.xml", "taxi", {utopia});
+  EXPECT_EQ(net.replaced_programs, 1);  // a light the net lacks replaces nothing
+  EXPECT_EQ(net.signalled_connections, 2);
+  EXPECT_NEAR(signal(net, "w_c"), 10.0 * 10.0 / (2 * 40), 1e-9);  // link 0 red for 10 s of 40
+  EXPECT_NEAR(signal(net, "e_c"), 30.0 * 30.0 / (2 * 40), 1e-9);  // link 1 red for 30 s of 40
+  try {
+    parse_sumo_net(signalled_t_junction(), "t.net.xml", "taxi", {XmlText{"bad.add.xml", "<add>\n<tlLogic id=\"c\">\n"}});
+    FAIL() << "a malformed additional file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.add.xml"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TurnGraph, ForbiddenLeftTurnMakesTheWayLonger) {

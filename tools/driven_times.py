@@ -4,12 +4,15 @@ free-flow estimate and against that estimate plus each traffic light's mean wait
 fleetplay plans with `[sumo] signal_delays = true`).
 
   tools/driven_times.py NET.net.xml [--trips N] [--seed S] [--vtype-file F --vtype T]
+                        [--tls-programs ADD.xml ...]
 
 N random routes between drivable streets (findRoute, free flow over 30 s), one vehicle each,
 departing 10 s apart on an otherwise empty net so they hardly meet; their tripinfo durations
 are compared with the route's free-flow time and with it plus, for every traffic light the
 route passes, sum over the link's non-green spans d of d^2 / (2 C) (the mean wait of an
 arrival at a random time of the cycle C). Prints the median, p10 and p90 of driven / planned.
+Each light runs the program loaded last, as in SUMO: the net's last, or the last of the
+--tls-programs files (additional files SUMO loads too, e.g. a scenario's own programs).
 Needs SUMO's python tools (SUMO_HOME or /usr/share/sumo/tools).
 """
 import argparse
@@ -25,14 +28,23 @@ import sumolib  # noqa: E402
 import traci  # noqa: E402
 
 
-def link_waits(net):
-    """(tl id, link index) -> mean wait at the light, from its first program."""
-    waits = {}
+def last_programs(net, program_files):
+    """tl id -> [(duration, state)] of the program SUMO runs: the one loaded last."""
+    programs = {}
     for tls in net.getTrafficLights():
-        programs = tls.getPrograms()
-        if not programs:
-            continue
-        phases = [(p.duration, p.state) for p in next(iter(programs.values())).getPhases()]
+        loaded = list(tls.getPrograms().values())
+        if loaded:
+            programs[tls.getID()] = [(p.duration, p.state) for p in loaded[-1].getPhases()]
+    for f in program_files:
+        for tl in ET.parse(f).getroot().iter("tlLogic"):
+            programs[tl.get("id")] = [(float(ph.get("duration")), ph.get("state")) for ph in tl.iter("phase")]
+    return programs
+
+
+def link_waits(programs):
+    """(tl id, link index) -> mean wait at the light."""
+    waits = {}
+    for tl_id, phases in programs.items():
         cycle = sum(d for d, _ in phases)
         if cycle <= 0:
             continue
@@ -41,7 +53,7 @@ def link_waits(net):
             red = [link < len(s) and s[link] in "ryu" for _, s in phases]
             # rotate so that the cycle starts with a green phase: every red span is then whole
             if all(red):
-                waits[(tls.getID(), link)] = cycle / 2
+                waits[(tl_id, link)] = cycle / 2
                 continue
             start = red.index(False)
             order = list(range(start, len(phases))) + list(range(start))
@@ -53,7 +65,7 @@ def link_waits(net):
                     total += span * span
                     span = 0.0
             total += span * span
-            waits[(tls.getID(), link)] = total / (2 * cycle)
+            waits[(tl_id, link)] = total / (2 * cycle)
     return waits
 
 
@@ -81,16 +93,18 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--vtype-file", default="")
     ap.add_argument("--vtype", default="DEFAULT_VEHTYPE")
+    ap.add_argument("--tls-programs", nargs="*", default=[], help="additional files with <tlLogic> programs")
     args = ap.parse_args()
     net = sumolib.net.readNet(args.net, withPrograms=True, withConnections=True)
-    waits = link_waits(net)
+    waits = link_waits(last_programs(net, args.tls_programs))
     streets = [e for e in net.getEdges() if e.allows("passenger") and e.getLength() > 20]
     rng = random.Random(args.seed)
     out = tempfile.mkdtemp(prefix="driven_times_")
     trips_xml = os.path.join(out, "trips.xml")
     cmd = ["sumo", "-n", args.net, "--tripinfo-output", trips_xml, "--no-step-log", "--no-warnings"]
-    if args.vtype_file:
-        cmd += ["-a", args.vtype_file]
+    additional = ([args.vtype_file] if args.vtype_file else []) + args.tls_programs
+    if additional:
+        cmd += ["-a", ",".join(additional)]
     traci.start(cmd)
     planned, signals = {}, {}
     depart = 0

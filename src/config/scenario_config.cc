@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <set>
 
+#include "config/sumocfg.h"
 #include "policy/registry.h"
 #include "util/input_error.h"
 
@@ -310,6 +311,16 @@ Scenario build_scenario(const ScenarioConfig& c) {
   options.min_kept_fraction = c.min_kept_fraction;
   options.turns = c.turns;
   options.signal_delays = c.signal_delays;
+  // SUMO runs the lights' programs of the configuration's additional files where they
+  // replace the net's (Bologna's "utopia" programs: other cycles than its net's).
+  if (c.signal_delays && !c.sumo.sumocfg.empty())
+    options.signal_program_files = named_by(c, "sumo.sumocfg", [&] {
+      std::vector<std::string> files = sumocfg_files(c.sumo.sumocfg, "additional-files");
+      for (const std::string& f : files)
+        if (!std::filesystem::exists(f))
+          throw InputError(c.sumo.sumocfg, 0, "lists the additional file " + f + ", which does not exist");
+      return files;
+    });
   auto graph = std::make_shared<StreetGraph>(named_by(c, "scenario.net", [&] { return load_street_graph(c.net, options); }));
   s.graph = graph;
   s.dropoff_s = c.dropoff_s;

@@ -35,6 +35,7 @@ StreetGraph::StreetGraph(const SumoNet& net, const GraphOptions& options) : opti
     report_.turn_aware = true;
     report_.turns = turns_->num_turns();
     report_.signalled_turns = net.signalled_connections;
+    report_.replaced_programs = net.replaced_programs;
     for (const auto& e : net.edges) {
       street_from_.push_back(e.from);
       street_to_.push_back(e.to);
@@ -422,7 +423,7 @@ int StreetGraph::nearest_node(double x, double y, double* distance_m) const {
 }
 
 StreetGraph load_street_graph(const std::string& net_path, const GraphOptions& options) {
-  return StreetGraph(read_sumo_net(net_path, options.vehicle_class), options);
+  return StreetGraph(read_sumo_net(net_path, options.vehicle_class, options.signal_program_files), options);
 }
 
 }  // namespace fleetplay

@@ -35,6 +35,9 @@ struct GraphOptions {
   // With turns: each turn through a traffic light also costs its mean wait at the light
   // (NetConnection::signal_s); SUMO's router, and the planned times without it, leave it out.
   bool signal_delays = false;
+  // Files SUMO loads after the net whose traffic light programs replace the net's (a user's
+  // SUMO configuration's additional files; read_sumo_net).
+  std::vector<std::string> signal_program_files;
 };
 
 // Streets shorter than this are no place to park a taxi or to wait for one: a taxi cannot
@@ -69,6 +72,7 @@ struct GraphReport {
   bool turn_aware = false;
   int turns = 0;
   int signalled_turns = 0;  // turns through a traffic light (their waits planned with signal_delays)
+  int replaced_programs = 0;  // lights whose net program one of signal_program_files replaced
   int streets_outside_turns = 0;
   long pairs_without_turn_route = 0;
 };

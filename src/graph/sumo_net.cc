@@ -68,15 +68,16 @@ bool minor_link(const pugi::xml_node& c) {
 }
 
 // Per traffic light, per link index: the mean wait of a vehicle arriving at a random time
-// (NetConnection::signal_s), from its first program's static phases (an actuated program's
-// nominal durations). A link is passable on G, g (green), s (green after stopping), O and o
-// (signal off); it waits on r, y and u.
-std::unordered_map<std::string, std::vector<double>> signal_waits(const pugi::xml_node& root, const std::string& xml,
-                                                                  const std::string& name) {
-  std::unordered_map<std::string, std::vector<double>> waits;
+// (NetConnection::signal_s), from a program's static phases (an actuated program's nominal
+// durations). A link is passable on G, g (green), s (green after stopping), O and o (signal
+// off); it waits on r, y and u. SUMO runs the program loaded last for each light (the net's,
+// then those of the additional files in their order), so a later one replaces what is in
+// `waits`; returns how many lights it replaced.
+using SignalWaits = std::unordered_map<std::string, std::vector<double>>;
+int add_signal_waits(const pugi::xml_node& root, const std::string& xml, const std::string& name, SignalWaits& waits) {
+  int replaced = 0;
   for (const pugi::xml_node tl : root.children("tlLogic")) {
     const std::string id = tl.attribute("id").value();
-    if (waits.count(id)) continue;  // SUMO starts with the first program loaded
     std::vector<std::pair<double, std::string>> phases;
     double cycle = 0;
     size_t links = 0;
@@ -86,6 +87,7 @@ std::unordered_map<std::string, std::vector<double>> signal_waits(const pugi::xm
       cycle += d;
       links = std::max(links, phases.back().second.size());
     }
+    replaced += waits.count(id) > 0;
     std::vector<double>& w = waits[id];
     w.assign(links, 0.0);
     if (cycle <= 0) continue;
@@ -111,6 +113,22 @@ std::unordered_map<std::string, std::vector<double>> signal_waits(const pugi::xm
       w[link] = sum / (2 * cycle);
     }
   }
+  return replaced;
+}
+
+// The lights' waits of the net and of the programs loaded after it.
+SignalWaits signal_waits(const pugi::xml_node& root, const std::string& xml, const std::string& name,
+                         const std::vector<XmlText>& programs, SumoNet& net) {
+  SignalWaits waits;
+  add_signal_waits(root, xml, name, waits);
+  for (const XmlText& p : programs) {
+    pugi::xml_document doc;
+    const pugi::xml_parse_result parsed = doc.load_buffer(p.text.data(), p.text.size());
+    if (!parsed)
+      throw InputError(p.name, line_of_offset(p.text, parsed.offset),
+                       std::string("not a well-formed XML file: ") + parsed.description());
+    net.replaced_programs += add_signal_waits(doc.first_child(), p.text, p.name, waits);
+  }
   return waits;
 }
 
@@ -129,7 +147,7 @@ int lane_index(const pugi::xml_node& c, const char* attr, size_t lanes, const st
 // follows its internal lanes: a lane may continue into a further internal lane (SUMO's
 // internal junctions), given by a connection from the internal edge.
 void read_connections(const pugi::xml_node& root, const std::string& xml, const std::string& name,
-                      const std::unordered_map<std::string, double>& internal_lane_s,
+                      const std::vector<XmlText>& programs, const std::unordered_map<std::string, double>& internal_lane_s,
                       const std::unordered_map<std::string, std::pair<int, std::vector<char>>>& kept_lanes,
                       SumoNet& net) {
   // internal lane -> the internal lane after it, and whether that link is minor
@@ -139,7 +157,7 @@ void read_connections(const pugi::xml_node& root, const std::string& xml, const 
     if (*from == ':' && *c.attribute("via").value())
       next_via[std::string(from) + "_" + c.attribute("fromLane").value()] = {c.attribute("via").value(), minor_link(c)};
   }
-  const std::unordered_map<std::string, std::vector<double>> waits = signal_waits(root, xml, name);
+  const SignalWaits waits = signal_waits(root, xml, name, programs, net);
   std::unordered_map<int64_t, size_t> index;  // (from_edge, to_edge) -> connection
   for (const pugi::xml_node c : root.children("connection")) {
     const auto from = kept_lanes.find(c.attribute("from").value());
@@ -191,15 +209,27 @@ bool lane_permits(const char* allow, const char* disallow, const std::string& ve
   return true;
 }
 
-SumoNet read_sumo_net(const std::string& path, const std::string& vehicle_class) {
+namespace {
+
+std::string read_text(const std::string& path, const char* what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the SUMO network file");
+  if (!in) throw InputError(path, 0, std::string("cannot open the ") + what);
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_sumo_net(text.str(), path, vehicle_class);
+  return text.str();
 }
 
-SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::string& vehicle_class) {
+}  // namespace
+
+SumoNet read_sumo_net(const std::string& path, const std::string& vehicle_class,
+                      const std::vector<std::string>& program_files) {
+  std::vector<XmlText> programs;
+  for (const std::string& f : program_files) programs.push_back({f, read_text(f, "SUMO additional file")});
+  return parse_sumo_net(read_text(path, "SUMO network file"), path, vehicle_class, programs);
+}
+
+SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::string& vehicle_class,
+                       const std::vector<XmlText>& programs) {
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size());
   if (!parsed)
@@ -285,7 +315,7 @@ SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::stri
     kept_lanes[edge.id] = {static_cast<int>(net.edges.size()), std::move(lane_ok)};
     net.edges.push_back(std::move(edge));
   }
-  read_connections(root, xml, name, internal_lane_s, kept_lanes, net);
+  read_connections(root, xml, name, programs, internal_lane_s, kept_lanes, net);
   return net;
 }
 

@@ -47,15 +47,24 @@ struct SumoNet {
   int skipped_internal_edges = 0;   // function="internal", "crossing", "walkingarea", ...
   int skipped_forbidden_edges = 0;  // no lane allows the vehicle class
   int signalled_connections = 0;    // connections with a traffic light and a cycle to read
+  int replaced_programs = 0;        // lights whose net program a later-loaded one replaced
+};
+
+// An XML file's text and the name its errors give.
+struct XmlText {
+  std::string name, text;
 };
 
 // Reads junctions and the edges usable by `vehicle_class` (SUMO's allow/disallow rules on
 // every lane). Throws InputError naming the file and line on unreadable or malformed input.
-SumoNet read_sumo_net(const std::string& path, const std::string& vehicle_class = "taxi");
+// `program_files`: files SUMO loads after the net (a configuration's additional files) whose
+// <tlLogic> programs replace the net's: SUMO runs the program loaded last for each light.
+SumoNet read_sumo_net(const std::string& path, const std::string& vehicle_class = "taxi",
+                      const std::vector<std::string>& program_files = {});
 
 // Same, from XML text in memory; `name` is used in error messages.
-SumoNet parse_sumo_net(std::string xml, const std::string& name,
-                       const std::string& vehicle_class = "taxi");
+SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::string& vehicle_class = "taxi",
+                       const std::vector<XmlText>& programs = {});
 
 // SUMO's permission rule for one lane: allow (if given) lists the permitted classes,
 // otherwise disallow lists the forbidden ones; "all" stands for every class.

@@ -1,9 +1,8 @@
 #include "run/sumo_launch.h"
 
-#include <pugixml.hpp>
-
 #include <filesystem>
 
+#include "config/sumocfg.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -20,34 +19,12 @@ void check_sumo_inputs(const Scenario& scenario, const SumoWorldOptions& options
 
 namespace {
 
-// The files a SUMO configuration's <input> option lists ("a.xml,b.xml"), resolved against
-// the configuration's folder.
-std::vector<std::string> config_files(const pugi::xml_node& input, const char* option, const fs::path& base) {
-  std::vector<std::string> out;
-  const std::string value = input.child(option).attribute("value").value();
-  std::string item;
-  for (size_t i = 0; i <= value.size(); ++i) {
-    if (i == value.size() || value[i] == ',' || value[i] == ' ') {
-      if (!item.empty()) out.push_back(fs::absolute(base / item).lexically_normal().string());
-      item.clear();
-    } else {
-      item += value[i];
-    }
-  }
-  return out;
-}
-
 // A user's SUMO configuration as the co-simulation loads it: its additional files from
 // copies in `out_dir` (the outputs they declare, e.g. detectors' files, are written
 // beside the file that declares them: so there, never into the scenario's folder), plus
 // fleetplay's taxi type unless the configuration loads that file already.
 std::vector<std::string> user_config_args(const SumoWorldOptions& options, const std::string& out_dir) {
-  pugi::xml_document doc;
-  if (!doc.load_file(options.sumocfg.c_str()))
-    throw InputError(options.sumocfg, 0, "not a readable SUMO configuration (XML)");
-  const pugi::xml_node root = doc.first_child();
-  const fs::path base = fs::absolute(options.sumocfg).parent_path();
-  const std::vector<std::string> additional = config_files(root.child("input"), "additional-files", base);
+  const std::vector<std::string> additional = sumocfg_files(options.sumocfg, "additional-files");
   const std::string copies = out_dir + "/sumo-additional";
   fs::create_directories(copies);
   std::string list;
@@ -69,9 +46,12 @@ std::vector<std::string> user_config_args(const SumoWorldOptions& options, const
 }  // namespace
 
 bool sumocfg_loads_routes(const std::string& sumocfg) {
-  pugi::xml_document doc;
-  if (sumocfg.empty() || !doc.load_file(sumocfg.c_str())) return false;
-  return !config_files(doc.first_child().child("input"), "route-files", fs::path(sumocfg).parent_path()).empty();
+  if (sumocfg.empty() || !fs::exists(sumocfg)) return false;
+  try {
+    return !sumocfg_files(sumocfg, "route-files").empty();
+  } catch (const InputError&) {
+    return false;
+  }
 }
 
 SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options, const std::string& dispatcher,

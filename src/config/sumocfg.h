@@ -1,0 +1,14 @@
+#pragma once
+// What a user's SUMO configuration (.sumocfg) loads, as far as fleetplay needs to know it
+// before SUMO starts: its route and additional files.
+#include <string>
+#include <vector>
+
+namespace fleetplay {
+
+// The files the configuration's <input> option lists ("a.xml,b.xml" or space-separated),
+// resolved against the configuration's folder, in the order SUMO loads them. Empty when the
+// option is absent; InputError when the configuration is not readable XML.
+std::vector<std::string> sumocfg_files(const std::string& sumocfg, const std::string& option);
+
+}  // namespace fleetplay
