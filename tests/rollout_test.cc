@@ -315,72 +315,56 @@ TEST(Rollout, TheNearestTaxiTruncationCostSeesRequestsBeyondTheLookahead) {
   }
 }
 
+using QPair = std::pair<int64_t, int64_t>;
+
+// Q-factors (over 4 samples) of moving to node 1 and of staying, for a taxi at node 0 of the
+// line with `requests` waiting, truncated after the first step.
+QPair move_and_stay_q(const LineWithoutArrivals& fixture, const std::vector<Request>& requests,
+                       TerminalCost terminal) {
+  State x = initial_state({0});
+  fixture.model.step(x, Controls(1), requests);
+  RolloutOptions o;
+  o.samples = 4, o.lookahead = 0, o.terminal = terminal;
+  RolloutPolicy rollout(fixture.env, o, BasePolicy(std::make_unique<GreedyPolicy>(fixture.model), "greedy"));
+  Rng rng(1);
+  Controls out;
+  rollout.decide(x, rng, out);
+  EXPECT_EQ(out[0], Control::move(1));
+  const Controls& c = rollout.last_candidates();
+  const size_t move = std::find(c.begin(), c.end(), Control::move(1)) - c.begin();
+  const size_t stay = std::find(c.begin(), c.end(), Control::stay()) - c.begin();
+  if (move >= c.size() || stay >= c.size()) {
+    ADD_FAILURE() << "move to 1 and stay are not both candidates";
+    return {-1, -1};
+  }
+  return {rollout.last_q()[move], rollout.last_q()[stay]};
+}
+
 // Two requests far along a line and one taxi: the nearest-taxi cost counts on the taxi for
 // both at once, the queue cost has the second wait for the first one's trip.
 TEST(Rollout, TheQueueTruncationCostMakesLaterRequestsWaitForABusyTaxi) {
   const LineWithoutArrivals fixture(/*dropoff_epochs=*/2);
-  const PlanningModel& model = fixture.model;
-  const PolicyEnv& env = fixture.env;
-  State x = initial_state({0});
-  model.step(x, Controls(1), {Request{-1, 9, 5, 0}, Request{-1, 8, 9, 0}});
-  for (TerminalCost terminal : {TerminalCost::kNearest, TerminalCost::kQueue}) {
-    RolloutOptions o;
-    o.samples = 4, o.lookahead = 0, o.terminal = terminal;
-    RolloutPolicy rollout(env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
-    Rng rng(1);
-    Controls out;
-    rollout.decide(x, rng, out);
-    const Controls& c = rollout.last_candidates();
-    const std::vector<int64_t>& q = rollout.last_q();
-    const int move = static_cast<int>(std::find(c.begin(), c.end(), Control::move(1)) - c.begin());
-    const int stay = static_cast<int>(std::find(c.begin(), c.end(), Control::stay()) - c.begin());
-    ASSERT_LT(move, static_cast<int>(c.size()));
-    ASSERT_LT(stay, static_cast<int>(c.size()));
-    // One step (both wait: 2), then 2 more at truncation plus the way to each request.
-    if (terminal == TerminalCost::kNearest) {
-      EXPECT_EQ(q[move], 4 * (2 + 2 + 8 + 7));  // from node 1: 8 to the first, 7 to the second
-      EXPECT_EQ(q[stay], 4 * (2 + 2 + 9 + 8));
-    } else {
-      // The first at 8, boarded in 1, 4 to its dropoff 5 and 2 there: free at 15, then 3 to 8.
-      EXPECT_EQ(q[move], 4 * (2 + 2 + 8 + 18));
-      EXPECT_EQ(q[stay], 4 * (2 + 2 + 9 + 19));
-    }
-    EXPECT_EQ(out[0], Control::move(1));
-  }
+  const std::vector<Request> far{Request{-1, 9, 5, 0}, Request{-1, 8, 9, 0}};
+  // One step (both wait: 2), then 2 more at truncation plus the way to each request.
+  // Nearest, from node 1: 8 to the first, 7 to the second.
+  EXPECT_EQ(move_and_stay_q(fixture, far, TerminalCost::kNearest),
+            QPair(4 * (2 + 2 + 8 + 7), 4 * (2 + 2 + 9 + 8)));
+  // Queue: the first at 8, boarded in 1, 4 to its dropoff 5 and 2 there: free at 15, then 3 to 8.
+  EXPECT_EQ(move_and_stay_q(fixture, far, TerminalCost::kQueue),
+            QPair(4 * (2 + 2 + 8 + 18), 4 * (2 + 2 + 9 + 19)));
 }
 
 // An old request far along the line and a newer one near the taxi: the queue serves the old
 // one first, the soonest-pair cost the near one first and the far one after its trip.
 TEST(Rollout, TheSoonestTruncationCostServesTheRequestATaxiMeetsFirst) {
   const LineWithoutArrivals fixture(/*dropoff_epochs=*/2);
-  const PlanningModel& model = fixture.model;
-  const PolicyEnv& env = fixture.env;
-  State x = initial_state({0});
-  model.step(x, Controls(1), {Request{-1, 9, 5, 0}, Request{-1, 2, 3, 0}});
-  for (TerminalCost terminal : {TerminalCost::kQueue, TerminalCost::kSoonest}) {
-    RolloutOptions o;
-    o.samples = 4, o.lookahead = 0, o.terminal = terminal;
-    RolloutPolicy rollout(env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
-    Rng rng(1);
-    Controls out;
-    rollout.decide(x, rng, out);
-    const Controls& c = rollout.last_candidates();
-    const std::vector<int64_t>& q = rollout.last_q();
-    const int move = static_cast<int>(std::find(c.begin(), c.end(), Control::move(1)) - c.begin());
-    const int stay = static_cast<int>(std::find(c.begin(), c.end(), Control::stay()) - c.begin());
-    ASSERT_LT(move, static_cast<int>(c.size()));
-    ASSERT_LT(stay, static_cast<int>(c.size()));
-    // One step (both wait: 2), then 2 more at truncation plus each request's time to pickup.
-    if (terminal == TerminalCost::kQueue) {
-      // From node 1: 8 to the old one, free at 8 + 1 + 4 + 2 = 15 at node 5, then 3 to node 2.
-      EXPECT_EQ(q[move], 4 * (2 + 2 + 8 + 18));
-      EXPECT_EQ(q[stay], 4 * (2 + 2 + 9 + 19));
-    } else {
-      // From node 1: 1 to the near one, free at 1 + 1 + 1 + 2 = 5 at node 3, then 6 to node 9.
-      EXPECT_EQ(q[move], 4 * (2 + 2 + 1 + 11));
-      EXPECT_EQ(q[stay], 4 * (2 + 2 + 2 + 12));
-    }
-  }
+  const std::vector<Request> old_far_new_near{Request{-1, 9, 5, 0}, Request{-1, 2, 3, 0}};
+  // Queue, from node 1: 8 to the old one, free at 8 + 1 + 4 + 2 = 15 at node 5, then 3 to node 2.
+  EXPECT_EQ(move_and_stay_q(fixture, old_far_new_near, TerminalCost::kQueue),
+            QPair(4 * (2 + 2 + 8 + 18), 4 * (2 + 2 + 9 + 19)));
+  // Soonest, from node 1: 1 to the near one, free at 1 + 1 + 1 + 2 = 5 at node 3, then 6 to node 9.
+  EXPECT_EQ(move_and_stay_q(fixture, old_far_new_near, TerminalCost::kSoonest),
+            QPair(4 * (2 + 2 + 1 + 11), 4 * (2 + 2 + 2 + 12)));
 }
 
 TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
