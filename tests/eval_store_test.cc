@@ -3,6 +3,7 @@
 // evaluation runs only what is missing, with the same rows as a fresh one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -113,6 +114,49 @@ TEST(EvalStore, RowsOnDiskAsTheyFinishAndResumeRunsOnlyTheRest) {
   EvalSpec other = spec;
   other.seed = 5;
   EXPECT_THROW(EvalStore(dir, s.name, "model", other, true), InputError);
+}
+
+// A folder extended by a run of another policy (`eval --policies P --resume`) loses none of
+// the earlier run's requests, and its table shows both runs' policies.
+TEST(EvalStore, ExtendingAFolderWithAnotherPolicyKeepsTheEarlierRowsAndTabulatesBoth) {
+  const Scenario s = default_scenario();
+  const EpisodeRunner runner = model_runner(s);
+  const std::string dir = testing::temp_dir("eval_store_extended");
+  EvalSpec greedy = small_spec();
+  greedy.policies = {"greedy"};
+  EvalSpec auction = small_spec();
+  auction.policies = {"auction"};
+  auto run = [&](const EvalSpec& spec, bool resume) {
+    EvalStore store(dir, s.name, "model", spec, resume, false, s.graph.get());
+    EvalExecution e;
+    e.skip = store.done();
+    e.on_row = [&](const ResultRow& r, const EpisodeResult& res) { store.add(r, &res); };
+    run_evaluation(s.name, "model", spec, runner, e);
+    const EvalOutcome out = store.finish();
+    EXPECT_EQ(out.rows.size(), 6u);
+    return store.folder_rows();
+  };
+  run(greedy, false);
+  const std::string greedy_requests = testing::read_file(dir + "/requests.csv");
+  const size_t greedy_lines = std::count(greedy_requests.begin(), greedy_requests.end(), '\n');
+  ASSERT_GT(greedy_lines, 1u);
+  const std::vector<ResultRow> folder = run(auction, true);
+  ASSERT_EQ(folder.size(), 12u);
+  EXPECT_EQ(folder.front().policy, "auction");
+  EXPECT_EQ(folder.back().policy, "greedy");
+  const std::string both = testing::read_file(dir + "/requests.csv");
+  EXPECT_NE(both.find(",greedy,"), std::string::npos);
+  EXPECT_NE(both.find(",auction,"), std::string::npos);
+  EXPECT_GT(static_cast<size_t>(std::count(both.begin(), both.end(), '\n')), greedy_lines);
+  EXPECT_EQ(read_results_csv(dir + "/results.csv").size(), 12u);
+  // Run again, nothing new: the same files (no row twice).
+  run(auction, true);
+  EXPECT_EQ(testing::read_file(dir + "/requests.csv"), both);
+  // Another seed cannot extend it: greedy's rows there are of the first seed.
+  EvalSpec other_seed = auction;
+  other_seed.seed = 5;
+  other_seed.policies = {"greedy"};
+  EXPECT_THROW(run(other_seed, true), InputError);  // greedy's rows there have the other seed
 }
 
 TEST(EvalStore, FailuresAreWrittenAndRunAgainOnResume) {

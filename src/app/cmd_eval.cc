@@ -156,10 +156,12 @@ Command add_eval_command(CLI::App& app) {
                               std::to_string(spec.episodes) + " episodes, world " + *world +
                               (*world == "sumo" ? " through " + so.bridge : std::string()) + ", seed " +
                               std::to_string(spec.seed);
-    const std::string table = format_table_md(rows, title);
+    // The folder's whole evaluation: a run that added a policy to it tabulates all of them.
+    const std::vector<ResultRow>& folder = store.folder_rows();
+    const std::string table = format_table_md(folder, title);
     std::ofstream(*out + "/table.md") << table;
     std::string chart_message;
-    const bool chart = write_chart(rows, *out, scenario.name + ": normalised total wait (world " + *world + ")", &chart_message);
+    const bool chart = write_chart(folder, *out, scenario.name + ": normalised total wait (world " + *world + ")", &chart_message);
     std::printf("%s\nwrote %s/results.csv, %s/table.md%s\n", table.c_str(), out->c_str(), out->c_str(),
                 chart ? (" and " + *out + "/chart.png").c_str() : "");
     if (!chart) std::fprintf(stderr, "fleetplay: %s\n", chart_message.c_str());

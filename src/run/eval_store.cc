@@ -116,6 +116,10 @@ EvalOutcome EvalStore::finish() {
   std::vector<ResultRow> all = outcome.rows;
   all.insert(all.end(), others.begin(), others.end());
   write_results_csv(results_, all);
+  folder_rows_ = outcome.rows;
+  for (const ResultRow& r : others)
+    if (r.scenario == scenario_ && r.world == world_ && r.seed == episode_seed(spec_.seed, r.episode))
+      folder_rows_.push_back(r);
   if (graph_) finish_episode_rows(requests_, kRequestsHeader, by_task);
   finish_episode_rows(switches_, kSwitchesHeader, by_task);
   std::set<long> reported;
@@ -133,13 +137,16 @@ EvalOutcome EvalStore::finish() {
 // requests.csv and switches.csv in task order (as the episodes finished, they came in any
 // order), one block per episode with a row; rows of an episode that ran twice (a kill
 // between its rows there and its results row) kept once, by their 4th field (the request id,
-// the switch's epoch).
+// the switch's epoch). Rows of episodes outside this evaluation (an earlier run into the
+// folder with other policies or levels) follow, as they were.
 void EvalStore::finish_episode_rows(const std::string& path, const char* header,
                                     const std::vector<const ResultRow*>& by_task) {
   std::ifstream in(path);
   if (!in) return;
   std::vector<std::vector<std::string>> lines(by_task.size());
   std::vector<std::set<std::string>> seen(by_task.size());
+  std::vector<std::string> others;
+  std::set<std::string> others_seen;
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
@@ -157,7 +164,11 @@ void EvalStore::finish_episode_rows(const std::string& path, const char* header,
     const int episode = std::atoi(line.substr(comma[1] + 1, comma[2] - comma[1] - 1).c_str());
     const std::string key = line.substr(comma[2] + 1, comma[3] - comma[2] - 1);
     const long i = index_of(demand, policy, episode);
-    if (i < 0 || !by_task[i] || !seen[i].insert(key).second) continue;
+    if (i < 0) {
+      if (others_seen.insert(line.substr(0, comma[3])).second) others.push_back(line);
+      continue;
+    }
+    if (!by_task[i] || !seen[i].insert(key).second) continue;
     lines[i].push_back(line);
   }
   in.close();
@@ -167,6 +178,7 @@ void EvalStore::finish_episode_rows(const std::string& path, const char* header,
     out << header << '\n';
     for (const auto& block : lines)
       for (const auto& l : block) out << l << '\n';
+    for (const auto& l : others) out << l << '\n';
     out.flush();  // a full disk shows here, not in the destructor
     if (!out) throw InputError(path, 0, "error while writing the rows");
   }

@@ -49,8 +49,13 @@ class EvalStore {
   // Re-reads what every process has appended.
   void reload();
   // Rewrites results.csv (this evaluation's rows in task order, then any others that were
-  // there) and failures.csv; returns this evaluation's rows and failures.
+  // there), requests.csv and switches.csv (the same order; the other rows' blocks kept) and
+  // failures.csv; returns this evaluation's rows and failures.
   EvalOutcome finish();
+  // After finish: what the folder's table shows: this evaluation's rows, then those of
+  // earlier runs into the folder that extend it (another policy or level of the same
+  // scenario, world and episode seeds, e.g. `eval --policies P --resume` beside others).
+  const std::vector<ResultRow>& folder_rows() const { return folder_rows_; }
 
  private:
   long index_of(const std::string& demand, const std::string& policy, int episode) const {
@@ -61,6 +66,7 @@ class EvalStore {
   const StreetGraph* graph_;
   EvalSpec spec_;
   std::vector<ResultRow> rows_;  // as read
+  std::vector<ResultRow> folder_rows_;
   std::vector<EvalFailure> failed_;
   std::set<size_t> done_, failed_tasks_;
 };
