@@ -53,7 +53,8 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_flag("--progress", *progress, "report progress even when stderr is not a terminal");
   cmd->add_flag("--resume", *resume,
                 "keep the episodes already in OUT/results.csv (same options) and run only the rest; "
-                "failed episodes run again");
+                "failed episodes run again. Other policies or levels of the same scenario, world and seed "
+                "already in OUT stay and are tabulated with these (add a policy to a folder)");
   cmd->add_option("--shard", *shard, "(internal) run only the episodes i of I as a worker")->group("");
   return [=] {
     handle_interrupts();
