@@ -95,6 +95,10 @@ TEST(ScenarioConfig, ErrorsNameFileLineKeyAndExpectation) {
   e = error_of("[scenario]\n" + net + "edge_time = \"warp\"\n[demand.requests_per_hour]\nlow = 3\n");
   EXPECT_NE(e.find("one-epoch"), std::string::npos) << e;
 
+  e = error_of("[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n[sumo]\nlight_programs = \"first\"\n");
+  EXPECT_NE(e.find("c.toml:6"), std::string::npos) << e;
+  EXPECT_NE(e.find("loaded-last"), std::string::npos) << e;
+
   e = error_of("[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n[eval]\npolicies = [\"greedy\", \"magic\"]\n");
   EXPECT_NE(e.find("magic"), std::string::npos) << e;
 

@@ -133,6 +133,9 @@ TEST_P(SumoScenarios, BolognaWithBackgroundTraffic) {
   const Scenario s = build_scenario(c);
   // Its lights run the "utopia" programs of its additional file, and so does the plan.
   EXPECT_EQ(s.graph->report().replaced_programs, GetParam() == "bologna-joined" ? 13 : 7);
+  ScenarioConfig net_programs = c;
+  net_programs.sumo.light_programs = "net";
+  EXPECT_EQ(build_scenario(net_programs).graph->report().replaced_programs, 0);
   SumoWorldOptions o = sumo_world_options(c);
   o.out_dir = testing::temp_dir("sumo_" + GetParam());
   const DemandModel& d = s.demand("high");

@@ -198,9 +198,13 @@ ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistr
     r.number("refresh_edge_times_s", c.sumo.refresh_edge_times_s, 0, 1e6);
     r.boolean("turns", c.sumo.turns);
     r.boolean("signal_delays", c.sumo.signal_delays);
+    r.string("light_programs", c.sumo.light_programs);
+    if (c.sumo.light_programs != "loaded-last" && c.sumo.light_programs != "net")
+      r.fail(*t->get("light_programs"), "light_programs",
+             "expected \"loaded-last\" or \"net\", got \"" + c.sumo.light_programs + "\"");
     r.number("dropoff_s", c.sumo.dropoff_s, 0, 3600);
     r.finish("sumocfg, vtype_file, vtype, bridge, epoch_s, edge_time, refresh_edge_times_s, turns, signal_delays, "
-             "dropoff_s");
+             "light_programs, dropoff_s");
   }
   if (const toml::table* t = top.table("run")) {
     TableReader r(*t, path, "run");
@@ -313,7 +317,7 @@ Scenario build_scenario(const ScenarioConfig& c) {
   options.signal_delays = c.signal_delays;
   // SUMO runs the lights' programs of the configuration's additional files where they
   // replace the net's (Bologna's "utopia" programs: other cycles than its net's).
-  if (c.signal_delays && !c.sumo.sumocfg.empty())
+  if (c.signal_delays && !c.sumo.sumocfg.empty() && c.sumo.light_programs == "loaded-last")
     options.signal_program_files = named_by(c, "sumo.sumocfg", [&] {
       std::vector<std::string> files = sumocfg_files(c.sumo.sumocfg, "additional-files");
       for (const std::string& f : files)

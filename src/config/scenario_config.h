@@ -52,6 +52,10 @@ struct ScenarioConfig {
     // and each traffic light's mean wait (GraphOptions::signal_delays): SUMO's vehicles drive
     // its free-flow routes 1.3-1.8x slower on real nets, 1.06-1.24x with the waits counted
     bool signal_delays = true;
+    // Which light programs the waits come from: "loaded-last" (the ones SUMO runs: a
+    // sumocfg's additional files replace the net's) or "net" (the net's alone, as planned
+    // before 2026-12-18).
+    std::string light_programs = "loaded-last";
     // How long a taxi stops at a dropoff for its passenger to pay and alight: fleetplay sets
     // SUMO's device.taxi.dropOffDuration of the taxi type to it and plans with it. SUMO's own
     // default is 60 s.
