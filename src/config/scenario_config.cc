@@ -316,8 +316,10 @@ Scenario build_scenario(const ScenarioConfig& c) {
   options.turns = c.turns;
   options.signal_delays = c.signal_delays;
   // SUMO runs the lights' programs of the configuration's additional files where they
-  // replace the net's (Bologna's "utopia" programs: other cycles than its net's).
-  if (c.signal_delays && !c.sumo.sumocfg.empty() && c.sumo.light_programs == "loaded-last")
+  // replace the net's (Bologna's "utopia" programs: other cycles than its net's). A missing
+  // configuration is world sumo's error (check_sumo_inputs), not the graph's.
+  if (c.signal_delays && !c.sumo.sumocfg.empty() && c.sumo.light_programs == "loaded-last" &&
+      std::filesystem::exists(c.sumo.sumocfg))
     options.signal_program_files = named_by(c, "sumo.sumocfg", [&] {
       std::vector<std::string> files = sumocfg_files(c.sumo.sumocfg, "additional-files");
       for (const std::string& f : files)

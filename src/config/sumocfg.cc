@@ -10,6 +10,7 @@ namespace fleetplay {
 namespace fs = std::filesystem;
 
 std::vector<std::string> sumocfg_files(const std::string& sumocfg, const std::string& option) {
+  if (!fs::exists(sumocfg)) throw InputError(sumocfg, 0, "cannot open the SUMO configuration");
   pugi::xml_document doc;
   if (!doc.load_file(sumocfg.c_str())) throw InputError(sumocfg, 0, "not a readable SUMO configuration (XML)");
   const fs::path base = fs::absolute(sumocfg).parent_path();

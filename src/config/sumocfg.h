@@ -8,7 +8,7 @@ namespace fleetplay {
 
 // The files the configuration's <input> option lists ("a.xml,b.xml" or space-separated),
 // resolved against the configuration's folder, in the order SUMO loads them. Empty when the
-// option is absent; InputError when the configuration is not readable XML.
+// option is absent; InputError when the configuration is missing or not readable XML.
 std::vector<std::string> sumocfg_files(const std::string& sumocfg, const std::string& option);
 
 }  // namespace fleetplay
