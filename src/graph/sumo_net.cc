@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <utility>
 #include <unordered_map>
 
 #include "util/input_error.h"
@@ -223,9 +224,10 @@ std::string read_text(const std::string& path, const char* what) {
 
 SumoNet read_sumo_net(const std::string& path, const std::string& vehicle_class,
                       const std::vector<std::string>& program_files) {
+  std::string net = read_text(path, "SUMO network file");  // the net's error first
   std::vector<XmlText> programs;
   for (const std::string& f : program_files) programs.push_back({f, read_text(f, "SUMO additional file")});
-  return parse_sumo_net(read_text(path, "SUMO network file"), path, vehicle_class, programs);
+  return parse_sumo_net(std::move(net), path, vehicle_class, programs);
 }
 
 SumoNet parse_sumo_net(std::string xml, const std::string& name, const std::string& vehicle_class,
