@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <utility>
 #include <unordered_map>
+#include <utility>
 
 #include "util/input_error.h"
 
