@@ -320,13 +320,7 @@ Scenario build_scenario(const ScenarioConfig& c) {
   // configuration is world sumo's error (check_sumo_inputs), not the graph's.
   if (c.signal_delays && !c.sumo.sumocfg.empty() && c.sumo.light_programs == "loaded-last" &&
       std::filesystem::exists(c.sumo.sumocfg))
-    options.signal_program_files = named_by(c, "sumo.sumocfg", [&] {
-      std::vector<std::string> files = sumocfg_files(c.sumo.sumocfg, "additional-files");
-      for (const std::string& f : files)
-        if (!std::filesystem::exists(f))
-          throw InputError(c.sumo.sumocfg, 0, "lists the additional file " + f + ", which does not exist");
-      return files;
-    });
+    options.signal_program_files = named_by(c, "sumo.sumocfg", [&] { return sumocfg_additional_files(c.sumo.sumocfg); });
   auto graph = std::make_shared<StreetGraph>(named_by(c, "scenario.net", [&] { return load_street_graph(c.net, options); }));
   s.graph = graph;
   s.dropoff_s = c.dropoff_s;

@@ -28,4 +28,11 @@ std::vector<std::string> sumocfg_files(const std::string& sumocfg, const std::st
   return out;
 }
 
+std::vector<std::string> sumocfg_additional_files(const std::string& sumocfg) {
+  std::vector<std::string> files = sumocfg_files(sumocfg, "additional-files");
+  for (const std::string& f : files)
+    if (!fs::exists(f)) throw InputError(sumocfg, 0, "lists the additional file " + f + ", which does not exist");
+  return files;
+}
+
 }  // namespace fleetplay

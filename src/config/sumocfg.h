@@ -11,4 +11,8 @@ namespace fleetplay {
 // option is absent; InputError when the configuration is missing or not readable XML.
 std::vector<std::string> sumocfg_files(const std::string& sumocfg, const std::string& option);
 
+// Its additional files, each of which must exist (InputError naming the configuration and
+// the missing file): what SUMO and the plan's light programs load.
+std::vector<std::string> sumocfg_additional_files(const std::string& sumocfg);
+
 }  // namespace fleetplay

@@ -177,6 +177,13 @@ void RolloutPolicy::score(Lookahead& la, const State& x, int agent, int steps, b
   stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;
 }
 
+// Taxi `by` reaches request r at epoch `reach`: busy boarding (one epoch), then with the trip,
+// free again at r's dropoff.
+void RolloutPolicy::serve(Worker& wk, size_t by, int64_t reach, const Request& r) const {
+  wk.free_at[by] = static_cast<int32_t>(reach + 1 + model_->trip_epochs(r.pickup, r.dropoff));
+  wk.free_node[by] = r.dropoff;
+}
+
 int64_t RolloutPolicy::terminal_cost(const State& st, Worker& wk) const {
   const int64_t waiting = static_cast<int64_t>(st.outstanding.size());
   if (options_.terminal == TerminalCost::kCount || waiting == 0) return waiting;
@@ -201,10 +208,7 @@ int64_t RolloutPolicy::terminal_cost(const State& st, Worker& wk) const {
       if (reach < best) best = reach, by = j;
     }
     total += best;
-    if (queue && best < StreetGraph::kUnreachable) {  // busy boarding (one epoch), then with the trip
-      wk.free_at[by] = static_cast<int32_t>(best + 1 + model_->trip_epochs(r.pickup, r.dropoff));
-      wk.free_node[by] = r.dropoff;
-    }
+    if (queue && best < StreetGraph::kUnreachable) serve(wk, by, best, r);
   }
   return total;
 }
@@ -232,11 +236,7 @@ int64_t RolloutPolicy::soonest_cost(const State& st, Worker& wk) const {
     }
     total += best;
     wk.served[which] = 1;
-    if (best < StreetGraph::kUnreachable) {
-      const Request& req = st.outstanding[which];
-      wk.free_at[by] = static_cast<int32_t>(best + 1 + model_->trip_epochs(req.pickup, req.dropoff));
-      wk.free_node[by] = req.dropoff;
-    }
+    if (best < StreetGraph::kUnreachable) serve(wk, by, best, st.outstanding[which]);
   }
   return total;
 }

@@ -149,6 +149,7 @@ class RolloutPolicy : public Policy {
   size_t best_candidate(bool& held) const;
   int64_t terminal_cost(const State& st, Worker& wk) const;
   int64_t soonest_cost(const State& st, Worker& wk) const;
+  void serve(Worker& wk, size_t by, int64_t reach, const Request& r) const;
   // A trajectory of `sample` is finished before step i when nothing waits and nothing more
   // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
   bool finished(const State& st, int sample, int i) const {

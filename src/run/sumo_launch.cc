@@ -24,13 +24,12 @@ namespace {
 // beside the file that declares them: so there, never into the scenario's folder), plus
 // fleetplay's taxi type unless the configuration loads that file already.
 std::vector<std::string> user_config_args(const SumoWorldOptions& options, const std::string& out_dir) {
-  const std::vector<std::string> additional = sumocfg_files(options.sumocfg, "additional-files");
+  const std::vector<std::string> additional = sumocfg_additional_files(options.sumocfg);
   const std::string copies = out_dir + "/sumo-additional";
   fs::create_directories(copies);
   std::string list;
   bool has_vtype_file = false;
   for (const std::string& f : additional) {
-    if (!fs::exists(f)) throw InputError(options.sumocfg, 0, "lists the additional file " + f + ", which does not exist");
     has_vtype_file = has_vtype_file || (!options.vtype_file.empty() && fs::exists(options.vtype_file) &&
                                         fs::equivalent(f, options.vtype_file));
     const std::string copy = copies + "/" + fs::path(f).filename().string();
