@@ -45,6 +45,13 @@ TEST(Registry, ChecksParametersAgainstTheirDeclaration) {
   EXPECT_NE(e.find("a number in [1, 10000000]"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "samples", "many", "--param"); });
   EXPECT_NE(e.find("got 'many'"), std::string::npos) << e;
+  // A number that also takes a word: deviate_z = auto.
+  EXPECT_NO_THROW(r.check_param("rollout", "deviate_z", "auto", "--param"));
+  EXPECT_NO_THROW(r.check_param("rollout", "deviate_z", "2.5", "--param"));
+  e = error_of([&] { r.check_param("rollout", "deviate_z", "often", "--param"); });
+  EXPECT_NE(e.find("expected a number in [0, 100] or auto, got 'often'"), std::string::npos) << e;
+  e = error_of([&] { r.check_param("rollout", "deviate_z", "-1", "--param"); });
+  EXPECT_NE(e.find("or auto"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "depth", "3", "--param"); });
   EXPECT_NE(e.find("known: samples, lookahead, lookahead_s, threads, terminal, greedy_samples, deviate_z, stops, base, futures"), std::string::npos) << e;
   EXPECT_EQ(e.rfind("--param: ", 0), 0u) << e;
@@ -58,10 +65,18 @@ TEST(Registry, ConfigAndCommandLineTakeTextParameters) {
   const std::string dir = testing::temp_dir("registry_config");
   const std::string net = "net = \"" + testing::source_dir() + "/nets/downtown.net.xml\"\n";
   testing::write_file(dir + "/ok.toml", "[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n"
-                      "[policies.rollout]\nbase = \"auction\"\nsamples = 300\n");
+                      "[policies.rollout]\nbase = \"auction\"\nsamples = 300\ndeviate_z = \"auto\"\n"
+                      "[policies.rollout-ce]\ndeviate_z = 1.5\n");
   const ScenarioConfig ok = load_scenario_config(dir + "/ok.toml");
   EXPECT_EQ(ok.params.text("rollout.base"), "auction");
   EXPECT_EQ(ok.params.number("rollout.samples"), 300);
+  EXPECT_EQ(ok.params.text("rollout.deviate_z"), "auto");  // a number's word, as text
+  EXPECT_EQ(ok.params.number("rollout-ce.deviate_z"), 1.5);
+  testing::write_file(dir + "/word.toml", "[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n"
+                      "[policies.rollout]\ndeviate_z = \"often\"\n");
+  const std::string w = error_of([&] { load_scenario_config(dir + "/word.toml"); });
+  EXPECT_NE(w.find("word.toml:6"), std::string::npos) << w;
+  EXPECT_NE(w.find("or auto"), std::string::npos) << w;
   testing::write_file(dir + "/bad.toml", "[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n"
                       "[policies.rollout]\nbase = \"tss\"\n");
   const std::string e = error_of([&] { load_scenario_config(dir + "/bad.toml"); });

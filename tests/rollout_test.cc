@@ -416,6 +416,21 @@ TEST(Rollout, AutoStopsOnlyWhereTheBaseStopsOverSumosShortEpochs) {
   EXPECT_FALSE(rollout_options(env, "rollout").stop_any);
 }
 
+TEST(Rollout, AutoSignificanceGateOnlyOverSumosShortEpochs) {
+  const Tiny tiny(0.3);
+  PolicyEnv env = tiny.rollout_env();
+  env.params.set("rollout.deviate_z", "auto");
+  env.epoch_s = 60;  // 11 steps of a minute: the paper's plain argmin
+  EXPECT_EQ(rollout_options(env, "rollout").deviate_z, 0);
+  env.epoch_s = 8;  // SUMO's epochs
+  EXPECT_EQ(rollout_options(env, "rollout").deviate_z, kAutoDeviateZ);
+  env.params.set("rollout.deviate_z", 0.0);
+  EXPECT_EQ(rollout_options(env, "rollout").deviate_z, 0);
+  env.params.set("rollout.deviate_z", 1.5);
+  env.epoch_s = 60;
+  EXPECT_EQ(rollout_options(env, "rollout").deviate_z, 1.5);
+}
+
 // A taxi greedy sends towards a request may be sent elsewhere, not stopped; a taxi greedy
 // leaves standing keeps "stay" (its base control) among its candidates.
 TEST(Rollout, StopsAtTheBaseOnlyKeepsStayOutOfAMovingTaxisCandidates) {

@@ -20,6 +20,7 @@
 #include "app/job_farm.h"
 #include "app/policies.h"
 #include "learn/training_data.h"
+#include "policy/core_policies.h"
 #include "policy/rollout.h"
 #include "run/run_episode.h"
 #include "run/scenario.h"
@@ -59,10 +60,18 @@ LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, co
 }
 
 // Names what made the labels and, with a visitor, the states (resuming must use the same).
-std::string labeller_text(const PolicyParams& p, const std::string& visit) {
+std::string labeller_text(const PolicyEnv& env, const std::string& visit) {
+  const PolicyParams& p = env.params;
   std::string text = "rollout samples=" + std::to_string(p.integer("rollout.samples")) +
                      " lookahead=" + std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
                      " futures=" + p.text("rollout.futures");
+  // Named only when it gates (SUMO's epochs under auto), so files of the plain argmin resume.
+  const double z = rollout_options(env, "rollout").deviate_z;
+  if (z > 0) {
+    char gate[48];
+    std::snprintf(gate, sizeof gate, " deviate_z=%g", z);
+    text += gate;
+  }
   if (!visit.empty()) {
     text += " states=visited-by-" + visit;
     if (p.has(visit + ".model")) text += " model=" + p.text(visit + ".model");
@@ -116,7 +125,7 @@ int gen_data(const GenDataOptions& o) {
     throw InputError("gen-data labels with rollout over the greedy base policy (the GNN's features give the later agents "
                      "greedy controls); rollout.base=" + env.params.text("rollout.base") + " is not supported");
   const TrainingDataHeader header = training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon,
-                                                         labeller_text(env.params, o.visit), config.seed);
+                                                         labeller_text(env, o.visit), config.seed);
   // The visitor of --visit, one per labelling job (policies are not shared between threads).
   auto make_visitor = [&]() -> std::unique_ptr<Policy> {
     if (o.visit.empty()) return nullptr;

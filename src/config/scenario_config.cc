@@ -237,7 +237,7 @@ ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistr
         expected += (expected.empty() ? "" : ", ") + p.key;
         const toml::node* n = pt->get(p.key);
         if (!n) continue;
-        if (p.kind == ParamKind::kNumber) {
+        if (p.kind == ParamKind::kNumber && !(n->is_string() && !p.choices.empty())) {
           double v = 0;
           pr.number(p.key, v, p.min_value, p.max_value);
           c.params.set(name + "." + p.key, v);

@@ -59,10 +59,12 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) 
                                   "also score each candidate over greedy with this many trajectories (the first of the "
                                   "same futures) and rank it by the lower of the two bases' mean Q-factors: rollout "
                                   "with two base heuristics (0: the base alone)"),
-          PolicyParamInfo::number("deviate_z", 0, 0, 100,
-                                  "leave the base policy's control only for a candidate whose mean Q-factor is lower "
-                                  "by more than this many standard errors of the paired difference over the same "
-                                  "futures (0: the plain argmin)"),
+          PolicyParamInfo::number_or("deviate_z", "auto", "auto", 0, 100,
+                                     "leave the base policy's control only for a candidate whose mean Q-factor is "
+                                     "lower by more than this many standard errors of the paired difference over the "
+                                     "same futures (0: the plain argmin), auto: 2 when the lookahead covers under 10 "
+                                     "minutes (SUMO's 8-s epochs, where most candidates' true differences are within "
+                                     "the noise), else 0"),
           PolicyParamInfo::choice("stops", "auto", {"auto", "any", "base"},
                                   "which free taxis rollout may stop: any (every control, the paper's), base (only "
                                   "those the base policy stops; one it sends on may be sent elsewhere), auto: base "
@@ -82,8 +84,11 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   const int threads = env.params.integer(name + ".threads");
   o.threads = threads > 0 ? threads : env.threads;
   o.second_samples = env.params.has(name + ".greedy_samples") ? env.params.integer(name + ".greedy_samples") : 0;
-  o.deviate_z = env.params.has(name + ".deviate_z") ? env.params.number(name + ".deviate_z") : 0;
   const bool short_lookahead = (o.lookahead + 1) * env.epoch_s < kTerminalCountSeconds;
+  // auto: the gate over SUMO's short epochs, where the plain argmin redirected idle taxis by
+  // Q-factor differences within the noise (BENCHMARKS.md, "A significance gate for rollout").
+  const std::string z = env.params.has(name + ".deviate_z") ? env.params.text(name + ".deviate_z") : "0";
+  o.deviate_z = z == "auto" ? (short_lookahead ? kAutoDeviateZ : 0) : z == "0" ? 0 : env.params.number(name + ".deviate_z");
   // auto: certainty equivalence where the paper used it (t = 10 one-minute epochs). A shorter
   // lookahead holds a few requests (SF large, high demand, 8-s epochs: 5 in 4 minutes), and
   // certainty equivalence puts those few at the same junctions in every sample and every

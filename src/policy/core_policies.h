@@ -26,6 +26,9 @@ constexpr double kTerminalCountSeconds = 600;
 // The lookahead covers at least this long by default (`lookahead_s`): the paper's t = 10
 // one-minute epochs are unchanged, SUMO's 8-s epochs get 30 steps.
 constexpr double kMinLookaheadSeconds = 240;
+// `deviate_z = auto` under a lookahead shorter than kTerminalCountSeconds: rollout leaves the
+// base policy's control for a candidate better by more than two standard errors.
+constexpr double kAutoDeviateZ = 2;
 
 void register_core_policies(PolicyRegistry& registry);
 const PolicyRegistry& core_policies();

@@ -43,6 +43,14 @@ PolicyParamInfo PolicyParamInfo::number(std::string key, double default_value, d
   return p;
 }
 
+PolicyParamInfo PolicyParamInfo::number_or(std::string key, std::string word, std::string default_value,
+                                           double min_value, double max_value, std::string help) {
+  PolicyParamInfo p = number(std::move(key), 0, min_value, max_value, std::move(help));
+  p.default_value = std::move(default_value);
+  p.choices = {std::move(word)};
+  return p;
+}
+
 PolicyParamInfo PolicyParamInfo::choice(std::string key, std::string default_value, std::vector<std::string> choices,
                                         std::string help) {
   PolicyParamInfo p = declared(std::move(key), ParamKind::kChoice, std::move(default_value), std::move(help));
@@ -60,8 +68,11 @@ PolicyParamInfo PolicyParamInfo::text(std::string key, std::string default_value
 
 std::string PolicyParamInfo::expected() const {
   switch (kind) {
-    case ParamKind::kNumber:
-      return "a number in [" + format_number(min_value) + ", " + format_number(max_value) + "]";
+    case ParamKind::kNumber: {
+      std::string s = "a number in [" + format_number(min_value) + ", " + format_number(max_value) + "]";
+      for (const std::string& w : choices) s += " or " + w;
+      return s;
+    }
     case ParamKind::kChoice: {
       std::string s = "one of ";
       for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];

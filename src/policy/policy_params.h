@@ -10,7 +10,7 @@
 namespace fleetplay {
 
 enum class ParamKind {
-  kNumber,      // a number within [min_value, max_value]
+  kNumber,      // a number within [min_value, max_value], or one of `choices` (words such as "auto")
   kChoice,      // one of `choices`
   kBasePolicy,  // the name of a registered policy that can serve as a base policy
   kText,        // free text (a path, ...)
@@ -21,11 +21,14 @@ struct PolicyParamInfo {
   ParamKind kind = ParamKind::kNumber;
   std::string default_value;
   double min_value = 0, max_value = 0;  // kNumber
-  std::vector<std::string> choices;     // kChoice
+  std::vector<std::string> choices;     // kChoice; kNumber: words it takes beside numbers
   std::string help;
 
   static PolicyParamInfo number(std::string key, double default_value, double min_value, double max_value,
                                 std::string help);
+  // A number, or `word` (e.g. "auto": the policy decides from the scenario).
+  static PolicyParamInfo number_or(std::string key, std::string word, std::string default_value, double min_value,
+                                   double max_value, std::string help);
   static PolicyParamInfo choice(std::string key, std::string default_value, std::vector<std::string> choices,
                                 std::string help);
   static PolicyParamInfo base_policy(std::string key, std::string default_value, std::string help);

@@ -45,6 +45,7 @@ void PolicyRegistry::check_param(const std::string& policy, const std::string& k
         char* end = nullptr;
         const double v = std::strtod(value.c_str(), &end);
         ok = end != value.c_str() && *end == '\0' && v >= p.min_value && v <= p.max_value;
+        for (const auto& w : p.choices) ok = ok || w == value;
         break;
       }
       case ParamKind::kChoice:
