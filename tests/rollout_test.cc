@@ -429,6 +429,11 @@ TEST(Rollout, AutoSignificanceGateOnlyOverSumosShortEpochs) {
   env.params.set("rollout.deviate_z", 1.5);
   env.epoch_s = 60;
   EXPECT_EQ(rollout_options(env, "rollout").deviate_z, 1.5);
+  // Online play's auto also gates over the paper's lookahead (its 200 samples' noise).
+  env.params.set("rollout.deviate_z", "auto");
+  EXPECT_EQ(rollout_options(env, "rollout", kOnlinePlayAutoDeviateZ).deviate_z, kOnlinePlayAutoDeviateZ);
+  env.epoch_s = 8;
+  EXPECT_EQ(rollout_options(env, "rollout", kOnlinePlayAutoDeviateZ).deviate_z, kAutoDeviateZ);
 }
 
 // A taxi greedy sends towards a request may be sent elsewhere, not stopped; a taxi greedy

@@ -176,7 +176,7 @@ void register_learned_policies(PolicyRegistry& r) {
           if (auto switching = make_switching_if_asked(env, "gnn")) return switching;
           return make_gnn(env, env.params.text("gnn.model"), env.params.integer("gnn.batch"));
         });
-  std::vector<PolicyParamInfo> online = lookahead_params(200, 10);
+  std::vector<PolicyParamInfo> online = lookahead_params(200, 10, kOnlinePlayAutoDeviateZ);
   online.insert(online.begin(), model);
   online.push_back(PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead states per batched GNN forward"));
   online.push_back(switching);
@@ -185,7 +185,7 @@ void register_learned_policies(PolicyRegistry& r) {
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
           if (auto switching = make_switching_if_asked(env, "online-play")) return switching;
           BasePolicy base(make_gnn(env, env.params.text("online-play.model"), env.params.integer("online-play.batch")), "gnn");
-          return make_rollout(env, "online-play", base);
+          return make_rollout(env, "online-play", base, kOnlinePlayAutoDeviateZ);
         });
   register_switching_policy(r);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "policy/auction.h"
 #include "policy/cover_targets.h"
@@ -35,14 +36,17 @@ PolicyRegistry::Factory rollout_factory(const std::string& name) {
 
 }  // namespace
 
-std::unique_ptr<Policy> make_rollout(const PolicyEnv& env, const std::string& name, const BasePolicy& base) {
-  const RolloutOptions o = rollout_options(env, name);
+std::unique_ptr<Policy> make_rollout(const PolicyEnv& env, const std::string& name, const BasePolicy& base,
+                                     double auto_z_long) {
+  const RolloutOptions o = rollout_options(env, name, auto_z_long);
   if (o.second_samples == 0) return std::make_unique<RolloutPolicy>(env, o, base);
   const BasePolicy greedy(std::make_unique<GreedyPolicy>(*env.model), "greedy");
   return std::make_unique<RolloutPolicy>(env, o, base, &greedy);
 }
 
-std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) {
+std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead, double auto_z_long) {
+  char long_z[16];
+  std::snprintf(long_z, sizeof long_z, "%g", auto_z_long);
   return {PolicyParamInfo::number("samples", samples, 1, 1e7, "Monte-Carlo trajectories per candidate control"),
           PolicyParamInfo::number("lookahead", lookahead, 0, 1000, "base-policy steps t before truncation"),
           PolicyParamInfo::number("lookahead_s", kMinLookaheadSeconds, 0, 1e6,
@@ -64,7 +68,7 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) 
                                      "lower by more than this many standard errors of the paired difference over the "
                                      "same futures (0: the plain argmin), auto: 2 when the lookahead covers under 10 "
                                      "minutes (SUMO's 8-s epochs, where most candidates' true differences are within "
-                                     "the noise), else 0"),
+                                     "the noise), else " + std::string(long_z)),
           PolicyParamInfo::choice("stops", "auto", {"auto", "any", "base"},
                                   "which free taxis rollout may stop: any (every control, the paper's), base (only "
                                   "those the base policy stops; one it sends on may be sent elsewhere), auto: base "
@@ -73,7 +77,7 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead) 
                                   "any")};
 }
 
-RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
+RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name, double auto_z_long) {
   RolloutOptions o;
   o.samples = env.params.integer(name + ".samples");
   o.lookahead = env.params.integer(name + ".lookahead");
@@ -88,7 +92,9 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name) {
   // auto: the gate over SUMO's short epochs, where the plain argmin redirected idle taxis by
   // Q-factor differences within the noise (BENCHMARKS.md, "A significance gate for rollout").
   const std::string z = env.params.has(name + ".deviate_z") ? env.params.text(name + ".deviate_z") : "0";
-  o.deviate_z = z == "auto" ? (short_lookahead ? kAutoDeviateZ : 0) : z == "0" ? 0 : env.params.number(name + ".deviate_z");
+  o.deviate_z = z == "auto"  ? (short_lookahead ? kAutoDeviateZ : auto_z_long)
+                : z == "0"   ? 0
+                             : env.params.number(name + ".deviate_z");
   // auto: certainty equivalence where the paper used it (t = 10 one-minute epochs). A shorter
   // lookahead holds a few requests (SF large, high demand, 8-s epochs: 5 in 4 minutes), and
   // certainty equivalence puts those few at the same junctions in every sample and every
