@@ -91,10 +91,11 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name, do
   const bool short_lookahead = (o.lookahead + 1) * env.epoch_s < kTerminalCountSeconds;
   // auto: the gate over SUMO's short epochs, where the plain argmin redirected idle taxis by
   // Q-factor differences within the noise (BENCHMARKS.md, "A significance gate for rollout").
-  const std::string z = env.params.has(name + ".deviate_z") ? env.params.text(name + ".deviate_z") : "0";
-  o.deviate_z = z == "auto"  ? (short_lookahead ? kAutoDeviateZ : auto_z_long)
-                : z == "0"   ? 0
-                             : env.params.number(name + ".deviate_z");
+  // A policy that does not declare the key (a hand-made env) decides by the plain argmin.
+  const std::string z_key = name + ".deviate_z";
+  if (env.params.has(z_key))
+    o.deviate_z = env.params.text(z_key) == "auto" ? (short_lookahead ? kAutoDeviateZ : auto_z_long)
+                                                   : env.params.number(z_key);
   // auto: certainty equivalence where the paper used it (t = 10 one-minute epochs). A shorter
   // lookahead holds a few requests (SF large, high demand, 8-s epochs: 5 in 4 minutes), and
   // certainty equivalence puts those few at the same junctions in every sample and every
