@@ -66,8 +66,9 @@ Scenario one_taxi_scenario(const std::string& net) {
 
 // A 3x3 netgenerate grid: one taxi at a corner, one request at the opposite corner in
 // epoch 0. With the paper's one-minute epochs and one epoch per edge, greedy learns of it
-// in epoch 1, drives four edges (epochs 1-4) and SUMO boards it at the start of minute 5,
-// exactly as in the planning model.
+// in epoch 1 (it appears in SUMO at 60 s, a step before that decision), drives four edges
+// (epochs 1-4) and SUMO boards it at the start of minute 5, exactly as in the planning
+// model.
 TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
   const std::string dir = testing::temp_dir("sumo_3x3");
   const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
@@ -93,9 +94,52 @@ TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
   ASSERT_EQ(res.served, 1);
   // Boarded in minute 5: the taxi parks at C2 within epoch 4 and is dispatched at the start
   // of epoch 5 to the person standing on the first street towards A0.
-  EXPECT_GE(res.waits_min[0], 5.0);
-  EXPECT_LT(res.waits_min[0], 6.0);
+  ASSERT_EQ(res.request_log.size(), 1u);
+  EXPECT_EQ(res.request_log[0].arrival_s, 60.0);
+  EXPECT_GE(res.request_log[0].boarded_s, 300.0);
+  EXPECT_LT(res.request_log[0].boarded_s, 360.0);
+  EXPECT_NEAR(res.waits_min[0], (res.request_log[0].boarded_s - 60.0) / 60.0, 1e-9);
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/tripinfo.xml"));
+}
+
+// SUMO's 8-s epochs: a taxi parked at the junction where a request appears. The controller
+// learns of the request when SUMO's own dispatcher does and its taxi leaves in the same
+// step, so fleetplay's auction and SUMO's greedyClosest board it at the same second (the
+// same taxi drives the same way). Requests added at the epoch's start, with the controller
+// deciding on the epochs, waited a whole epoch longer under fleetplay than under SUMO's
+// dispatcher, which runs at the end of the step they appeared in.
+TEST(SumoWorld, TheControllerSeesARequestWhenSumosDispatcherDoes) {
+  const std::string dir = testing::temp_dir("sumo_parity");
+  const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
+  ASSERT_EQ(gen.exit_code, 0) << gen.output;
+  Scenario s = one_taxi_scenario(dir + "/grid.net.xml");
+  s.taxis = 2;
+  s.epoch_s = 8;
+  s.horizon = 30;
+  const StreetGraph& g = *s.graph;
+  const int a = g.find_node("A0"), b = g.find_node("B1"), c = g.find_node("C2");
+  EpisodeDraw draw;
+  draw.taxi_nodes = {a, b};
+  draw.arrivals.resize(s.horizon);
+  Request r;
+  r.id = 0, r.pickup = a, r.dropoff = c, r.arrival = 0;
+  draw.arrivals[0].push_back(r);
+  r.id = 1, r.pickup = b, r.dropoff = a, r.arrival = 3;
+  draw.arrivals[3].push_back(r);
+  SumoWorldOptions o;
+  o.vtype_file = testing::source_dir() + "/sumo_scenarios/taxi.vtype.xml";
+  std::vector<double> boarded;
+  for (const std::string policy : {"auction", "sumo:greedyClosest"}) {
+    const EpisodeResult res = sumo_episode(s, s.demands[0], policy, 1, o, &draw);
+    ASSERT_EQ(res.served, 2) << policy;
+    EXPECT_EQ(res.request_log[1].arrival_s, 4 * 8.0) << policy;
+    EXPECT_EQ(res.request_log[1].taxi, "taxi1") << policy;
+    boarded.push_back(res.request_log[1].boarded_s);
+  }
+  EXPECT_GT(boarded[0], 32.0);
+  EXPECT_LT(boarded[0], 60.0);
+  EXPECT_EQ(boarded[0], boarded[1]) << "fleetplay's auction boarded at " << boarded[0] << " s, SUMO's dispatcher at "
+                                     << boarded[1] << " s";
 }
 
 // SUMO's lane connections can forbid what the street graph allows: with every turn out of

@@ -72,7 +72,7 @@ void write_sumo_routes(const std::string& path, const Scenario& scenario, const 
       const RideEdges edges = ride_edges(g, r.pickup, r.dropoff, in_edge);
       pugi::xml_node p = routes.append_child("person");
       p.append_attribute("id") = ("req" + std::to_string(r.id)).c_str();
-      p.append_attribute("depart") = number(k * scenario.epoch_s).c_str();
+      p.append_attribute("depart") = number(appear_time_s(static_cast<int>(k), scenario.epoch_s)).c_str();
       p.append_attribute("departPos") = number(edges.pickup_pos).c_str();
       pugi::xml_node ride = p.append_child("ride");
       ride.append_attribute("from") = g.edge(edges.pickup_edge).id.c_str();

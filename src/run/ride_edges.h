@@ -1,6 +1,7 @@
 #pragma once
-// Where requests and taxis sit on SUMO's edges, shared by the co-simulation and the
-// route files for SUMO alone so that both serve exactly the same persons.
+// Where requests and taxis sit on SUMO's edges, and when the requests appear, shared by
+// the co-simulation and the route files for SUMO alone so that both serve exactly the same
+// persons.
 #include <vector>
 
 #include "graph/street_graph.h"
@@ -22,6 +23,18 @@ struct RideEdges {
   double pickup_pos;  // metres along the pickup edge
 };
 RideEdges ride_edges(const StreetGraph& g, int pickup, int dropoff, const std::vector<int>& parking);
+
+// SUMO's step (--step-length): the co-simulation's clock runs in whole seconds.
+constexpr int kSumoStep_s = 1;
+
+// When the requests of epoch k (the planning model's arrivals during it) appear as SUMO
+// persons: at its end, the step at whose end SUMO's own dispatcher runs (every epoch, on
+// multiples of its period). The controller decides one step later, when SUMO has
+// registered their reservations: so both learn of a request and send a taxi at the same
+// instant. (Added at the epoch's start with the controller deciding on the epochs, a
+// request waited a whole epoch unseen by the controller and no time for SUMO's dispatcher.)
+inline double appear_time_s(int k, double epoch_s) { return (k + 1) * epoch_s; }
+inline double decision_time_s(int k, double epoch_s) { return k * epoch_s + kSumoStep_s; }
 
 // Positions on those edges.
 inline double parking_position(const GraphEdge& e) { return e.length_m > 2.0 ? e.length_m - 1.0 : e.length_m / 2; }

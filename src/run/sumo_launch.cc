@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "config/sumocfg.h"
+#include "run/ride_edges.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -68,7 +69,7 @@ SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options
       "--device.taxi.dispatch-period", std::to_string(scenario.epoch_s),
       "--device.taxi.idle-algorithm", "stop",
       "--seed", std::to_string(seed % 2147483647),
-      "--begin", "0", "--step-length", "1",
+      "--begin", "0", "--step-length", std::to_string(kSumoStep_s),
       "--tripinfo-output", out_dir + "/tripinfo.xml", "--tripinfo-output.write-unfinished", "true",
       "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", options.verbose ? "false" : "true"};
   launch.args.insert(launch.args.end(), common.begin(), common.end());

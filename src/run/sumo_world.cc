@@ -153,12 +153,15 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   // Every episode starts from the scenario's times, whatever the last one measured.
   if (live_graph_) *live_graph_ = *scenario_->graph;
   state_ = State();
+  timed(simulator_s_, [&] { sumo_->step_to(now_s()); });  // the first decision
 }
+
+double SumoWorld::now_s() const { return decision_time_s(k_, scenario_->epoch_s); }
 
 void SumoWorld::sync_epoch() {
   if (synced_epoch_ == k_) return;
   synced_epoch_ = k_;
-  const double now = k_ * scenario_->epoch_s;
+  const double now = now_s();
   if (live_graph_ && now >= next_refresh_s_) {
     // SUMO's estimate is the last step's mean speed on the street: a car waiting at a red
     // light makes it spike. Halfway to it each refresh, and never above 10x free flow.
@@ -228,7 +231,7 @@ const State& SumoWorld::observe() {
 void SumoWorld::read_taxis() {
   const StreetGraph& g = graph();
   const double epoch = scenario_->epoch_s;
-  const double now = k_ * epoch;
+  const double now = now_s();
   const int m = scenario_->taxis;
   state_.time = k_;
   state_.agents.assign(m, Agent());
@@ -243,7 +246,7 @@ void SumoWorld::read_taxis() {
     dropping_since_s_[l] = -1;
     ++teleports_;
     std::fprintf(stderr, "fleetplay: warning: SUMO removed %s at %.0f s (its route ended); put back at junction %s\n",
-                 id.c_str(), k_ * epoch, g.node(last_node_[l]).id.c_str());
+                 id.c_str(), now, g.node(last_node_[l]).id.c_str());
   }
   for (int l = 0; l < m; ++l) {
     const TaxiSnapshot s = sumo_->taxi(taxi_id_[l]);
@@ -316,7 +319,7 @@ void SumoWorld::apply(const Controls& controls) {
         ++unhonoured_;
         if (options_.verbose)
           std::fprintf(stderr, "sumo: %s refused to serve %s at %.0f s\n", taxi_id_[l].c_str(), q.person.c_str(),
-                       k_ * scenario_->epoch_s);
+                       now_s());
         continue;
       }
       q.state |= 4;
@@ -336,14 +339,14 @@ void SumoWorld::apply(const Controls& controls) {
           std::string way;
           for (const std::string& street : route) way += " " + street;
           std::fprintf(stderr, "sumo: %s drives to %s at %.0f s by a detour:%s\n", taxi_id_[l].c_str(),
-                       g.edge(e).id.c_str(), k_ * scenario_->epoch_s, way.c_str());
+                       g.edge(e).id.c_str(), now_s(), way.c_str());
         }
       }
       if (!honoured) {
         ++unhonoured_;
         if (options_.verbose)
           std::fprintf(stderr, "sumo: %s cannot park on %s at %.0f s: parked at the nearest place ahead\n",
-                       taxi_id_[l].c_str(), g.edge(e).id.c_str(), k_ * scenario_->epoch_s);
+                       taxi_id_[l].c_str(), g.edge(e).id.c_str(), now_s());
       }
     }
   }
@@ -361,9 +364,8 @@ bool SumoWorld::detoured(const Agent& a, const std::vector<std::string>& before,
   return after.size() != keep + 1 || !std::equal(before.begin(), before.begin() + keep, after.begin());
 }
 
-void SumoWorld::inject(const std::vector<Request>& arrivals) {
+void SumoWorld::inject(const std::vector<Request>& arrivals, double now) {
   const StreetGraph& g = graph();
-  const double now = k_ * scenario_->epoch_s;
   entered_.clear();
   for (const Request& r : arrivals) {
     LiveRequest q;
@@ -395,13 +397,17 @@ void SumoWorld::inject(const std::vector<Request>& arrivals) {
 
 const std::vector<Request>& SumoWorld::advance() {
   sync_epoch();
-  inject(draw_->arrivals[k_]);
   ++k_;
-  if (!options_.screenshot.empty() && !screenshot_taken_ && k_ * scenario_->epoch_s >= options_.screenshot_s) {
+  if (!options_.screenshot.empty() && !screenshot_taken_ && now_s() >= options_.screenshot_s) {
     sumo_->screenshot(options_.screenshot);  // written at the end of the coming step
     screenshot_taken_ = true;
   }
-  timed(simulator_s_, [&] { sumo_->step_to(k_ * scenario_->epoch_s); });
+  // The epoch's requests appear at its end, and the next decision comes a step later
+  // (appear_time_s, decision_time_s).
+  const double appear_s = appear_time_s(k_ - 1, scenario_->epoch_s);
+  if (appear_s > decision_time_s(k_ - 1, scenario_->epoch_s)) timed(simulator_s_, [&] { sumo_->step_to(appear_s); });
+  inject(draw_->arrivals[k_ - 1], appear_s);
+  timed(simulator_s_, [&] { sumo_->step_to(now_s()); });
   return entered_;
 }
 

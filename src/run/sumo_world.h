@@ -6,7 +6,9 @@
 //  (c) applies the controls: pickup -> dispatch that taxi to that reservation (SUMO drives
 //      the pickup and the dropoff), move -> drive to the neighbouring junction and park
 //      there, stay -> stay parked,
-//  (d) injects the epoch's new requests as SUMO persons with a taxi ride and steps SUMO.
+//  (d) steps SUMO to the epoch's end, adding its new requests as SUMO persons with a taxi
+//      ride one step before it (appear_time_s): the next decision sees them, as SUMO's own
+//      dispatcher would.
 // Requests and taxi starts come from the same episode draw as in the model world. A
 // request waits from its injection until SUMO reports it boarded (tripinfo), or until the
 // horizon. With SUMO's own dispatcher (the "sumo:NAME" policies, delegate_dispatch) the
@@ -69,10 +71,11 @@ class SumoWorld : public World {
  private:
   const StreetGraph& graph() const { return planning_model().graph(); }
   bool delegated() const { return dispatcher_ != "traci"; }
+  double now_s() const;    // SUMO's time at this epoch's decision (decision_time_s)
   void sync_epoch();       // edge times, reservations and teleports, once per epoch
   void read_taxis();       // (a)
   void show_state(int l, const TaxiSnapshot& s);  // taxi colours in sumo-gui
-  void inject(const std::vector<Request>& arrivals);  // (d)
+  void inject(const std::vector<Request>& arrivals, double now_s);  // (d)
   bool detoured(const Agent& a, const std::vector<std::string>& before, const std::vector<std::string>& after) const;
   void close_simulation();
   // Whether SUMO can drive from the hub to `edge` and back (cached per episode).
