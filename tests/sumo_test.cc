@@ -322,6 +322,23 @@ TEST(SumoWorld, TraciAgainstASeparatelyStartedServer) {
   EXPECT_GT(r.served, 0);
 }
 
+// Without --out, SUMO's outputs go to a temporary folder that is removed when the episode
+// ends, also when SUMO failed to start (a folder per failed episode piled up in /tmp).
+TEST(SumoFaults, TemporaryOutputsAreRemovedHoweverTheEpisodeEnds) {
+  const std::string tmp = testing::temp_dir("sumo_tmpdir");
+  ASSERT_EQ(setenv("TMPDIR", tmp.c_str(), 1), 0);
+  ScenarioConfig c = default_sumo_config(10);
+  const Scenario s = build_scenario(c);
+  SumoWorldOptions o = options_for(c);
+  EXPECT_GT(sumo_episode(s, s.demand("high"), "greedy", 1, o).requests, 0);
+  o = options_for(c, "traci");
+  o.extra_args = {"--no-such-option", "1"};
+  EXPECT_THROW(sumo_episode(s, s.demand("high"), "greedy", 1, o), InputError);
+  unsetenv("TMPDIR");
+  EXPECT_TRUE(std::filesystem::is_empty(tmp)) << "left in " << tmp << ": "
+                                               << std::filesystem::directory_iterator(tmp)->path();
+}
+
 TEST(SumoFaults, MissingNetAndBadOptionAreInputErrors) {
   ScenarioConfig c = default_sumo_config(5);
   const Scenario s = build_scenario(c);

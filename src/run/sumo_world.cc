@@ -52,7 +52,20 @@ SumoWorld::SumoWorld(const Scenario& scenario, const SumoWorldOptions& options)
   }
 }
 
-SumoWorld::~SumoWorld() { close_simulation(); }
+SumoWorld::~SumoWorld() {
+  close_simulation();
+  discard_temporary_out();
+}
+
+// A temporary folder of SUMO's outputs goes once the episode is measured, and also when it
+// never is (SUMO failed, the episode threw, the next reset came first).
+void SumoWorld::discard_temporary_out() {
+  if (temporary_out_ && !out_dir_.empty()) {
+    std::error_code ignored;
+    fs::remove_all(out_dir_, ignored);
+  }
+  out_dir_.clear();
+}
 
 void SumoWorld::close_simulation() {
   if (sumo_) {
@@ -67,12 +80,13 @@ void SumoWorld::close_simulation() {
 
 void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   close_simulation();
+  discard_temporary_out();
   draw_ = &draw;
   out_dir_ = options_.out_dir;
   temporary_out_ = out_dir_.empty();
   if (temporary_out_) {
-    char tmpl[] = "/tmp/fleetplay-sumo-XXXXXX";
-    if (!mkdtemp(tmpl)) throw InputError("cannot create a temporary folder for SUMO's outputs");
+    std::string tmpl = (fs::temp_directory_path() / "fleetplay-sumo-XXXXXX").string();  // $TMPDIR, else /tmp
+    if (!mkdtemp(tmpl.data())) throw InputError("cannot create a temporary folder for SUMO's outputs in " + tmpl);
     out_dir_ = tmpl;
   }
   fs::create_directories(out_dir_);
@@ -423,8 +437,7 @@ EpisodeResult SumoWorld::finish() {
   r.illegal_controls = illegal_;
   r.state_drift = drift_;
   r.simulator_s = simulator_s_;
-  if (temporary_out_ && !out_dir_.empty()) fs::remove_all(out_dir_);
-  out_dir_.clear();
+  discard_temporary_out();
   return r;
 }
 

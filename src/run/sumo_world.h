@@ -78,6 +78,7 @@ class SumoWorld : public World {
   void inject(const std::vector<Request>& arrivals, double now_s);  // (d)
   bool detoured(const Agent& a, const std::vector<std::string>& before, const std::vector<std::string>& after) const;
   void close_simulation();
+  void discard_temporary_out();
   // Whether SUMO can drive from the hub to `edge` and back (cached per episode).
   bool fleet_can_reach(const std::string& edge);
   // `node`, or where its parking edge is one the fleet cannot reach and leave, the nearest
