@@ -107,6 +107,12 @@ TEST(ScenarioConfig, ErrorsNameFileLineKeyAndExpectation) {
 
   e = error_of("[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n[sumo]\ndropoff_s = -5\n");
   EXPECT_NE(e.find("sumo.dropoff_s"), std::string::npos) << e;
+
+  // SUMO steps whole seconds.
+  e = error_of("[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n[sumo]\nepoch_s = 7.5\n");
+  EXPECT_NE(e.find("c.toml:6"), std::string::npos) << e;
+  EXPECT_NE(e.find("whole number in [1, 3600] (SUMO steps 1 s), got 7.5"), std::string::npos) << e;
+  EXPECT_EQ(error_of("[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n[sumo]\nepoch_s = 8.0\n"), "");
 }
 
 TEST(ScenarioConfig, ParamOverridesAreChecked) {

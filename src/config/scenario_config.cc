@@ -67,6 +67,12 @@ class TableReader {
       out = v;
     }
   }
+  // A number with no fraction, e.g. seconds on SUMO's 1-s steps (8 and 8.0 both pass).
+  void whole_number(const std::string& key, double& out, double lo, double hi) {
+    number(key, out, lo, hi);
+    if (const toml::node* n = get(key); n && out != std::floor(out))
+      fail(*n, key, "expected a whole number in [" + fmt(lo) + ", " + fmt(hi) + "] (SUMO steps 1 s), got " + fmt(out));
+  }
   void strings(const std::string& key, std::vector<std::string>& out) {
     if (const toml::node* n = get(key)) {
       const toml::array* a = n->as_array();
@@ -189,7 +195,7 @@ ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistr
     r.string("bridge", c.sumo.bridge);
     if (c.sumo.bridge != "libsumo" && c.sumo.bridge != "traci")
       r.fail(*t->get("bridge"), "bridge", "expected \"libsumo\" or \"traci\", got \"" + c.sumo.bridge + "\"");
-    r.number("epoch_s", c.sumo.epoch_s, 1, 3600);
+    r.whole_number("epoch_s", c.sumo.epoch_s, 1, 3600);  // requests appear and decisions fall on SUMO's 1-s steps
     std::string edge_time = "free-flow";
     r.string("edge_time", edge_time);
     if (edge_time == "one-epoch") c.sumo.edge_time = EdgeTime::kOneEpoch;
