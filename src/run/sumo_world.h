@@ -6,9 +6,9 @@
 //  (c) applies the controls: pickup -> dispatch that taxi to that reservation (SUMO drives
 //      the pickup and the dropoff), move -> drive to the neighbouring junction and park
 //      there, stay -> stay parked,
-//  (d) steps SUMO to the epoch's end, adding its new requests as SUMO persons with a taxi
-//      ride one step before it (appear_time_s): the next decision sees them, as SUMO's own
-//      dispatcher would.
+//  (d) steps SUMO to the epoch's end, adds its new requests there as SUMO persons with a
+//      taxi ride (appear_time_s) and steps once more, to the next decision (decision_time_s):
+//      SUMO's own dispatcher would have seen them in that step too.
 // Requests and taxi starts come from the same episode draw as in the model world. A
 // request waits from its injection until SUMO reports it boarded (tripinfo), or until the
 // horizon. With SUMO's own dispatcher (the "sumo:NAME" policies, delegate_dispatch) the
