@@ -11,4 +11,4 @@ set boxwidth 0.9
 set key outside right top noenhanced
 set grid ytics
 set xtics noenhanced
-plot for [i=2:3] 'docs/results/bologna-joined/same-instant/chart.dat' using i:xtic(1) title columnheader(i)
+plot for [i=2:4] 'docs/results/bologna-joined/same-instant/chart.dat' using i:xtic(1) title columnheader(i)
