@@ -1,7 +1,7 @@
 // The learned policies' hot path: one GNN decision (every free agent, pickup then move
 // network) on the default 42-node map (m = 3) and on the 775-node SF cut (m = 15), one
 // batched forward of each network, and online play (rollout with the GNN base) on the
-// default map at each demand level.
+// default map at each demand level; rollout and online play at their defaults side by side.
 // The default map uses the committed model of its high demand (models/downtown-3taxis/high)
 // when present; the SF cut an untrained network of the default architecture (the time of a
 // forward does not depend on the weights).
@@ -12,6 +12,7 @@
 #include "config/scenario_config.h"
 #include "learn/gnn_policy.h"
 #include "learn/gnn_training.h"
+#include "policy/core_policies.h"
 #include "policy/greedy.h"
 #include "policy/rollout.h"
 #include "decision_states.h"
@@ -114,6 +115,36 @@ BENCHMARK(BM_OnlinePlayDefaultMap)
     ->Args({2, 50, 10, 2})
     ->Args({2, 200, 10, 1})
     ->Args({2, 200, 10, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Rollout and online play as `fleetplay eval` builds them (the registry, every parameter at
+// its default, the model world's one-minute epochs, 2 threads) on the same states: the
+// decision times the defaults compare at. Policy (0 rollout, 1 online-play), demand level.
+void BM_AtDefaultsDefaultMap(benchmark::State& bench) {
+  static const PolicyRegistry registry = [] {
+    PolicyRegistry r;
+    register_core_policies(r);
+    register_learned_policies(r);
+    return r;
+  }();
+  const Scenario& s = default_scenario();
+  const std::string level = std::vector<std::string>{"low", "medium", "high"}.at(bench.range(1));
+  const std::string name = bench.range(0) == 0 ? "rollout" : "online-play";
+  const DemandModel& d = s.demand(level);
+  PolicyEnv env;
+  env.model = s.model.get();
+  env.demand = &d;
+  env.horizon = s.horizon;
+  env.epoch_s = 60;
+  env.threads = 2;
+  env.agents = s.taxis;
+  const std::unique_ptr<Policy> policy = registry.make(name, env);
+  time_decisions(bench, *policy, decision_states(s, d, 7));
+  bench.SetLabel(name + " " + level);
+}
+BENCHMARK(BM_AtDefaultsDefaultMap)
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
