@@ -105,6 +105,7 @@ add_library(fleetplay_core STATIC
   src/util/progress.cc
   src/util/subprocess.cc
   src/util/interrupt.cc
+  src/util/temporary_folder.cc
 )
 target_include_directories(fleetplay_core PUBLIC src)
 target_compile_definitions(fleetplay_core PRIVATE FLEETPLAY_DATA_DIR="${CMAKE_SOURCE_DIR}")

@@ -35,6 +35,7 @@ add_executable(core_tests
   eval_store_test.cc
   import_test.cc
   thread_pool_test.cc
+  temporary_folder_test.cc
   adaptivity_test.cc
 )
 target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main ZLIB::ZLIB)

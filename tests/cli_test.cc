@@ -401,11 +401,12 @@ namespace {
 
 // A worker process killed mid-evaluation: the others' rows are kept, the episode it ran is
 // a failure (exit code 1), and --resume runs just that one, ending with the rows of a
-// fresh evaluation.
+// fresh evaluation. Nothing is left in $TMPDIR, not even the killed worker's SUMO outputs.
 TEST(CliSumo, KilledWorkerKeepsTheRestAndResumeCompletes) {
   const std::string bin = testing::fleetplay_bin();
   const std::string dir = testing::temp_dir("cli_killed_worker");
-  const std::string common = bin + " eval --world sumo --policies greedy,rollout --param rollout.samples=300 "
+  const std::string tmp = testing::temp_dir("cli_killed_worker_tmpdir");
+  const std::string common = "TMPDIR=" + tmp + " " + bin + " eval --world sumo --policies greedy,rollout --param rollout.samples=300 "
                                    "--demands high --episodes 6 --horizon 20 --jobs 2 --out ";
   const std::string out = dir + "/killed";
   std::thread killer([&] {
@@ -426,6 +427,7 @@ TEST(CliSumo, KilledWorkerKeepsTheRestAndResumeCompletes) {
   EXPECT_NE(failures.find("worker process"), std::string::npos) << failures;
   std::string csv = testing::read_file(out + "/results.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 12) << csv;  // header + 11 rows
+  EXPECT_TRUE(std::filesystem::is_empty(tmp)) << "left in " << tmp << ": " << std::filesystem::directory_iterator(tmp)->path();
 
   r = testing::run_command(common + out + " --resume");
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -442,11 +444,17 @@ TEST(CliSumo, KilledWorkerKeepsTheRestAndResumeCompletes) {
 namespace fleetplay {
 namespace {
 
+// SUMO's outputs go to a temporary folder under $TMPDIR, removed when it is done.
 TEST(CliSumo, CheckRoutesComparesPlannedAndSumoTimes) {
-  const auto r = testing::run_command(testing::fleetplay_bin() + " check-routes --pairs 200");
+  const std::string tmp = testing::temp_dir("check_routes_tmpdir");
+  const auto r = testing::run_command("TMPDIR=" + tmp + " " + testing::fleetplay_bin() + " check-routes --pairs 200");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("pairs        200: 0 SUMO cannot route"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("planned epochs x epoch vs SUMO: median"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_empty(tmp)) << "left in " << tmp;
+  const auto bad = testing::run_command("TMPDIR=/nonexistent/tmp " + testing::fleetplay_bin() + " check-routes --pairs 5");
+  EXPECT_NE(bad.exit_code, 0) << bad.output;
+  EXPECT_NE(bad.output.find("TMPDIR=/nonexistent/tmp is not a folder"), std::string::npos) << bad.output;
 }
 
 }  // namespace

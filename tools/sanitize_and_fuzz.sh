@@ -56,6 +56,10 @@ fi
 
 findings=$BUILD_DIR/fuzz-findings
 mkdir -p "$findings"
+# The targets write each input to a scratch folder of their process under $TMPDIR: here,
+# inside the build folder, emptied afterwards, not in /tmp.
+fuzz_tmp=$BUILD_DIR/fuzz-tmp
+mkdir -p "$fuzz_tmp"
 status=0
 for exe in "$BUILD_DIR"/tests/fuzz/fuzz_*; do
   [ -x "$exe" ] && [ -f "$exe" ] || continue
@@ -66,7 +70,7 @@ for exe in "$BUILD_DIR"/tests/fuzz/fuzz_*; do
   log=$BUILD_DIR/fuzz-$target.log
   # -rss_limit_mb: a reader that trusts a count in the file and allocates for it is a
   # finding, not a slow run. -timeout: one input taking 10 s is a hang.
-  if "$BUILD_DIR/tests/fuzz/$target" -max_total_time="$FUZZ_SECONDS" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
+  if TMPDIR=$fuzz_tmp "$BUILD_DIR/tests/fuzz/$target" -max_total_time="$FUZZ_SECONDS" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
        -artifact_prefix="$findings/$target-" -print_final_stats=1 "$corpus" "$seeds/$target" > "$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
     echo "fuzz: $target: $runs inputs in ${FUZZ_SECONDS} s, no finding (corpus $(ls "$corpus" | wc -l) files)"
@@ -76,4 +80,5 @@ for exe in "$BUILD_DIR"/tests/fuzz/fuzz_*; do
     status=1
   fi
 done
+rm -rf "$fuzz_tmp"
 exit $status

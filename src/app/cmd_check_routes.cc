@@ -19,6 +19,7 @@
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
 #include "util/rng.h"
+#include "util/temporary_folder.h"
 
 namespace fleetplay {
 namespace {
@@ -53,14 +54,12 @@ Command add_check_routes_command(CLI::App& app) {
     SumoWorldOptions so = sumo_world_options(config);
     ensure_sumo_home();
     check_sumo_inputs(scenario, so);
-    char tmpl[] = "/tmp/fleetplay-routes-XXXXXX";
-    if (!mkdtemp(tmpl)) throw InputError("cannot create a temporary folder for SUMO's outputs");
-    const std::string out_dir = tmpl;
+    const TemporaryFolder sumo_out("fleetplay-routes");  // SUMO's outputs, not kept
+    const std::string& out_dir = sumo_out.path();
     std::unique_ptr<SumoBridge> sumo = make_sumo_bridge("libsumo");
     try {
       sumo->start(sumo_launch(scenario, so, "traci", config.seed, out_dir));
     } catch (const SumoError& e) {
-      std::filesystem::remove_all(out_dir);
       throw InputError(std::string("SUMO failed to start: ") + e.what());
     }
     const std::vector<int> parking = parking_edges(g);
@@ -110,7 +109,6 @@ Command add_check_routes_command(CLI::App& app) {
       longer += sumo_s > 1.2 * free_flow;
     }
     sumo->close();
-    std::filesystem::remove_all(out_dir);
     std::printf("scenario     %s (%d nodes, %d edges), epochs of %.0f s, %s\n", scenario.name.c_str(), g.num_nodes(),
                 g.num_edges(), scenario.epoch_s,
                 !g.turn_aware()         ? "planning on the street graph alone"

@@ -11,15 +11,18 @@
 #include "util/interrupt.h"
 #include "util/progress.h"
 #include "util/subprocess.h"
+#include "util/temporary_folder.h"
 
 namespace fleetplay {
 namespace {
 
-int start_worker(int shard, int shards) {
+// A worker's temporary files (SUMO's outputs) go under `tmpdir`: the folder of this
+// evaluation, removed when it ends, with what a killed worker could not remove itself.
+int start_worker(int shard, int shards, const std::string& tmpdir) {
   std::vector<std::string> argv = {self_executable()};
   argv.insert(argv.end(), command_line().begin() + 1, command_line().end());
   argv.insert(argv.end(), {"--shard", std::to_string(shard) + "/" + std::to_string(shards)});
-  const int pid = spawn_subprocess(argv);
+  const int pid = spawn_subprocess(argv, {"TMPDIR=" + tmpdir});
   if (pid < 0) throw std::runtime_error("cannot start a worker process (" + argv[0] + ")");
   return pid;
 }
@@ -38,8 +41,9 @@ long first_unsettled(const EvalSpec& spec, const EvalStore& store, int shard, in
 void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string& scenario_name) {
   const int shards = std::max(1, spec.jobs);
   const std::vector<EvalTask> tasks = eval_tasks(spec);
+  const TemporaryFolder scratch("fleetplay-eval");
   std::vector<int> pids(shards);
-  for (int i = 0; i < shards; ++i) pids[i] = start_worker(i, shards);
+  for (int i = 0; i < shards; ++i) pids[i] = start_worker(i, shards, scratch.path());
   Progress progress("eval workers", shards, spec.progress);
   bool bad_input = false;
   for (int i = 0; i < shards; ++i) {
@@ -72,7 +76,7 @@ void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string&
                             "the worker process running it " + how});
       if (first_unsettled(spec, store, i, shards) < 0) break;
       try {
-        pids[i] = start_worker(i, shards);
+        pids[i] = start_worker(i, shards, scratch.path());
       } catch (const std::exception& e) {
         // The rest of this share cannot run: each of its episodes is a failure, not lost.
         for (long t; (t = first_unsettled(spec, store, i, shards)) >= 0;)

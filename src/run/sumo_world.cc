@@ -60,10 +60,7 @@ SumoWorld::~SumoWorld() {
 // A temporary folder of SUMO's outputs goes once the episode is measured, and also when it
 // never is (SUMO failed, the episode threw, the next reset came first).
 void SumoWorld::discard_temporary_out() {
-  if (temporary_out_ && !out_dir_.empty()) {
-    std::error_code ignored;
-    fs::remove_all(out_dir_, ignored);
-  }
+  temporary_out_.reset();
   out_dir_.clear();
 }
 
@@ -83,11 +80,9 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   discard_temporary_out();
   draw_ = &draw;
   out_dir_ = options_.out_dir;
-  temporary_out_ = out_dir_.empty();
-  if (temporary_out_) {
-    std::string tmpl = (fs::temp_directory_path() / "fleetplay-sumo-XXXXXX").string();  // $TMPDIR, else /tmp
-    if (!mkdtemp(tmpl.data())) throw InputError("cannot create a temporary folder for SUMO's outputs in " + tmpl);
-    out_dir_ = tmpl;
+  if (out_dir_.empty()) {
+    temporary_out_ = std::make_unique<TemporaryFolder>("fleetplay-sumo");
+    out_dir_ = temporary_out_->path();
   }
   fs::create_directories(out_dir_);
   simulator_s_ = 0;

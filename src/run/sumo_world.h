@@ -22,6 +22,7 @@
 #include "policy/registry.h"
 #include "run/sumo_request.h"
 #include "run/world.h"
+#include "util/temporary_folder.h"
 
 namespace fleetplay {
 
@@ -92,7 +93,7 @@ class SumoWorld : public World {
   std::unique_ptr<PlanningModel> live_model_;
   std::unique_ptr<SumoBridge> sumo_;
   std::string out_dir_;
-  bool temporary_out_ = false;
+  std::unique_ptr<TemporaryFolder> temporary_out_;  // out_dir_ when options_.out_dir is empty
   double simulator_s_ = 0;
 
   const EpisodeDraw* draw_ = nullptr;

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 
 extern char** environ;
 
@@ -48,12 +49,25 @@ SubprocessResult run_subprocess(const std::vector<std::string>& argv) {
   return result;
 }
 
-int spawn_subprocess(const std::vector<std::string>& argv) {
+int spawn_subprocess(const std::vector<std::string>& argv, const std::vector<std::string>& env) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // Our environment, less the variables `env` sets, then `env`.
+  auto key = [](const char* entry) {
+    const char* eq = std::strchr(entry, '=');
+    return std::string(entry, eq ? static_cast<size_t>(eq - entry) : std::strlen(entry));
+  };
+  std::vector<char*> envp;
+  for (char** e = environ; *e; ++e) {
+    bool replaced = false;
+    for (const auto& v : env) replaced = replaced || key(v.c_str()) == key(*e);
+    if (!replaced) envp.push_back(*e);
+  }
+  for (const auto& v : env) envp.push_back(const_cast<char*>(v.c_str()));
+  envp.push_back(nullptr);
   pid_t pid;
-  return posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) == 0 ? pid : -1;
+  return posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), envp.data()) == 0 ? pid : -1;
 }
 
 int wait_subprocess(int pid) {

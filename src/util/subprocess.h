@@ -15,8 +15,9 @@ struct SubprocessResult {
 // Runs argv[0] (looked up in PATH) with the arguments and waits for it.
 SubprocessResult run_subprocess(const std::vector<std::string>& argv);
 
-// Starts argv[0] sharing our stdout/stderr; returns its pid, or -1.
-int spawn_subprocess(const std::vector<std::string>& argv);
+// Starts argv[0] sharing our stdout/stderr, with our environment and the "KEY=VALUE"
+// entries of `env` in place of ours of the same keys; returns its pid, or -1.
+int spawn_subprocess(const std::vector<std::string>& argv, const std::vector<std::string>& env = {});
 // Waits for a spawned process; its exit code, -1 when killed by a signal.
 int wait_subprocess(int pid);
 // Without waiting: true (and the exit code, -1 when killed by a signal) once it has ended.
