@@ -406,8 +406,9 @@ TEST(CliSumo, KilledWorkerKeepsTheRestAndResumeCompletes) {
   const std::string bin = testing::fleetplay_bin();
   const std::string dir = testing::temp_dir("cli_killed_worker");
   const std::string tmp = testing::temp_dir("cli_killed_worker_tmpdir");
-  const std::string common = "TMPDIR=" + tmp + " " + bin + " eval --world sumo --policies greedy,rollout --param rollout.samples=300 "
-                                   "--demands high --episodes 6 --horizon 20 --jobs 2 --out ";
+  const std::string common = "TMPDIR=" + tmp + " " + bin +
+                             " eval --world sumo --policies greedy,rollout --param rollout.samples=300 "
+                             "--demands high --episodes 6 --horizon 20 --jobs 2 --out ";
   const std::string out = dir + "/killed";
   std::thread killer([&] {
     // Once a few rows are on disk, kill worker 1 (one of this test's own processes).
@@ -427,7 +428,8 @@ TEST(CliSumo, KilledWorkerKeepsTheRestAndResumeCompletes) {
   EXPECT_NE(failures.find("worker process"), std::string::npos) << failures;
   std::string csv = testing::read_file(out + "/results.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 12) << csv;  // header + 11 rows
-  EXPECT_TRUE(std::filesystem::is_empty(tmp)) << "left in " << tmp << ": " << std::filesystem::directory_iterator(tmp)->path();
+  EXPECT_TRUE(std::filesystem::is_empty(tmp))
+      << "left in " << tmp << ": " << std::filesystem::directory_iterator(tmp)->path();
 
   r = testing::run_command(common + out + " --resume");
   EXPECT_EQ(r.exit_code, 0) << r.output;
