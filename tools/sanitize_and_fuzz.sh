@@ -56,8 +56,8 @@ fi
 
 findings=$BUILD_DIR/fuzz-findings
 mkdir -p "$findings"
-# The targets write each input to a scratch folder of their process under $TMPDIR: here,
-# inside the build folder, emptied afterwards, not in /tmp.
+# The targets write each input to a scratch folder under $TMPDIR, removed when they exit;
+# one that crashes or is killed leaves it: here inside the build folder, emptied afterwards.
 fuzz_tmp=$BUILD_DIR/fuzz-tmp
 mkdir -p "$fuzz_tmp"
 status=0

@@ -5,7 +5,6 @@
 // A reader passes when it returns or throws InputError (the program's "exit 2 with the
 // file, line and reason"); any other exception escapes and libFuzzer reports it as a crash,
 // as it does for sanitizer findings.
-#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -14,17 +13,14 @@
 
 #include "graph/street_graph.h"
 #include "util/input_error.h"
+#include "util/temporary_folder.h"
 
 namespace fleetplay::fuzz {
 
-// A folder of this process under the temp dir, made once.
+// A folder of this process under $TMPDIR, made once, removed when the process exits.
 inline const std::string& scratch_dir() {
-  static const std::string dir = [] {
-    const std::string d = (std::filesystem::temp_directory_path() / ("fleetplay-fuzz-" + std::to_string(getpid()))).string();
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const TemporaryFolder dir("fleetplay-fuzz");
+  return dir.path();
 }
 
 // Writes the input to scratch_dir()/name and returns the path.
