@@ -69,6 +69,34 @@ TEST(Cli, GenDataResumesToTheSameFileAndTrainWritesAUsableModel) {
   r = run_command(visit + "2 --states 18");  // the states of another network: another job
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("labeller"), std::string::npos) << r.output;
+  // Approximate policy iteration: the same random states labelled by online play over the
+  // trained network. The header names it; each record keeps greedy's controls as the later
+  // agents' base (what the gnn policy's features show), so only the chosen controls differ.
+  r = run_command(bin() + " gen-data --demand high --states 40 --labeller online-play --param online-play.samples=20 "
+                  "--param online-play.model=" + dir + "/model --out " + dir + "/iterated.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto lines_of = [](const std::string& path) {
+    std::vector<std::string> lines;
+    std::istringstream in(testing::read_file(path));
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  };
+  const std::vector<std::string> rollout_lines = lines_of(dir + "/whole.txt"), iterated_lines = lines_of(dir + "/iterated.txt");
+  ASSERT_EQ(rollout_lines.size(), iterated_lines.size());
+  EXPECT_NE(testing::read_file(dir + "/iterated.txt").find("labeller online-play samples=20 lookahead=10 model=" + dir + "/model"),
+            std::string::npos);
+  int records = 0, other_labels = 0;
+  for (size_t i = 0; i < rollout_lines.size(); ++i) {
+    const size_t cut = rollout_lines[i].rfind(" | ");
+    if (cut == std::string::npos) continue;  // the header
+    ++records;
+    EXPECT_EQ(rollout_lines[i].substr(0, cut), iterated_lines[i].substr(0, iterated_lines[i].rfind(" | "))) << i;
+    other_labels += rollout_lines[i] != iterated_lines[i];
+  }
+  EXPECT_EQ(records, 40);
+  EXPECT_GT(other_labels, 0);  // another labeller: not a copy of rollout's labels
+  r = run_command(bin() + " train --data " + dir + "/whole.txt " + dir + "/iterated.txt --epochs 2 --out " + dir + "/model3");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   r = run_command(bin() + " eval --world model --policies gnn,online-play --demands high --episodes 2 --param gnn.model=" +
                   dir + "/model --param online-play.model=" + dir + "/model --param online-play.samples=20 --out " + dir +
                   "/eval");

@@ -1,8 +1,10 @@
 // `fleetplay gen-data`: random states labelled by one-agent-at-a-time rollout, the training
 // data of the GNN (Fig. 2), or with --visit the states a policy meets in its own episodes
-// (DAgger: run/visited_state.h). Appends to the file, so an interrupted run resumes where it
-// stopped; state i depends only on (seed, i), so the file is the same whatever the number of
-// jobs and however often the run was interrupted.
+// (DAgger: run/visited_state.h). --labeller online-play labels with online play over a trained
+// network instead (approximate policy iteration: the next network imitates rollout over the
+// last). Appends to the file, so an interrupted run resumes where it stopped; state i depends
+// only on (seed, i), so the file is the same whatever the number of jobs and however often
+// the run was interrupted.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -19,6 +21,7 @@
 #include "app/commands.h"
 #include "app/job_farm.h"
 #include "app/policies.h"
+#include "learn/gnn_policy.h"
 #include "learn/training_data.h"
 #include "policy/core_policies.h"
 #include "policy/rollout.h"
@@ -38,15 +41,18 @@ struct GenDataOptions {
   ScenarioOptions scenario;
   std::string demand = "medium", out, world = "model";
   std::string visit;  // empty: random states
+  std::string labeller = "rollout";  // or online-play
   int64_t states = 1000;
   int jobs = 0;
   bool progress = false;
 };
 
 // Labelled state i: the same for any number of jobs, threads or ranks (its own seeds).
-// With a visitor, the state it meets (visited_state); else a random one.
+// With a visitor, the state it meets (visited_state); else a random one. The record's base
+// controls (the later agents' in the features) are greedy's: the labeller's own when it rolls
+// out over greedy, else `greedy`'s (the GNN policy's features show the later agents greedy's).
 LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, const DemandModel& demand,
-                          RolloutPolicy& rollout, Policy* visitor, Controls& chosen) {
+                          RolloutPolicy& rollout, BasePolicy* greedy, Policy* visitor, Controls& chosen) {
   LabelledState s;
   s.index = i;
   Rng state_rng(mix_seed(seed, static_cast<uint64_t>(i), 0x7374617465ull));  // "state"
@@ -55,18 +61,40 @@ LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, co
                     : random_training_state(*scenario.graph, demand, scenario.taxis, scenario.horizon, state_rng);
   rollout.decide(s.state, policy_rng, chosen);
   s.base = rollout.last_base();
+  if (greedy) greedy->controls(s.state, s.base.data());
   s.chosen = chosen;
   return s;
 }
 
+const char* terminal_name(TerminalCost c) {
+  switch (c) {
+    case TerminalCost::kCount: return "count";
+    case TerminalCost::kNearest: return "nearest";
+    case TerminalCost::kQueue: return "queue";
+    case TerminalCost::kSoonest: return "soonest";
+  }
+  return "?";
+}
+
+// deviate_z under `auto` over a long lookahead, per labeller.
+double auto_z_long(const std::string& labeller) { return labeller == "online-play" ? kOnlinePlayAutoDeviateZ : 0; }
+
 // Names what made the labels and, with a visitor, the states (resuming must use the same).
-std::string labeller_text(const PolicyEnv& env, const std::string& visit) {
+std::string labeller_text(const PolicyEnv& env, const std::string& labeller, const std::string& model_dir,
+                          const std::string& visit) {
   const PolicyParams& p = env.params;
-  std::string text = "rollout samples=" + std::to_string(p.integer("rollout.samples")) +
-                     " lookahead=" + std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
-                     " futures=" + p.text("rollout.futures");
+  std::string text;
+  if (labeller == "rollout") {
+    text = "rollout samples=" + std::to_string(p.integer("rollout.samples")) + " lookahead=" +
+           std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
+           " futures=" + p.text("rollout.futures");
+  } else {
+    const RolloutOptions r = rollout_options(env, labeller, auto_z_long(labeller));
+    text = labeller + " samples=" + std::to_string(r.samples) + " lookahead=" + std::to_string(r.lookahead) +
+           " model=" + model_dir + " terminal=" + terminal_name(r.terminal) + " stops=" + (r.stop_any ? "any" : "base");
+  }
   // Named only when it gates (SUMO's epochs under auto), so files of the plain argmin resume.
-  const double z = rollout_options(env, "rollout").deviate_z;
+  const double z = rollout_options(env, labeller, auto_z_long(labeller)).deviate_z;
   if (z > 0) {
     char gate[48];
     std::snprintf(gate, sizeof gate, " deviate_z=%g", z);
@@ -120,12 +148,24 @@ int gen_data(const GenDataOptions& o) {
   // One thread per labelling job; the rollout's defaults filled in (the labeller's text names them).
   PolicyEnv env = policy_env(scenario, *scenario.model, demand, 1);
   const PolicyRegistry& registry = fleetplay_policies();
-  env.params = registry.with_defaults("rollout", env.params);
-  if (env.params.text("rollout.base") != "greedy")
+  env.params = registry.with_defaults(o.labeller, env.params);
+  if (o.labeller == "rollout" && env.params.text("rollout.base") != "greedy")
     throw InputError("gen-data labels with rollout over the greedy base policy (the GNN's features give the later agents "
                      "greedy controls); rollout.base=" + env.params.text("rollout.base") + " is not supported");
+  std::string model_dir;
+  if (o.labeller != "rollout") {
+    model_dir = resolve_gnn_model_dir(env.params.text(o.labeller + ".model"), *scenario.graph, scenario.taxis, demand.name);
+    env.params.set(o.labeller + ".model", model_dir);
+    if (!dynamic_cast<RolloutPolicy*>(registry.make(o.labeller, env).get()))  // a model of another map fails here
+      throw InputError("--labeller " + o.labeller + ": only a fixed network labels (" + o.labeller + ".switching=off)");
+  }
   const TrainingDataHeader header = training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon,
-                                                         labeller_text(env, o.visit), config.seed);
+                                                         labeller_text(env, o.labeller, model_dir, o.visit), config.seed);
+  // Greedy's controls for the records' base (label_state) when the labeller rolls out over another base.
+  auto make_greedy = [&]() -> std::unique_ptr<BasePolicy> {
+    if (o.labeller == "rollout") return nullptr;
+    return std::make_unique<BasePolicy>(registry.make("greedy", env), "greedy");
+  };
   // The visitor of --visit, one per labelling job (policies are not shared between threads).
   auto make_visitor = [&]() -> std::unique_ptr<Policy> {
     if (o.visit.empty()) return nullptr;
@@ -140,13 +180,14 @@ int gen_data(const GenDataOptions& o) {
     throw InputError("--jobs under mpirun: each rank labels with one thread and the ranks are the jobs (mpirun -np N); drop --jobs");
   constexpr int64_t kStatesPerJob = 16;  // a message per 16 states: their labelling dwarfs it
   std::unique_ptr<Policy> farm_policy, farm_visitor;
+  std::unique_ptr<BasePolicy> farm_greedy;
   auto farm_work = [&](long first) {
-    if (!farm_policy) farm_policy = registry.make("rollout", env), farm_visitor = make_visitor();
+    if (!farm_policy) farm_policy = registry.make(o.labeller, env), farm_visitor = make_visitor(), farm_greedy = make_greedy();
     Controls chosen;
     std::string records;
     for (int64_t i = first; i < std::min<int64_t>(first + kStatesPerJob, o.states); ++i)
       records += format_record(label_state(i, config.seed, scenario, demand, *dynamic_cast<RolloutPolicy*>(farm_policy.get()),
-                                           farm_visitor.get(), chosen));
+                                           farm_greedy.get(), farm_visitor.get(), chosen));
     return records;
   };
   if (farm && farm->rank() != 0) {
@@ -201,12 +242,13 @@ int gen_data(const GenDataOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&] {
     try {
-      const std::unique_ptr<Policy> policy = registry.make("rollout", env);
+      const std::unique_ptr<Policy> policy = registry.make(o.labeller, env);
       auto* rollout = dynamic_cast<RolloutPolicy*>(policy.get());
       const std::unique_ptr<Policy> visitor = make_visitor();
+      const std::unique_ptr<BasePolicy> greedy = make_greedy();
       Controls chosen;
       for (int64_t i; !interrupted() && (i = next.fetch_add(1)) < o.states;) {
-        const LabelledState s = label_state(i, config.seed, scenario, demand, *rollout, visitor.get(), chosen);
+        const LabelledState s = label_state(i, config.seed, scenario, demand, *rollout, greedy.get(), visitor.get(), chosen);
         int64_t l = 0, p = 0, mv = 0;
         for (int a = 0; a < scenario.taxis; ++a)
           if (s.state.agents[a].available()) {
@@ -285,9 +327,14 @@ Command add_gen_data_command(CLI::App& app) {
                   "label the states POLICY meets in its own model-world episodes (at a decision epoch uniform in "
                   "[0, horizon); --horizon sets how long they run) instead of random states: DAgger, e.g. --visit gnn "
                   "--param gnn.model=DIR to teach a network the states it gets itself into");
+  cmd->add_option("--labeller", o->labeller,
+                  "what labels the states: rollout (over greedy, the paper's) or online-play (rollout over a trained "
+                  "network, --param online-play.model=DIR: approximate policy iteration, the next network imitating it)")
+      ->check(CLI::IsMember({"rollout", "online-play"}));
   cmd->add_option("--jobs", o->jobs, "labelling threads (default: every core)")->check(CLI::Range(1, 256));
   cmd->add_flag("--progress", o->progress, "progress line even when stderr is not a terminal");
-  cmd->footer("The labels' rollout is set like any policy: --param rollout.samples=N, rollout.lookahead=T.");
+  cmd->footer("The labels' rollout is set like any policy: --param rollout.samples=N, rollout.lookahead=T (or "
+              "online-play.samples=N, ... with --labeller online-play).");
   return [o] { return gen_data(*o); };
 }
 
