@@ -49,10 +49,10 @@ struct GenDataOptions {
 
 // Labelled state i: the same for any number of jobs, threads or ranks (its own seeds).
 // With a visitor, the state it meets (visited_state); else a random one. The record's base
-// controls (the later agents' in the features) are greedy's: the labeller's own when it rolls
-// out over greedy, else `greedy`'s (the GNN policy's features show the later agents greedy's).
+// controls (the later agents' in the features) are greedy's whatever the labeller rolls out
+// over: the GNN policy's features show the later agents greedy's controls.
 LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, const DemandModel& demand,
-                          RolloutPolicy& rollout, BasePolicy* greedy, Policy* visitor, Controls& chosen) {
+                          RolloutPolicy& rollout, BasePolicy& greedy, Policy* visitor, Controls& chosen) {
   LabelledState s;
   s.index = i;
   Rng state_rng(mix_seed(seed, static_cast<uint64_t>(i), 0x7374617465ull));  // "state"
@@ -60,8 +60,8 @@ LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, co
   s.state = visitor ? visited_state(scenario, demand, *visitor, state_rng)
                     : random_training_state(*scenario.graph, demand, scenario.taxis, scenario.horizon, state_rng);
   rollout.decide(s.state, policy_rng, chosen);
-  s.base = rollout.last_base();
-  if (greedy) greedy->controls(s.state, s.base.data());
+  s.base.resize(chosen.size());
+  greedy.controls(s.state, s.base.data());
   s.chosen = chosen;
   return s;
 }
@@ -83,21 +83,20 @@ double auto_z_long(const std::string& labeller) { return labeller == "online-pla
 std::string labeller_text(const PolicyEnv& env, const std::string& labeller, const std::string& model_dir,
                           const std::string& visit) {
   const PolicyParams& p = env.params;
+  const RolloutOptions r = rollout_options(env, labeller, auto_z_long(labeller));
   std::string text;
   if (labeller == "rollout") {
     text = "rollout samples=" + std::to_string(p.integer("rollout.samples")) + " lookahead=" +
            std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
            " futures=" + p.text("rollout.futures");
   } else {
-    const RolloutOptions r = rollout_options(env, labeller, auto_z_long(labeller));
     text = labeller + " samples=" + std::to_string(r.samples) + " lookahead=" + std::to_string(r.lookahead) +
            " model=" + model_dir + " terminal=" + terminal_name(r.terminal) + " stops=" + (r.stop_any ? "any" : "base");
   }
   // Named only when it gates (SUMO's epochs under auto), so files of the plain argmin resume.
-  const double z = rollout_options(env, labeller, auto_z_long(labeller)).deviate_z;
-  if (z > 0) {
+  if (r.deviate_z > 0) {
     char gate[48];
-    std::snprintf(gate, sizeof gate, " deviate_z=%g", z);
+    std::snprintf(gate, sizeof gate, " deviate_z=%g", r.deviate_z);
     text += gate;
   }
   if (!visit.empty()) {
@@ -161,11 +160,8 @@ int gen_data(const GenDataOptions& o) {
   }
   const TrainingDataHeader header = training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon,
                                                          labeller_text(env, o.labeller, model_dir, o.visit), config.seed);
-  // Greedy's controls for the records' base (label_state) when the labeller rolls out over another base.
-  auto make_greedy = [&]() -> std::unique_ptr<BasePolicy> {
-    if (o.labeller == "rollout") return nullptr;
-    return std::make_unique<BasePolicy>(registry.make("greedy", env), "greedy");
-  };
+  // Greedy's controls for the records' base (label_state), one per labelling job.
+  auto make_greedy = [&] { return std::make_unique<BasePolicy>(registry.make("greedy", env), "greedy"); };
   // The visitor of --visit, one per labelling job (policies are not shared between threads).
   auto make_visitor = [&]() -> std::unique_ptr<Policy> {
     if (o.visit.empty()) return nullptr;
@@ -187,7 +183,7 @@ int gen_data(const GenDataOptions& o) {
     std::string records;
     for (int64_t i = first; i < std::min<int64_t>(first + kStatesPerJob, o.states); ++i)
       records += format_record(label_state(i, config.seed, scenario, demand, *dynamic_cast<RolloutPolicy*>(farm_policy.get()),
-                                           farm_greedy.get(), farm_visitor.get(), chosen));
+                                           *farm_greedy, farm_visitor.get(), chosen));
     return records;
   };
   if (farm && farm->rank() != 0) {
@@ -248,7 +244,7 @@ int gen_data(const GenDataOptions& o) {
       const std::unique_ptr<BasePolicy> greedy = make_greedy();
       Controls chosen;
       for (int64_t i; !interrupted() && (i = next.fetch_add(1)) < o.states;) {
-        const LabelledState s = label_state(i, config.seed, scenario, demand, *rollout, greedy.get(), visitor.get(), chosen);
+        const LabelledState s = label_state(i, config.seed, scenario, demand, *rollout, *greedy, visitor.get(), chosen);
         int64_t l = 0, p = 0, mv = 0;
         for (int a = 0; a < scenario.taxis; ++a)
           if (s.state.agents[a].available()) {
