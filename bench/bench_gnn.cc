@@ -15,6 +15,7 @@
 #include "policy/core_policies.h"
 #include "policy/greedy.h"
 #include "policy/rollout.h"
+#include "run/run_episode.h"
 #include "decision_states.h"
 #include "run/episode.h"
 
@@ -94,10 +95,7 @@ void BM_OnlinePlayDefaultMap(benchmark::State& bench) {
   const std::string level = std::vector<std::string>{"low", "medium", "high"}.at(bench.range(3));
   const DemandModel& d = s.demand(level);
   const std::vector<State> states = decision_states(s, d, 7);
-  PolicyEnv env;
-  env.model = s.model.get();
-  env.demand = &d;
-  env.horizon = s.horizon;
+  const PolicyEnv env = policy_env(s, *s.model, d, 1);
   RolloutOptions o;
   o.samples = static_cast<int>(bench.range(1));
   o.lookahead = static_cast<int>(bench.range(2));
@@ -132,14 +130,7 @@ void BM_AtDefaultsDefaultMap(benchmark::State& bench) {
   const std::string level = std::vector<std::string>{"low", "medium", "high"}.at(bench.range(1));
   const std::string name = bench.range(0) == 0 ? "rollout" : "online-play";
   const DemandModel& d = s.demand(level);
-  PolicyEnv env;
-  env.model = s.model.get();
-  env.demand = &d;
-  env.horizon = s.horizon;
-  env.epoch_s = 60;
-  env.threads = 2;
-  env.agents = s.taxis;
-  const std::unique_ptr<Policy> policy = registry.make(name, env);
+  const std::unique_ptr<Policy> policy = registry.make(name, policy_env(s, *s.model, d, 2));
   time_decisions(bench, *policy, decision_states(s, d, 7));
   bench.SetLabel(name + " " + level);
 }
