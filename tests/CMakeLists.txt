@@ -55,7 +55,7 @@ endif()
 
 # The command line as a user runs it: exit codes and messages on bad input.
 add_executable(cli_tests test_support.cc cli_test.cc bad_input_test.cc)
-target_link_libraries(cli_tests PRIVATE fleetplay_core GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE fleetplay_learn_core fleetplay_core GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 add_dependencies(cli_tests fleetplay)
 # A hang (an MPI run waiting forever, SUMO not answering) fails its test instead of the

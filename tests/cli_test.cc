@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "learn/gnn_model.h"
 #include "test_support.h"
 
 namespace fleetplay {
@@ -83,7 +84,11 @@ TEST(Cli, GenDataResumesToTheSameFileAndTrainWritesAUsableModel) {
   };
   const std::vector<std::string> rollout_lines = lines_of(dir + "/whole.txt"), iterated_lines = lines_of(dir + "/iterated.txt");
   ASSERT_EQ(rollout_lines.size(), iterated_lines.size());
-  EXPECT_NE(testing::read_file(dir + "/iterated.txt").find("labeller online-play samples=20 lookahead=10 model=" + dir + "/model"),
+  // The header names the networks by their bytes: a copy of the model resumes the file, a
+  // network trained again in the same folder would not (model2 stands for it).
+  const std::string model_hash = load_gnn_model(dir + "/model").info.weights_hash;
+  ASSERT_EQ(model_hash.size(), 16u);
+  EXPECT_NE(testing::read_file(dir + "/iterated.txt").find("labeller online-play samples=20 lookahead=10 model=" + model_hash),
             std::string::npos);
   int records = 0, other_labels = 0;
   for (size_t i = 0; i < rollout_lines.size(); ++i) {
@@ -95,6 +100,15 @@ TEST(Cli, GenDataResumesToTheSameFileAndTrainWritesAUsableModel) {
   }
   EXPECT_EQ(records, 40);
   EXPECT_GT(other_labels, 0);  // another labeller: not a copy of rollout's labels
+  std::filesystem::copy(dir + "/model", dir + "/model-copy");
+  const std::string iterate = bin() + " gen-data --demand high --labeller online-play --param online-play.samples=20 --out " +
+                              dir + "/iterated.txt --param online-play.model=" + dir;
+  r = run_command(iterate + "/model-copy --states 42");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming at state 40"), std::string::npos) << r.output;
+  r = run_command(iterate + "/model2 --states 44");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("labeller"), std::string::npos) << r.output;
   r = run_command(bin() + " train --data " + dir + "/whole.txt " + dir + "/iterated.txt --epochs 2 --out " + dir + "/model3");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   r = run_command(bin() + " eval --world model --policies gnn,online-play --demands high --episodes 2 --param gnn.model=" +

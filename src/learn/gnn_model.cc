@@ -30,9 +30,14 @@ void write_network(const std::string& path, const GnnNetwork& net) {
   if (!out) throw InputError(path + ": cannot write");
 }
 
-GnnNetwork read_network(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the network file");
+// The network of `path`; its bytes are hashed into `h` (the model's weights_hash).
+GnnNetwork read_network(const std::string& path, uint64_t& h) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path + ": cannot open the network file");
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  h = fnv1a(h, bytes.str());
+  std::istringstream in(bytes.str());
   return GnnNetwork::read(in, path);
 }
 
@@ -154,8 +159,12 @@ GnnModel load_gnn_model(const std::string& dir) {
   i.move_accuracy = number("move_accuracy");
   i.created = text("created");
   i.dir = dir;
-  m.pickup = read_network(dir + "/pickup.net");
-  m.move = read_network(dir + "/move.net");
+  uint64_t h = 0xcbf29ce484222325ull;
+  m.pickup = read_network(dir + "/pickup.net", h);
+  m.move = read_network(dir + "/move.net", h);
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(h));
+  i.weights_hash = hash;
   const FeatureShape shape{i.nodes, i.agents};
   for (const auto& [name, net, outputs] : {std::tuple<const char*, const GnnNetwork*, int>{"pickup.net", &m.pickup, 1},
                                             {"move.net", &m.move, i.nodes}}) {

@@ -34,6 +34,9 @@ struct GnnModelInfo {
   double pickup_accuracy = 0, move_accuracy = 0;  // on the validation split
   std::string created;      // UTC date
   std::string dir;          // where load_gnn_model read it (not stored), for messages
+  // FNV-1a over the bytes of pickup.net and move.net (load_gnn_model; not stored): names the
+  // networks wherever the folder is, and tells a model retrained in place from the old one.
+  std::string weights_hash;
 };
 
 struct GnnModel {

@@ -9,7 +9,8 @@
 //   map NAME HASH nodes N agents M
 //   feature_layout 1
 //   demand NAME epoch_s S horizon H
-//   labeller TEXT                       (the rollout's settings)
+//   labeller TEXT                       (the rollout's settings; online play's names its
+//                                        model by GnnModelInfo::weights_hash)
 //   seed S
 //   then per state:  INDEX TIME | agents | requests | base | chosen
 //     agents   node:transit:tau:dropoff, one per agent, space separated
