@@ -43,7 +43,19 @@ void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string&
   const std::vector<EvalTask> tasks = eval_tasks(spec);
   const TemporaryFolder scratch("fleetplay-eval");
   std::vector<int> pids(shards);
-  for (int i = 0; i < shards; ++i) pids[i] = start_worker(i, shards, scratch.path());
+  for (int i = 0; i < shards; ++i) {
+    try {
+      pids[i] = start_worker(i, shards, scratch.path());
+    } catch (...) {
+      // Stop the workers already running before their scratch folder goes: each finishes the
+      // epoch it is in and exits, and what they finished is on disk for a resumed run.
+      for (int j = 0; j < i; ++j) {
+        kill(pids[j], SIGTERM);
+        wait_subprocess(pids[j]);
+      }
+      throw;
+    }
+  }
   Progress progress("eval workers", shards, spec.progress);
   bool bad_input = false;
   for (int i = 0; i < shards; ++i) {
