@@ -93,7 +93,8 @@ std::string labeller_text(const PolicyEnv& env, const std::string& labeller, con
     // The networks by their bytes, not their folder: a file resumes from a copied or moved
     // model, and not from one retrained in place (its labels would mix two labellers).
     text = labeller + " samples=" + std::to_string(r.samples) + " lookahead=" + std::to_string(r.lookahead) +
-           " model=" + shared_gnn_model(model_dir)->info.weights_hash + " terminal=" + terminal_name(r.terminal) + " stops=" + (r.stop_any ? "any" : "base");
+           " model=" + shared_gnn_model(model_dir)->info.weights_hash + " terminal=" + terminal_name(r.terminal) +
+           " stops=" + (r.stop_any ? "any" : "base");
   }
   // Named only when it gates (SUMO's epochs under auto), so files of the plain argmin resume.
   if (r.deviate_z > 0) {
