@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "learn/gnn_features.h"
@@ -533,6 +534,50 @@ TEST(OnlinePlay, DecisionIsTheExactOneAgentAtATimeArgminOverTheGnnBase) {
     EXPECT_NEAR(exact_q(grid.model, d, base, x, u), best, 0.02) << "agent " << l;
     chosen[l] = decided[l];
   }
+}
+
+// gnn_steps: the GNN decides the first steps of the lookahead, greedy the rest. For one taxi
+// (no later agents) and gnn_steps = 0 online play is rollout over greedy: each control's
+// Q-factor over the same futures is the same integer (the GNN only orders the candidates).
+TEST(OnlinePlay, GnnStepsHandTheLookaheadToGreedy) {
+  const Grid grid;
+  DemandModel d;
+  d.name = "tiny";
+  d.eta = Categorical({0.5, 0.5});
+  std::vector<double> pickup(9, 0.0), dropoff(9, 0.0);
+  pickup[8] = 0.7, pickup[6] = 0.3;
+  dropoff[0] = 1.0;
+  d.pickup = Categorical(pickup);
+  d.dropoff = Categorical(dropoff);
+  const PolicyEnv env = grid.env(d, 60);
+  const GnnPolicy gnn(grid.model, std::make_shared<const GnnModel>(untrained_model(grid.g, 1)), 1);
+  State x = initial_state({4});
+  Request r;
+  r.id = x.next_request_id++;
+  r.pickup = 2, r.dropoff = 0;
+  x.outstanding.push_back(r);
+  // Each candidate control's Q-factor, by control.
+  auto q_of = [&](const BasePolicy& base, int base_steps) {
+    RolloutOptions o;
+    o.samples = 2000;
+    o.lookahead = 3;
+    o.base_steps = base_steps;
+    RolloutPolicy policy(env, o, base);
+    Rng rng(3);
+    Controls decided;
+    policy.decide(x, rng, decided);
+    std::map<std::pair<int, int32_t>, int64_t> q;  // (type, target) -> Q
+    for (size_t c = 0; c < policy.last_candidates().size(); ++c) {
+      const Control& u = policy.last_candidates()[c];
+      q[{static_cast<int>(u.type), u.target}] = policy.last_q()[c];
+    }
+    return q;
+  };
+  const BasePolicy over_gnn(std::make_unique<GnnPolicy>(gnn), "gnn");
+  const auto rollout = q_of(BasePolicy(std::make_unique<GreedyPolicy>(grid.model), "greedy"), -1);
+  EXPECT_EQ(q_of(over_gnn, 0), rollout);
+  EXPECT_NE(q_of(over_gnn, -1), rollout);           // the GNN's own lookahead costs otherwise
+  EXPECT_EQ(q_of(over_gnn, 3), q_of(over_gnn, -1));  // covering the lookahead: the GNN's
 }
 
 TEST(GnnPolicy, BatchedDecisionsEqualOneByOne) {

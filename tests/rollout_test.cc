@@ -436,6 +436,20 @@ TEST(Rollout, AutoSignificanceGateOnlyOverSumosShortEpochs) {
   EXPECT_EQ(rollout_options(env, "rollout", kOnlinePlayAutoDeviateZ).deviate_z, kAutoDeviateZ);
 }
 
+// gnn_steps (online play's): a number hands the lookahead to greedy after that many steps;
+// all, or a policy that does not declare it, keeps the base policy at every step.
+TEST(Rollout, GnnStepsHandTheLookaheadToGreedyOnlyWhenANumber) {
+  const Tiny tiny(0.3);
+  PolicyEnv env = tiny.rollout_env();
+  EXPECT_EQ(rollout_options(env, "rollout").base_steps, -1);
+  env.params.set("rollout.gnn_steps", "all");
+  EXPECT_EQ(rollout_options(env, "rollout").base_steps, -1);
+  env.params.set("rollout.gnn_steps", 3.0);
+  EXPECT_EQ(rollout_options(env, "rollout").base_steps, 3);
+  env.params.set("rollout.gnn_steps", 0.0);
+  EXPECT_EQ(rollout_options(env, "rollout").base_steps, 0);
+}
+
 // A taxi greedy sends towards a request may be sent elsewhere, not stopped; a taxi greedy
 // leaves standing keeps "stay" (its base control) among its candidates.
 TEST(Rollout, StopsAtTheBaseOnlyKeepsStayOutOfAMovingTaxisCandidates) {

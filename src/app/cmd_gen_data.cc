@@ -102,6 +102,7 @@ std::string labeller_text(const PolicyEnv& env, const std::string& labeller, con
     std::snprintf(gate, sizeof gate, " deviate_z=%g", r.deviate_z);
     text += gate;
   }
+  if (r.base_steps >= 0) text += " gnn_steps=" + std::to_string(r.base_steps);  // named only when set, as the gate
   if (!visit.empty()) {
     text += " states=visited-by-" + visit;
     if (p.has(visit + ".model")) text += " model=" + p.text(visit + ".model");

@@ -179,6 +179,11 @@ void register_learned_policies(PolicyRegistry& r) {
   std::vector<PolicyParamInfo> online = lookahead_params(200, 10, kOnlinePlayAutoDeviateZ);
   online.insert(online.begin(), model);
   online.push_back(PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead states per batched GNN forward"));
+  online.push_back(PolicyParamInfo::number_or(
+      "gnn_steps", "all", "all", 0, 1000,
+      "lookahead steps the GNN decides; greedy decides the later ones (a GNN step costs hundreds of greedy ones). "
+      "all: every step (the paper's); 3: as little wait at a quarter of the time, at high demand less than "
+      "rollout's at 0.8x rollout's time (BENCHMARKS.md, one-minute epochs)"));
   online.push_back(switching);
   r.add({"online-play", "one-agent-at-a-time rollout with the GNN as its base policy (online play, Sec. III-A2)",
          online, false, ""},

@@ -110,6 +110,9 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name, do
                : terminal == "soonest"                                          ? TerminalCost::kSoonest
                : terminal == "nearest"                                          ? TerminalCost::kNearest
                                                                                 : TerminalCost::kCount;
+  // Online play's: how many lookahead steps the GNN decides before greedy (all: every one).
+  const std::string gnn_steps = name + ".gnn_steps";
+  if (env.params.has(gnn_steps) && env.params.text(gnn_steps) != "all") o.base_steps = env.params.integer(gnn_steps);
   const std::string stops = env.params.has(name + ".stops") ? env.params.text(name + ".stops") : "any";
   o.stop_any = stops == "any" || (stops == "auto" && !short_lookahead);
   return o;

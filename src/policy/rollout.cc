@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "demand/demand_model.h"
+#include "policy/greedy.h"
 
 namespace fleetplay {
 
@@ -17,7 +18,10 @@ RolloutPolicy::RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options
     la.base = std::make_unique<BasePolicy>(b.copy());
     la.samples = samples;
     la.workers.resize(pool_->size());
-    for (auto& w : la.workers) w.base = std::make_unique<BasePolicy>(b.copy());
+    for (auto& w : la.workers) {
+      w.base = std::make_unique<BasePolicy>(b.copy());
+      if (options_.base_steps >= 0) w.tail = std::make_unique<BasePolicy>(std::make_unique<GreedyPolicy>(*model_), "greedy");
+    }
   };
   lookaheads_.reserve(2);
   add(base, options_.samples);
@@ -259,7 +263,7 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
       int64_t cost = model_->step(st, wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
       int i = 1;
       for (; i < steps && !finished(st, s, i); ++i) {
-        wk.base->controls(st, wk.controls.data());
+        base_at(wk, i).controls(st, wk.controls.data());
         cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
       }
       if (truncated) cost += terminal_cost(st, wk);
@@ -328,7 +332,6 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
                                int64_t* squares) {
   const int num_candidates = static_cast<int>(candidates_.size());
   const size_t m = x.agents.size();
-  BasePolicy& base = *wk.base;
   const PlanningModel& model = *model_;
   size_t widest = 1;
   for (const auto& level : wk.levels) widest = std::max(widest, level.size());
@@ -367,7 +370,7 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
           all_finished = true;  // nothing waits in any node: no cost later, none at truncation
           break;
         }
-        base.controls(wk.views.data(), n, wk.controls.data());
+        base_at(wk, i).controls(wk.views.data(), n, wk.controls.data());
         controls = wk.controls.data();
       } else {
         wk.live[0] = 0;

@@ -38,6 +38,10 @@
 // 8-s epochs) every such deviation moves the taxi off its base policy's course for nothing.
 // With exact Q-factors (zero variance) the gate is the plain argmin.
 //
+// `base_steps` (online play's gnn_steps) hands the lookahead from the base policy to greedy
+// after that many steps: the candidates and the later agents of this stage still follow the
+// base, and the GNN's cost (hundreds of greedy steps a step) is paid for the first steps only.
+//
 // `stops` = base keeps "stay" out of the candidates of a taxi the base policy sends on (to a
 // neighbour or a pickup): rollout may send it elsewhere, not stop it. In SUMO a stop is a
 // parking manoeuvre and a merge back into the traffic, which the planning model does not
@@ -82,6 +86,10 @@ struct RolloutOptions {
   double deviate_z = 0;    // > 0: leave the base control only when better by z standard errors
   // false: a free taxi is stopped only where the base policy stops it (rollout.stops=base).
   bool stop_any = true;
+  // >= 0: the base policy decides the first base_steps steps of the lookahead and greedy the
+  // rest (online play's gnn_steps);
+  // -1: the base policy decides every step.
+  int base_steps = -1;
 };
 
 struct RolloutStats {
@@ -119,6 +127,7 @@ class RolloutPolicy : public Policy {
   };
   struct alignas(64) Worker {
     std::unique_ptr<BasePolicy> base;  // this thread's copy
+    std::unique_ptr<BasePolicy> tail;  // greedy, for the steps after options_.base_steps
     std::vector<State> states, next_states;  // one per node of a level (one trajectory when sequential)
     std::vector<const State*> views;
     int64_t futures_of = -1;       // the futures_drawn_ that active, weight and levels are of
@@ -154,6 +163,10 @@ class RolloutPolicy : public Policy {
   // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
   bool finished(const State& st, int sample, int i) const {
     return st.outstanding.empty() && futures_.empty_from(sample, i);
+  }
+  // Who decides step i (>= 1) of the lookahead.
+  BasePolicy& base_at(Worker& wk, int i) const {
+    return options_.base_steps >= 0 && i > options_.base_steps ? *wk.tail : *wk.base;
   }
   void score_sequential(Worker& wk, const State& x, int agent, int steps, bool truncated, int64_t* sums,
                         int64_t* squares);
