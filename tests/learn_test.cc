@@ -490,16 +490,23 @@ double exact_q(const PlanningModel& model, const DemandModel& d, Policy& base, c
   return total;
 }
 
-TEST(OnlinePlay, DecisionIsTheExactOneAgentAtATimeArgminOverTheGnnBase) {
-  const Grid grid;
+// At most one request a minute (with probability p_one), from the far corners (node 8, or 6)
+// of the 3x3 grid to node 0.
+DemandModel corner_demand(double p_one) {
   DemandModel d;
   d.name = "tiny";
-  d.eta = Categorical({0.6, 0.4});
+  d.eta = Categorical({1 - p_one, p_one});
   std::vector<double> pickup(9, 0.0), dropoff(9, 0.0);
   pickup[8] = 0.7, pickup[6] = 0.3;
   dropoff[0] = 1.0;
   d.pickup = Categorical(pickup);
   d.dropoff = Categorical(dropoff);
+  return d;
+}
+
+TEST(OnlinePlay, DecisionIsTheExactOneAgentAtATimeArgminOverTheGnnBase) {
+  const Grid grid;
+  const DemandModel d = corner_demand(0.4);
   auto gnn = std::make_shared<const GnnModel>(untrained_model(grid.g, 2));
   GnnPolicy base(grid.model, gnn, 2);
   State x = initial_state({4, 0});
@@ -541,14 +548,7 @@ TEST(OnlinePlay, DecisionIsTheExactOneAgentAtATimeArgminOverTheGnnBase) {
 // Q-factor over the same futures is the same integer (the GNN only orders the candidates).
 TEST(OnlinePlay, GnnStepsHandTheLookaheadToGreedy) {
   const Grid grid;
-  DemandModel d;
-  d.name = "tiny";
-  d.eta = Categorical({0.5, 0.5});
-  std::vector<double> pickup(9, 0.0), dropoff(9, 0.0);
-  pickup[8] = 0.7, pickup[6] = 0.3;
-  dropoff[0] = 1.0;
-  d.pickup = Categorical(pickup);
-  d.dropoff = Categorical(dropoff);
+  const DemandModel d = corner_demand(0.5);
   const PolicyEnv env = grid.env(d, 60);
   const GnnPolicy gnn(grid.model, std::make_shared<const GnnModel>(untrained_model(grid.g, 1)), 1);
   State x = initial_state({4});
