@@ -66,16 +66,6 @@ LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, co
   return s;
 }
 
-const char* terminal_name(TerminalCost c) {
-  switch (c) {
-    case TerminalCost::kCount: return "count";
-    case TerminalCost::kNearest: return "nearest";
-    case TerminalCost::kQueue: return "queue";
-    case TerminalCost::kSoonest: return "soonest";
-  }
-  return "?";
-}
-
 // deviate_z under `auto` over a long lookahead, per labeller.
 double auto_z_long(const std::string& labeller) { return labeller == "online-play" ? kOnlinePlayAutoDeviateZ : 0; }
 
@@ -93,7 +83,7 @@ std::string labeller_text(const PolicyEnv& env, const std::string& labeller, con
     // The networks by their bytes, not their folder: a file resumes from a copied or moved
     // model, and not from one retrained in place (its labels would mix two labellers).
     text = labeller + " samples=" + std::to_string(r.samples) + " lookahead=" + std::to_string(r.lookahead) +
-           " model=" + shared_gnn_model(model_dir)->info.weights_hash + " terminal=" + terminal_name(r.terminal) +
+           " model=" + shared_gnn_model(model_dir)->info.weights_hash + " terminal=" + terminal_cost_name(r.terminal) +
            " stops=" + (r.stop_any ? "any" : "base");
   }
   // Named only when it gates (SUMO's epochs under auto), so files of the plain argmin resume.

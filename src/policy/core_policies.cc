@@ -77,6 +77,16 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead, 
                                   "any")};
 }
 
+const char* terminal_cost_name(TerminalCost c) {
+  switch (c) {
+    case TerminalCost::kCount: return "count";
+    case TerminalCost::kNearest: return "nearest";
+    case TerminalCost::kQueue: return "queue";
+    case TerminalCost::kSoonest: return "soonest";
+  }
+  return "?";
+}
+
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name, double auto_z_long) {
   RolloutOptions o;
   o.samples = env.params.integer(name + ".samples");
@@ -106,10 +116,9 @@ RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name, do
   const std::string terminal = env.params.has(name + ".terminal") ? env.params.text(name + ".terminal") : "count";
   // auto: the paper's |r| where its lookahead reaches (t = 10 one-minute epochs), else a cost
   // that sees the requests beyond it (RolloutOptions::terminal).
-  o.terminal = terminal == "queue" || (terminal == "auto" && short_lookahead) ? TerminalCost::kQueue
-               : terminal == "soonest"                                          ? TerminalCost::kSoonest
-               : terminal == "nearest"                                          ? TerminalCost::kNearest
-                                                                                : TerminalCost::kCount;
+  o.terminal = terminal == "auto" && short_lookahead ? TerminalCost::kQueue : TerminalCost::kCount;
+  for (TerminalCost c : {TerminalCost::kNearest, TerminalCost::kQueue, TerminalCost::kSoonest})
+    if (terminal == terminal_cost_name(c)) o.terminal = c;
   // Online play's: how many lookahead steps the GNN decides before greedy (all: every one).
   const std::string gnn_steps = name + ".gnn_steps";
   if (env.params.has(gnn_steps) && env.params.text(gnn_steps) != "all") o.base_steps = env.params.integer(gnn_steps);

@@ -18,6 +18,8 @@ std::vector<PolicyParamInfo> lookahead_params(double samples, double lookahead, 
 // Their values for policy `name` (threads 0: env.threads); certainty-equivalent futures when
 // `name` declares "futures" and it says so (or "auto" and the lookahead covers 10 minutes).
 RolloutOptions rollout_options(const PolicyEnv& env, const std::string& name, double auto_z_long = 0);
+// The `terminal` parameter's value for a truncation cost ("count", "queue", ...).
+const char* terminal_cost_name(TerminalCost cost);
 // The rollout-type policy `name` over `base`, with greedy as a second base policy when its
 // greedy_samples say so.
 std::unique_ptr<Policy> make_rollout(const PolicyEnv& env, const std::string& name, const BasePolicy& base,
