@@ -34,10 +34,11 @@ void write_network(const std::string& path, const GnnNetwork& net) {
 GnnNetwork read_network(const std::string& path, uint64_t& h) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path + ": cannot open the network file");
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  h = fnv1a(h, bytes.str());
-  std::istringstream in(bytes.str());
+  std::ostringstream read;
+  read << file.rdbuf();
+  const std::string bytes = read.str();
+  h = fnv1a(h, bytes);
+  std::istringstream in(bytes);
   return GnnNetwork::read(in, path);
 }
 
