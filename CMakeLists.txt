@@ -70,6 +70,9 @@ add_library(fleetplay_core STATIC
   src/model/planning_model.cc
   src/policy/policy.cc
   src/policy/policy_params.cc
+  src/policy/rollout_options.cc
+  src/policy/truncation_cost.cc
+  src/policy/significance_gate.cc
   src/policy/registry.cc
   src/policy/base_policy.cc
   src/policy/core_policies.cc
@@ -78,13 +81,18 @@ add_library(fleetplay_core STATIC
   src/policy/cover_targets.cc
   src/policy/lookahead_scenarios.cc
   src/policy/rollout.cc
+  src/policy/rollout_tree.cc
   src/policy/milp.cc
   src/policy/oracle.cc
   src/policy/tss.cc
   src/util/thread_pool.cc
-  src/run/scenario.cc
+  src/util/data_dir.cc
+  src/sumo_files/sumocfg.cc
+  src/scenario/scenario.cc
+  src/scenario/build_scenario.cc
   src/run/episode.cc
   src/run/demand_schedule.cc
+  src/run/world_registry.cc
   src/run/model_world.cc
   src/run/visited_state.cc
   src/run/run_episode.cc
@@ -100,15 +108,15 @@ add_library(fleetplay_core STATIC
   src/run/report.cc
   src/run/ride_edges.cc
   src/run/replay.cc
+  src/config/toml_table_reader.cc
   src/config/scenario_config.cc
-  src/config/sumocfg.cc
   src/util/progress.cc
   src/util/subprocess.cc
   src/util/interrupt.cc
   src/util/temporary_folder.cc
 )
 target_include_directories(fleetplay_core PUBLIC src)
-target_compile_definitions(fleetplay_core PRIVATE FLEETPLAY_DATA_DIR="${CMAKE_SOURCE_DIR}")
+set_source_files_properties(src/util/data_dir.cc PROPERTIES COMPILE_DEFINITIONS FLEETPLAY_DATA_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlplusplus Threads::Threads ZLIB::ZLIB
   PRIVATE PkgConfig::CBC)
 
@@ -157,7 +165,6 @@ add_library(fleetplay_cosim STATIC
   src/run/sumo_world.cc
   src/run/sumo_launch.cc
   src/run/sumo_request.cc
-  src/run/sumo_dispatchers.cc
 )
 target_include_directories(fleetplay_cosim PUBLIC src)
 target_link_libraries(fleetplay_cosim PUBLIC fleetplay_core fleetplay_sumo)
@@ -167,8 +174,8 @@ add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc src/learn/gnn_trai
 target_include_directories(fleetplay_learn PUBLIC src)
 target_link_libraries(fleetplay_learn PUBLIC fleetplay_learn_core torch)
 
-# Every policy of the program and its worlds, assembled by explicit registration calls.
-add_library(fleetplay_registry STATIC src/app/policies.cc)
+# Every policy and world of the program, assembled by explicit registration calls.
+add_library(fleetplay_registry STATIC src/app/registries.cc)
 target_include_directories(fleetplay_registry PUBLIC src)
 target_link_libraries(fleetplay_registry PUBLIC fleetplay_cosim fleetplay_learn_core)
 

@@ -10,6 +10,8 @@
 #include <filesystem>
 
 #include "config/scenario_config.h"
+#include "policy/core_policies.h"
+#include "scenario/build_scenario.h"
 #include "learn/gnn_policy.h"
 #include "learn/gnn_training.h"
 #include "policy/core_policies.h"
@@ -37,7 +39,7 @@ void gnn_decisions(benchmark::State& bench, const Scenario& s) {
 }
 
 const Scenario& default_scenario() {
-  static const Scenario s = build_scenario(load_scenario_config(default_config_path()));
+  static const Scenario s = build_scenario(load_scenario_config(default_config_path(), {&core_policies(), {"model", "sumo"}, {}}));
   return s;
 }
 
@@ -50,7 +52,7 @@ void BM_GnnDecisionLargeMap(benchmark::State& bench) {
     bench.SkipWithError("build/sf/mission-large.net.xml missing: run tools/build_sf_scenarios.sh");
     return;
   }
-  static const Scenario s = build_scenario(load_scenario_config(config));
+  static const Scenario s = build_scenario(load_scenario_config(config, {&core_policies(), {"model", "sumo"}, {}}));
   gnn_decisions(bench, s);
 }
 BENCHMARK(BM_GnnDecisionLargeMap)->Unit(benchmark::kMillisecond);
@@ -97,6 +99,7 @@ void BM_OnlinePlayDefaultMap(benchmark::State& bench) {
   const std::vector<State> states = decision_states(s, d, 7);
   const PolicyEnv env = policy_env(s, *s.model, d, 1);
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = static_cast<int>(bench.range(1));
   o.lookahead = static_cast<int>(bench.range(2));
   o.threads = static_cast<int>(bench.range(0));

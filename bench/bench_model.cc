@@ -3,6 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "config/scenario_config.h"
+#include "policy/core_policies.h"
+#include "scenario/build_scenario.h"
 #include "model/arrivals.h"
 #include "policy/greedy.h"
 
@@ -10,7 +12,7 @@ namespace fleetplay {
 namespace {
 
 const Scenario& default_scenario() {
-  static const Scenario s = build_scenario(load_scenario_config(default_config_path()));
+  static const Scenario s = build_scenario(load_scenario_config(default_config_path(), {&core_policies(), {"model", "sumo"}, {}}));
   return s;
 }
 

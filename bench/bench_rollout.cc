@@ -9,6 +9,8 @@
 #include <thread>
 
 #include "config/scenario_config.h"
+#include "policy/core_policies.h"
+#include "scenario/build_scenario.h"
 #include "policy/auction.h"
 #include "policy/greedy.h"
 #include "policy/rollout.h"
@@ -35,7 +37,7 @@ void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel
 
 // Threads, demand level (0 low, 1 medium, 2 high).
 void BM_RolloutDefaultMap(benchmark::State& bench) {
-  static const Scenario s = build_scenario(load_scenario_config(default_config_path()));
+  static const Scenario s = build_scenario(load_scenario_config(default_config_path(), {&core_policies(), {"model", "sumo"}, {}}));
   RolloutOptions o;  // 5000 x 10, the paper's
   const std::string level = std::vector<std::string>{"low", "medium", "high"}.at(bench.range(1));
   run_decisions(bench, s, s.demand(level), o, BasePolicy(std::make_unique<GreedyPolicy>(*s.model), "greedy"));
@@ -55,10 +57,10 @@ void BM_RolloutCeLargeMap(benchmark::State& bench) {
     bench.SkipWithError("build/sf/mission-large.net.xml missing: run tools/build_sf_scenarios.sh");
     return;
   }
-  static const Scenario s = build_scenario(load_scenario_config(config));
+  static const Scenario s = build_scenario(load_scenario_config(config, {&core_policies(), {"model", "sumo"}, {}}));
   RolloutOptions o;
   o.samples = 2000;
-  o.certainty_equivalent = true;
+  o.futures = Futures::kCertaintyEquivalent;
   run_decisions(bench, s, s.demand("high"), o, BasePolicy(std::make_unique<AuctionPolicy>(*s.graph), "auction"));
 }
 BENCHMARK(BM_RolloutCeLargeMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -249,7 +249,7 @@ TEST(Representatives, AreTheWassersteinMedoids) {
 }
 
 Scenario default_scenario() {
-  return build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  return build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
 }
 
 TEST(DemandSchedule, ParsesPiecesAndRefusesBadOnesByName) {

@@ -115,7 +115,7 @@ TEST(Auction, WithCoverTargetsUnmatchedTaxisHeadForTheSpots) {
 }
 
 Scenario default_scenario() {
-  return build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  return build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
 }
 
 TEST(Tss, WithoutSamplesIsTheInstantaneousAssignment) {

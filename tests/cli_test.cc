@@ -432,7 +432,7 @@ TEST(CliPolicies, TextParametersAndWorldsAreCheckedAndListed) {
   EXPECT_NE(bad.output.find("cannot serve as a base policy"), std::string::npos) << bad.output;
   const auto model = testing::run_command(bin + " run --world model --policy sumo:greedyClosest");
   EXPECT_EQ(model.exit_code, 2) << model.output;
-  EXPECT_NE(model.output.find("runs only in world sumo"), std::string::npos) << model.output;
+  EXPECT_NE(model.output.find("is a dispatcher of world sumo, not of world model"), std::string::npos) << model.output;
 }
 
 }  // namespace
@@ -524,7 +524,7 @@ TEST(CliOptions, OptionsThatWouldDoNothingAreRefused) {
   }
   const auto eval_bridge = testing::run_command(bin + " eval --bridge traci --out " + testing::temp_dir("cli_refused"));
   EXPECT_EQ(eval_bridge.exit_code, 2) << eval_bridge.output;
-  EXPECT_NE(eval_bridge.output.find("needs --world sumo"), std::string::npos) << eval_bridge.output;
+  EXPECT_NE(eval_bridge.output.find("needs a world with a simulator, not --world model"), std::string::npos) << eval_bridge.output;
   const auto seeded = testing::run_command(bin + " run --world model --seed 3 --horizon 5");
   EXPECT_EQ(seeded.exit_code, 0) << seeded.output;
   EXPECT_NE(seeded.output.find("seed 3 (episode seed "), std::string::npos) << seeded.output;

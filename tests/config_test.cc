@@ -3,7 +3,8 @@
 #include <filesystem>
 
 #include "config/scenario_config.h"
-#include "config/sumocfg.h"
+#include "policy/core_policies.h"
+#include "sumo_files/sumocfg.h"
 #include "test_support.h"
 #include "util/input_error.h"
 
@@ -14,7 +15,7 @@ std::string error_of(const std::string& toml) {
   const std::string dir = testing::temp_dir("config_errors");
   testing::write_file(dir + "/c.toml", toml);
   try {
-    load_scenario_config(dir + "/c.toml");
+    testing::load_config(dir + "/c.toml");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -22,7 +23,7 @@ std::string error_of(const std::string& toml) {
 }
 
 TEST(ScenarioConfig, DefaultScenarioLoads) {
-  const ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/default.toml");
+  const ScenarioConfig c = testing::load_config(testing::source_dir() + "/configs/default.toml");
   EXPECT_EQ(c.taxis, 3);
   EXPECT_EQ(c.horizon, 60);
   EXPECT_EQ(c.synthetic_order, (std::vector<std::string>{"low", "medium", "high"}));
@@ -33,7 +34,7 @@ TEST(ScenarioConfig, DefaultScenarioLoads) {
   EXPECT_THROW(s.demand("extreme"), InputError);
   // The paper's model drops passengers off at once; world sumo plans with SUMO's stop.
   EXPECT_EQ(s.model->dropoff_epochs(), 0);
-  const ScenarioConfig sumo = for_world(c, "sumo");
+  const ScenarioConfig sumo = apply_sumo_table(c);
   EXPECT_EQ(sumo.dropoff_s, 60);
   EXPECT_EQ(build_scenario(sumo).model->dropoff_epochs(), 8);  // 60 s in epochs of 8 s
 }
@@ -45,16 +46,16 @@ TEST(ScenarioConfig, SignalDelaysAreASumoSetting) {
   testing::write_file(dir + "/c.toml", "[scenario]\nnet = \"" + testing::source_dir() +
                                            "/nets/downtown.net.xml\"\n[demand.requests_per_hour]\nlow = 3\n"
                                            "[sumo]\nsignal_delays = false\n");
-  const ScenarioConfig c = load_scenario_config(dir + "/c.toml");
+  const ScenarioConfig c = testing::load_config(dir + "/c.toml");
   EXPECT_FALSE(c.sumo.signal_delays);
-  EXPECT_FALSE(for_world(c, "sumo").signal_delays);
-  const ScenarioConfig d = load_scenario_config(testing::source_dir() + "/configs/default.toml");
+  EXPECT_FALSE(apply_sumo_table(c).signal_delays);
+  const ScenarioConfig d = testing::load_config(testing::source_dir() + "/configs/default.toml");
   EXPECT_TRUE(d.sumo.signal_delays);
   EXPECT_FALSE(d.signal_delays);  // world model: the paper's planning
-  EXPECT_TRUE(for_world(d, "sumo").signal_delays);
+  EXPECT_TRUE(apply_sumo_table(d).signal_delays);
   testing::write_file(dir + "/c.toml", "[scenario]\nnet = \"x.net.xml\"\n[demand.requests_per_hour]\nlow = 3\n"
                                        "[sumo]\nsignal_delays = 2\n");
-  EXPECT_THROW(load_scenario_config(dir + "/c.toml"), InputError);
+  EXPECT_THROW(testing::load_config(dir + "/c.toml"), InputError);
 }
 
 // The files a SUMO configuration loads, resolved against its folder in SUMO's order.
@@ -116,10 +117,10 @@ TEST(ScenarioConfig, ErrorsNameFileLineKeyAndExpectation) {
 }
 
 TEST(ScenarioConfig, ParamOverridesAreChecked) {
-  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/default.toml");
-  EXPECT_THROW(apply_param_override(c, "greedy.speed=3"), InputError);
-  EXPECT_THROW(apply_param_override(c, "nonsense"), InputError);
-  EXPECT_THROW(apply_param_override(c, "nobody.x=1"), InputError);
+  ScenarioConfig c = testing::load_config(testing::source_dir() + "/configs/default.toml");
+  EXPECT_THROW(apply_param_override(c, "greedy.speed=3", core_policies()), InputError);
+  EXPECT_THROW(apply_param_override(c, "nonsense", core_policies()), InputError);
+  EXPECT_THROW(apply_param_override(c, "nobody.x=1", core_policies()), InputError);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "run/model_world.h"
 #include "run/requests_writer.h"
 #include "run/results_writer.h"
+#include "policy/core_policies.h"
 #include "test_support.h"
 #include "util/input_error.h"
 
@@ -20,7 +21,7 @@ namespace fleetplay {
 namespace {
 
 Scenario default_scenario() {
-  return build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  return build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
 }
 
 EvalSpec small_spec() {
@@ -33,7 +34,9 @@ EvalSpec small_spec() {
 }
 
 EpisodeRunner model_runner(const Scenario& s) {
-  return episode_runner(s, core_policies(), [&s] { return std::make_unique<ModelWorld>(s); });
+  static const WorldInfo model = model_world_info();
+  static const ScenarioConfig config;
+  return episode_runner(s, config, core_policies(), model, WorldSettings());
 }
 
 TEST(EvalFailures, OneFailingEpisodeIsRecordedAndTheRestGoOn) {

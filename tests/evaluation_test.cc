@@ -13,7 +13,7 @@ namespace fleetplay {
 namespace {
 
 Scenario default_scenario() {
-  return build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  return build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
 }
 
 // The chart goes through gnuplot without a shell: quotes in the folder or the title are text.

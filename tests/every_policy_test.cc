@@ -1,5 +1,5 @@
-// Every registered policy (the whole registry, as the program assembles it) in every world
-// it runs in, on a small uncongested scenario: every request is served, the reported waits
+// Every registered policy (the whole registry, as the program assembles it) and every world's
+// own dispatcher, in every registered world it runs in, on a small uncongested scenario: every request is served, the reported waits
 // agree with the world's own account (the model's stage costs; SUMO's tripinfo), and the
 // same seed gives the same result.
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <map>
 
-#include "app/policies.h"
+#include "app/registries.h"
 #include "config/scenario_config.h"
 #include "run/model_world.h"
 #include "run/run_episode.h"
@@ -26,9 +26,10 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.policy << " in world " 
 
 std::vector<Case> every_policy_in_every_world() {
   std::vector<Case> cases;
-  for (const PolicyInfo& p : fleetplay_policies().policies())
-    for (const std::string world : {"model", "sumo"})
-      if (p.world.empty() || p.world == world) cases.push_back({p.name, world});
+  for (const WorldInfo& w : fleetplay_worlds().worlds()) {
+    for (const PolicyInfo& p : fleetplay_policies().policies()) cases.push_back({p.name, w.name});
+    for (const WorldDispatcher& d : w.dispatchers) cases.push_back({d.name, w.name});
+  }
   return cases;
 }
 
@@ -38,7 +39,7 @@ struct Uncongested {
   Scenario scenario;
   EpisodeDraw draw;
   explicit Uncongested(const std::string& world) {
-    config = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_policies());
+    config = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_vocabulary());
     config.horizon = 30;
     config.params.set("rollout.samples", 200);
     config.params.set("rollout-ce.samples", 100);
@@ -46,7 +47,7 @@ struct Uncongested {
     config.params.set("online-play.samples", 20);  // a GNN step costs ~100 greedy steps
     config.params.set("online-play.lookahead", 4);
     config.params.set("online-play.lookahead_s", 0);  // 4 steps in world sumo too (speed)
-    config = for_world(config, world);
+    config = for_world(config, fleetplay_worlds().get(world), fleetplay_policies());
     scenario = build_scenario(config);
     draw = draw_episode(scenario, scenario.demand("high"), 77);
     const int last = scenario.horizon / 3;
@@ -82,18 +83,19 @@ TEST_P(EveryPolicy, ServesEveryRequestConsistentlyAndReproducibly) {
   for (char& ch : name)
     if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
   const std::string dir = testing::temp_dir("every_policy_" + name);
-  SumoWorldOptions so = sumo_world_options(u.config);
-  so.out_dir = dir;
+  WorldSettings settings;
+  settings.out_dir = dir;
   std::vector<EpisodeResult> runs;
   int64_t model_epochs = 0;
   for (int run = 0; run < 2; ++run) {
-    const std::unique_ptr<World> world = make_world(c.world, u.scenario, so);
     const DemandModel& d = u.scenario.demand("high");
-    const std::unique_ptr<Policy> policy = fleetplay_policies().make(c.policy, policy_env(u.scenario, *world, d, 1));
+    const Controller controller =
+        make_controller(fleetplay_worlds().get(c.world), fleetplay_policies(), c.policy, u.scenario, u.config, settings,
+                        [&](const World& w) { return policy_env(u.scenario, w, d, 1); });
     EpisodeOptions options;
     options.seed = 77;
-    runs.push_back(run_episode(*world, *policy, u.draw, options));
-    if (auto* model = dynamic_cast<ModelWorld*>(world.get())) model_epochs = model->total_wait_epochs();
+    runs.push_back(run_episode(*controller.world, *controller.policy, u.draw, options));
+    if (auto* model = dynamic_cast<ModelWorld*>(controller.world.get())) model_epochs = model->total_wait_epochs();
   }
   const EpisodeResult& r = runs[0];
   EXPECT_EQ(r.requests, u.requests());

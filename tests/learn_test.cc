@@ -385,6 +385,7 @@ TEST(GnnTraining, RolloutLabelsOfASmallGeneratedSetLowerTheValidationLoss) {
   d.dropoff = Categorical(p);
   const PolicyEnv env = grid.env(d, 20);
   RolloutOptions ro;
+  ro.lookahead_s = 0;  // t steps, whatever the epoch
   ro.samples = 64;
   ro.lookahead = 4;
   RolloutPolicy rollout(env, ro, BasePolicy(std::make_unique<GreedyPolicy>(grid.model), "greedy"));
@@ -516,6 +517,7 @@ TEST(OnlinePlay, DecisionIsTheExactOneAgentAtATimeArgminOverTheGnnBase) {
   x.outstanding.push_back(r);
   const PolicyEnv env = grid.env(d, 60);
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 50000;
   o.lookahead = 1;
   RolloutPolicy online(env, o, BasePolicy(std::make_unique<GnnPolicy>(base), "gnn"));
@@ -559,9 +561,10 @@ TEST(OnlinePlay, GnnStepsHandTheLookaheadToGreedy) {
   // Each candidate control's Q-factor, by control.
   auto q_of = [&](const BasePolicy& base, int base_steps) {
     RolloutOptions o;
+    o.lookahead_s = 0;  // t steps, whatever the epoch
     o.samples = 2000;
     o.lookahead = 3;
-    o.base_steps = base_steps;
+    o.gnn_steps = base_steps;
     RolloutPolicy policy(env, o, base);
     Rng rng(3);
     Controls decided;
@@ -617,7 +620,7 @@ struct DecisionLog : EpisodeObserver {
 };
 
 struct SwitchingRun {
-  Scenario scenario = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  Scenario scenario = build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
   PolicyRegistry registry;
   PolicyParams params;
   SwitchingRun() {
@@ -654,7 +657,7 @@ bool same_state(const State& a, const State& b) {
 TEST(VisitedState, IsTheStateTheVisitorsOwnWholeEpisodeReachesAtThatEpoch) {
   // DAgger's states: the one at epoch k of the visitor's episode, as a whole episode under
   // the same seed meets it (ending it at k changes nothing before), the same for the same rng.
-  const Scenario scenario = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  const Scenario scenario = build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
   const DemandModel& high = scenario.demand("high");
   GreedyPolicy greedy(*scenario.model);
   int piled = 0;

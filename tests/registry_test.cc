@@ -17,7 +17,7 @@ namespace fleetplay {
 namespace {
 
 Scenario default_scenario() {
-  return build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  return build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
 }
 
 std::string error_of(const std::function<void()>& f) {
@@ -40,46 +40,44 @@ TEST(Registry, ChecksParametersAgainstTheirDeclaration) {
   e = error_of([&] { r.check_param("rollout", "base", "telepathy", "--param"); });
   EXPECT_NE(e.find("not a registered policy"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "futures", "psychic", "--param"); });
-  EXPECT_NE(e.find("one of auto, stochastic, certainty-equivalent"), std::string::npos) << e;
+  EXPECT_NE(e.find("one of stochastic, certainty-equivalent"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "samples", "0", "--param"); });
   EXPECT_NE(e.find("a number in [1, 10000000]"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "samples", "many", "--param"); });
   EXPECT_NE(e.find("got 'many'"), std::string::npos) << e;
-  // A number that also takes a word: deviate_z = auto.
-  EXPECT_NO_THROW(r.check_param("rollout", "deviate_z", "auto", "--param"));
   EXPECT_NO_THROW(r.check_param("rollout", "deviate_z", "2.5", "--param"));
   e = error_of([&] { r.check_param("rollout", "deviate_z", "often", "--param"); });
-  EXPECT_NE(e.find("expected a number in [0, 100] or auto, got 'often'"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number in [0, 100], got 'often'"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "deviate_z", "-1", "--param"); });
-  EXPECT_NE(e.find("or auto"), std::string::npos) << e;
+  EXPECT_NE(e.find("got '-1'"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "depth", "3", "--param"); });
-  EXPECT_NE(e.find("known: samples, lookahead, lookahead_s, threads, terminal, greedy_samples, deviate_z, stops, base, futures"), std::string::npos) << e;
+  EXPECT_NE(e.find("known: samples, lookahead, lookahead_s, threads, terminal, deviate_z, stops, base, futures"), std::string::npos) << e;
   EXPECT_EQ(e.rfind("--param: ", 0), 0u) << e;
 }
 
 TEST(Registry, ConfigAndCommandLineTakeTextParameters) {
-  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/default.toml");
-  apply_param_override(c, "rollout.base=auction");
+  ScenarioConfig c = testing::load_config(testing::source_dir() + "/configs/default.toml");
+  apply_param_override(c, "rollout.base=auction", core_policies());
   EXPECT_EQ(c.params.text("rollout.base"), "auction");
-  EXPECT_THROW(apply_param_override(c, "rollout.base=oracle"), InputError);
+  EXPECT_THROW(apply_param_override(c, "rollout.base=oracle", core_policies()), InputError);
   const std::string dir = testing::temp_dir("registry_config");
   const std::string net = "net = \"" + testing::source_dir() + "/nets/downtown.net.xml\"\n";
   testing::write_file(dir + "/ok.toml", "[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n"
-                      "[policies.rollout]\nbase = \"auction\"\nsamples = 300\ndeviate_z = \"auto\"\n"
+                      "[policies.rollout]\nbase = \"auction\"\nsamples = 300\nterminal = \"queue\"\n"
                       "[policies.rollout-ce]\ndeviate_z = 1.5\n");
-  const ScenarioConfig ok = load_scenario_config(dir + "/ok.toml");
+  const ScenarioConfig ok = testing::load_config(dir + "/ok.toml");
   EXPECT_EQ(ok.params.text("rollout.base"), "auction");
   EXPECT_EQ(ok.params.number("rollout.samples"), 300);
-  EXPECT_EQ(ok.params.text("rollout.deviate_z"), "auto");  // a number's word, as text
+  EXPECT_EQ(ok.params.text("rollout.terminal"), "queue");
   EXPECT_EQ(ok.params.number("rollout-ce.deviate_z"), 1.5);
   testing::write_file(dir + "/word.toml", "[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n"
                       "[policies.rollout]\ndeviate_z = \"often\"\n");
-  const std::string w = error_of([&] { load_scenario_config(dir + "/word.toml"); });
+  const std::string w = error_of([&] { testing::load_config(dir + "/word.toml"); });
   EXPECT_NE(w.find("word.toml:6"), std::string::npos) << w;
-  EXPECT_NE(w.find("or auto"), std::string::npos) << w;
+  EXPECT_NE(w.find("expected a number"), std::string::npos) << w;
   testing::write_file(dir + "/bad.toml", "[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n"
                       "[policies.rollout]\nbase = \"tss\"\n");
-  const std::string e = error_of([&] { load_scenario_config(dir + "/bad.toml"); });
+  const std::string e = error_of([&] { testing::load_config(dir + "/bad.toml"); });
   EXPECT_NE(e.find("bad.toml:6"), std::string::npos) << e;
   EXPECT_NE(e.find("cannot serve as a base policy"), std::string::npos) << e;
 }
@@ -90,7 +88,7 @@ TEST(Registry, MakeFillsDeclaredDefaultsAndChecksGivenValues) {
   PolicyParams seen;
   r.add({"probe", "records its parameters", {PolicyParamInfo::number("alpha", 0.25, 0, 1, "a weight"),
                                              PolicyParamInfo::text("model", "models/x", "a folder")},
-         false, ""},
+         false},
         [&seen](const PolicyEnv& env) {
           seen = env.params;
           return std::make_unique<GreedyPolicy>(*env.model);
@@ -103,7 +101,7 @@ TEST(Registry, MakeFillsDeclaredDefaultsAndChecksGivenValues) {
   EXPECT_EQ(seen.text("probe.model"), "models/x");
   env.params.set("probe.alpha", 2.0);
   EXPECT_THROW(r.make("probe", env), InputError);
-  EXPECT_THROW(r.add({"probe", "again", {}, false, ""}, nullptr), std::logic_error);
+  EXPECT_THROW(r.add({"probe", "again", {}, false}, nullptr), std::logic_error);
   EXPECT_NE(r.help().find("probe.alpha (a number in [0, 1], default 0.25): a weight"), std::string::npos) << r.help();
 }
 
@@ -161,6 +159,7 @@ TEST(Rollout, LockStepBatchesGiveExactlyTheSameQFactors) {
   ModelWorld world(s);
   const PolicyEnv env = policy_env(s, world, s.demand("high"), 1);
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 500;
   int largest = 0;
   RolloutPolicy plain(env, o, BasePolicy(std::make_unique<GreedyPolicy>(*s.model), "greedy"));
@@ -220,11 +219,113 @@ TEST(Episode, ObserversSeeEveryDecisionAndEveryArrival) {
   EXPECT_EQ(testing::model_episode(s, d, "greedy", 21).waits_min, r.waits_min);
 }
 
-TEST(Episode, ModelWorldRefusesADelegatedDispatcher) {
+// A world that dispatches its own taxis shows the controller none: no decision is asked.
+class SelfDispatchingWorld : public ModelWorld {
+ public:
+  using ModelWorld::ModelWorld;
+  const State& observe() override {
+    shown_ = State();
+    shown_.time = ModelWorld::observe().time;
+    return shown_;
+  }
+  void apply(const Controls& controls) override { ADD_FAILURE() << "controls for a world that dispatches itself"; }
+
+ private:
+  State shown_;
+};
+
+class NeverAsked : public Policy {
+ public:
+  void decide(const State&, Rng&, Controls&) override { ADD_FAILURE() << "asked to decide"; }
+};
+
+TEST(Episode, AWorldThatShowsNoTaxiAsksNoDecision) {
   const Scenario s = default_scenario();
-  ModelWorld world(s);
-  const std::string e = error_of([&] { world.delegate_dispatch("greedyClosest"); });
-  EXPECT_NE(e.find("needs world sumo"), std::string::npos) << e;
+  SelfDispatchingWorld world(s);
+  NeverAsked policy;
+  EpisodeOptions options;
+  const EpisodeResult r = run_episode(world, policy, draw_episode(s, s.demand("high"), 4), options);
+  EXPECT_EQ(r.decision_ms_max, 0);
+  EXPECT_GT(r.requests, 0);
+}
+
+// A world's own dispatchers are named like policies, in that world only.
+TEST(Worlds, ADispatcherOfAnotherWorldIsRefusedByName) {
+  WorldRegistry worlds;
+  register_model_world(worlds);
+  WorldInfo sim;
+  sim.name = "sim";
+  sim.dispatchers.push_back({"sim:closest", "closest", "the simulator's own"});
+  worlds.add(sim);
+  EXPECT_NO_THROW(check_controllers({"greedy", "sim:closest"}, core_policies(), worlds, *worlds.find("sim")));
+  std::string e = error_of([&] { check_controllers({"sim:closest"}, core_policies(), worlds, worlds.get("model")); });
+  EXPECT_NE(e.find("a dispatcher of world sim, not of world model"), std::string::npos) << e;
+  e = error_of([&] { check_controllers({"telepathy"}, core_policies(), worlds, *worlds.find("sim")); });
+  EXPECT_NE(e.find("unknown policy 'telepathy'"), std::string::npos) << e;
+  EXPECT_NE(e.find("sim:closest"), std::string::npos) << e;
+  e = error_of([&] { worlds.get("moon"); });
+  EXPECT_NE(e.find("known: model, sim"), std::string::npos) << e;
+  EXPECT_THROW(worlds.add(sim), std::logic_error);
+}
+
+// One declaration per option: the registry's list and the struct a factory reads agree,
+// hidden options are accepted but not in --help, and a number may stand for a word.
+struct Probe {
+  int count = 3;
+  double weight = 0.5;
+  bool fast = true;
+  int steps = -1;
+  std::string path = "here";
+};
+
+TEST(OptionTable, DeclaresOnceForTheRegistryAndTheStruct) {
+  OptionTable<Probe> t{Probe{}};
+  t.integer("count", &Probe::count, 1, 10, "how many");
+  t.number("weight", &Probe::weight, 0, 1, "how much").hidden();
+  t.choice("fast", &Probe::fast, {{"yes", true}, {"no", false}}, "how quick");
+  t.integer_or("steps", &Probe::steps, "all", -1, 0, 100, "how far");
+  t.text("path", &Probe::path, "where");
+  EXPECT_THROW(t.text("path", &Probe::path, "again"), std::logic_error);
+  const std::vector<PolicyParamInfo> p = t.params();
+  ASSERT_EQ(p.size(), 5u);
+  EXPECT_EQ(p[0].default_value, "3");
+  EXPECT_EQ(p[1].default_value, "0.5");
+  EXPECT_TRUE(p[1].hidden);
+  EXPECT_EQ(p[2].default_value, "yes");
+  EXPECT_EQ(p[3].default_value, "all");
+  const Probe d = t.read(PolicyParams(), "probe");  // nothing set: the defaults
+  EXPECT_EQ(d.count, 3);
+  EXPECT_EQ(d.steps, -1);
+  PolicyParams set;
+  set.set("probe.count", 7.0);
+  set.set("probe.fast", "no");
+  set.set("probe.steps", 12.0);
+  set.set("probe.path", "there");
+  const Probe o = t.read(set, "probe");
+  EXPECT_EQ(o.count, 7);
+  EXPECT_FALSE(o.fast);
+  EXPECT_EQ(o.steps, 12);
+  EXPECT_EQ(o.path, "there");
+  PolicyRegistry r;
+  r.add({"probe", "a probe", p, false}, nullptr);
+  EXPECT_NO_THROW(r.check_param("probe", "steps", "all", "--param"));
+  EXPECT_NO_THROW(r.check_param("probe", "weight", "0.25", "--param"));
+  EXPECT_EQ(r.help().find("probe.weight"), std::string::npos) << r.help();
+  EXPECT_NE(r.help().find("probe.steps (a number in [0, 100] or all, default all): how far"), std::string::npos) << r.help();
+}
+
+// Every core policy's declared defaults read back as the preset its table was made with.
+TEST(OptionTable, RolloutPresetsReadBackFromTheirDeclarations) {
+  const PolicyParams rollout = core_policies().with_defaults("rollout", PolicyParams());
+  const RolloutOptions o = rollout_table().read(rollout, "rollout");
+  const RolloutOptions preset;
+  EXPECT_EQ(o.samples, preset.samples);
+  EXPECT_EQ(o.lookahead_s, preset.lookahead_s);
+  EXPECT_EQ(o.base, "greedy");
+  const RolloutOptions ce = rollout_ce_table().read(core_policies().with_defaults("rollout-ce", PolicyParams()), "rollout-ce");
+  EXPECT_EQ(ce.samples, 2000);
+  EXPECT_EQ(ce.base, "auction");
+  EXPECT_EQ(ce.futures, Futures::kCertaintyEquivalent);
 }
 
 }  // namespace

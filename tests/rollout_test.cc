@@ -10,6 +10,8 @@
 #include "policy/registry.h"
 #include "policy/rollout.h"
 #include "run/evaluation.h"
+#include "run/model_world.h"
+#include "run/world_registry.h"
 #include "test_support.h"
 
 namespace fleetplay {
@@ -102,6 +104,7 @@ TEST(Rollout, QFactorsEqualBruteForceEnumeration) {
   // One taxi at the centre, one request waiting at 2.
   const State x = tiny.state({4}, {{2, 0}});
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 200000;
   o.lookahead = 1;
   RolloutPolicy rollout(tiny.env(), o, tiny.greedy());
@@ -127,6 +130,7 @@ TEST(Rollout, DecisionEqualsBruteForceOneStepLookahead) {
   // Taxi 0 at the centre, taxi 1 at the bottom left; one request waits at 2.
   const State x = tiny.state({4, 0}, {{2, 0}});
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 200000;
   o.lookahead = 1;
   RolloutPolicy rollout(tiny.env(), o, tiny.greedy());
@@ -171,6 +175,7 @@ TEST(Rollout, TrajectoriesThatFinishEarlyKeepTheirExactQFactors) {
   const Tiny tiny(0.1);
   const State x = tiny.state({1, 6}, {{2, 0}});
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 200000;
   o.lookahead = 3;
   std::vector<int64_t> q_of[2];
@@ -214,12 +219,13 @@ TEST(Rollout, TrajectoriesThatFinishEarlyKeepTheirExactQFactors) {
 }
 
 TEST(Rollout, SameDecisionForAnyThreadCount) {
-  const Scenario s = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  const Scenario s = build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
   Tiny tiny(0.3);
   const State x = tiny.state({4, 0, 8}, {{2, 0}, {6, 8}});
   Controls one, two;
   for (int threads : {1, 2, 3}) {
     RolloutOptions o;
+    o.lookahead_s = 0;  // t steps, whatever the epoch
     o.samples = 3001;
     o.threads = threads;
     RolloutPolicy rollout(tiny.env(), o, tiny.greedy());
@@ -236,6 +242,7 @@ TEST(Rollout, KnowsTheHorizon) {
   const Tiny tiny(0.4);
   const State x = tiny.state({4}, {{2, 0}});
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 100;
   RolloutPolicy rollout(tiny.env(2), o, tiny.greedy());
   Rng rng(1);
@@ -245,7 +252,7 @@ TEST(Rollout, KnowsTheHorizon) {
 }
 
 TEST(Rollout, ImprovesOnGreedyOverTwentyEpisodes) {
-  const Scenario s = build_scenario(load_scenario_config(testing::source_dir() + "/configs/default.toml"));
+  const Scenario s = build_scenario(testing::load_config(testing::source_dir() + "/configs/default.toml"));
   Scenario fast = s;
   fast.params.set("rollout.samples", 500);
   EvalSpec spec;
@@ -282,15 +289,16 @@ struct LineWithoutArrivals {
 
 // A request no taxi can reach within the lookahead: the paper's |r| at truncation charges
 // every first control alike (its Q-factors tie, so nothing draws a taxi toward it), the
-// nearest-taxi cost charges the way still to go and prefers heading there.
-TEST(Rollout, TheNearestTaxiTruncationCostSeesRequestsBeyondTheLookahead) {
+// queue cost charges the way still to go and prefers heading there.
+TEST(Rollout, TheQueueTruncationCostSeesRequestsBeyondTheLookahead) {
   const LineWithoutArrivals fixture(0);
   const PlanningModel& model = fixture.model;
   const PolicyEnv& env = fixture.env;
   State x = initial_state({0});
   model.step(x, Controls(1), {Request{-1, 9, 5, 0}});
-  for (TerminalCost terminal : {TerminalCost::kCount, TerminalCost::kNearest}) {
+  for (TerminalCost terminal : {TerminalCost::kCount, TerminalCost::kQueue}) {
     RolloutOptions o;
+    o.lookahead_s = 0;  // t steps, whatever the epoch
     o.samples = 4, o.lookahead = 1, o.terminal = terminal;
     RolloutPolicy rollout(env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
     Rng rng(1);
@@ -324,6 +332,7 @@ QPair move_and_stay_q(const LineWithoutArrivals& fixture, const std::vector<Requ
   State x = initial_state({0});
   fixture.model.step(x, Controls(1), requests);
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 4, o.lookahead = 0, o.terminal = terminal;
   RolloutPolicy rollout(fixture.env, o, BasePolicy(std::make_unique<GreedyPolicy>(fixture.model), "greedy"));
   Rng rng(1);
@@ -340,114 +349,40 @@ QPair move_and_stay_q(const LineWithoutArrivals& fixture, const std::vector<Requ
   return {rollout.last_q()[move], rollout.last_q()[stay]};
 }
 
-// Two requests far along a line and one taxi: the nearest-taxi cost counts on the taxi for
-// both at once, the queue cost has the second wait for the first one's trip.
+// Two requests far along a line and one taxi: the queue cost has the second wait for the
+// first one's trip instead of counting on the taxi for both at once.
 TEST(Rollout, TheQueueTruncationCostMakesLaterRequestsWaitForABusyTaxi) {
   const LineWithoutArrivals fixture(/*dropoff_epochs=*/2);
   const std::vector<Request> far{Request{-1, 9, 5, 0}, Request{-1, 8, 9, 0}};
-  // One step (both wait: 2), then 2 more at truncation plus the way to each request.
-  // Nearest, from node 1: 8 to the first, 7 to the second.
-  EXPECT_EQ(move_and_stay_q(fixture, far, TerminalCost::kNearest),
-            QPair(4 * (2 + 2 + 8 + 7), 4 * (2 + 2 + 9 + 8)));
-  // Queue: the first at 8, boarded in 1, 4 to its dropoff 5 and 2 there: free at 15, then 3 to 8.
+  // One step (both wait: 2), then 2 more at truncation plus the way to each request. From
+  // node 1: the first at 8, boarded in 1, 4 to its dropoff 5 and 2 there: free at 15, then
+  // 3 to 8.
   EXPECT_EQ(move_and_stay_q(fixture, far, TerminalCost::kQueue),
             QPair(4 * (2 + 2 + 8 + 18), 4 * (2 + 2 + 9 + 19)));
 }
 
-// An old request far along the line and a newer one near the taxi: the queue serves the old
-// one first, the soonest-pair cost the near one first and the far one after its trip.
-TEST(Rollout, TheSoonestTruncationCostServesTheRequestATaxiMeetsFirst) {
-  const LineWithoutArrivals fixture(/*dropoff_epochs=*/2);
-  const std::vector<Request> old_far_new_near{Request{-1, 9, 5, 0}, Request{-1, 2, 3, 0}};
-  // Queue, from node 1: 8 to the old one, free at 8 + 1 + 4 + 2 = 15 at node 5, then 3 to node 2.
-  EXPECT_EQ(move_and_stay_q(fixture, old_far_new_near, TerminalCost::kQueue),
-            QPair(4 * (2 + 2 + 8 + 18), 4 * (2 + 2 + 9 + 19)));
-  // Soonest, from node 1: 1 to the near one, free at 1 + 1 + 1 + 2 = 5 at node 3, then 6 to node 9.
-  EXPECT_EQ(move_and_stay_q(fixture, old_far_new_near, TerminalCost::kSoonest),
-            QPair(4 * (2 + 2 + 1 + 11), 4 * (2 + 2 + 2 + 12)));
-}
-
-TEST(Rollout, AutoTruncationCostFollowsWhatTheLookaheadCovers) {
-  const Tiny tiny(0.3);
-  PolicyEnv env = tiny.rollout_env();
-  env.params.set("rollout.terminal", "auto");
-  env.epoch_s = 60;  // 11 steps of a minute: the paper's setting
-  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kCount);
-  env.epoch_s = 8;  // SUMO's epochs: 88 s ahead
-  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kQueue);
-  env.params.set("rollout.terminal", "count");
-  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kCount);
-  env.params.set("rollout.terminal", "nearest");
-  env.epoch_s = 60;
-  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kNearest);
-  env.params.set("rollout.terminal", "queue");
-  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kQueue);
-  env.params.set("rollout.terminal", "soonest");
-  EXPECT_EQ(rollout_options(env, "rollout").terminal, TerminalCost::kSoonest);
-}
-
-TEST(Rollout, AutoFuturesAreCertaintyEquivalentOnlyOverTheTenMinutesOfThePaper) {
-  const Tiny tiny(0.3);
-  PolicyEnv env = tiny.rollout_env();
-  env.params.set("rollout.futures", "auto");
-  env.epoch_s = 60;  // 11 steps of a minute
-  EXPECT_TRUE(rollout_options(env, "rollout").certainty_equivalent);
-  env.epoch_s = 8;  // SUMO's epochs: 88 s ahead
-  EXPECT_FALSE(rollout_options(env, "rollout").certainty_equivalent);
-  env.params.set("rollout.futures", "certainty-equivalent");
-  EXPECT_TRUE(rollout_options(env, "rollout").certainty_equivalent);
-  env.params.set("rollout.futures", "stochastic");
-  env.epoch_s = 60;
-  EXPECT_FALSE(rollout_options(env, "rollout").certainty_equivalent);
-}
-
-TEST(Rollout, AutoStopsOnlyWhereTheBaseStopsOverSumosShortEpochs) {
-  const Tiny tiny(0.3);
-  PolicyEnv env = tiny.rollout_env();
-  env.params.set("rollout.stops", "auto");
-  env.epoch_s = 60;  // 11 steps of a minute: the paper's U^l, stay included
-  EXPECT_TRUE(rollout_options(env, "rollout").stop_any);
-  env.epoch_s = 8;  // SUMO's epochs
-  EXPECT_FALSE(rollout_options(env, "rollout").stop_any);
-  env.params.set("rollout.stops", "any");
-  EXPECT_TRUE(rollout_options(env, "rollout").stop_any);
-  env.params.set("rollout.stops", "base");
-  env.epoch_s = 60;
-  EXPECT_FALSE(rollout_options(env, "rollout").stop_any);
-}
-
-TEST(Rollout, AutoSignificanceGateOnlyOverSumosShortEpochs) {
-  const Tiny tiny(0.3);
-  PolicyEnv env = tiny.rollout_env();
-  env.params.set("rollout.deviate_z", "auto");
-  env.epoch_s = 60;  // 11 steps of a minute: the paper's plain argmin
-  EXPECT_EQ(rollout_options(env, "rollout").deviate_z, 0);
-  env.epoch_s = 8;  // SUMO's epochs
-  EXPECT_EQ(rollout_options(env, "rollout").deviate_z, kAutoDeviateZ);
-  env.params.set("rollout.deviate_z", 0.0);
-  EXPECT_EQ(rollout_options(env, "rollout").deviate_z, 0);
-  env.params.set("rollout.deviate_z", 1.5);
-  env.epoch_s = 60;
-  EXPECT_EQ(rollout_options(env, "rollout").deviate_z, 1.5);
-  // Online play's auto also gates over the paper's lookahead (its 200 samples' noise).
-  env.params.set("rollout.deviate_z", "auto");
-  EXPECT_EQ(rollout_options(env, "rollout", kOnlinePlayAutoDeviateZ).deviate_z, kOnlinePlayAutoDeviateZ);
-  env.epoch_s = 8;
-  EXPECT_EQ(rollout_options(env, "rollout", kOnlinePlayAutoDeviateZ).deviate_z, kAutoDeviateZ);
-}
-
-// gnn_steps (online play's): a number hands the lookahead to greedy after that many steps;
-// all, or a policy that does not declare it, keeps the base policy at every step.
-TEST(Rollout, GnnStepsHandTheLookaheadToGreedyOnlyWhenANumber) {
-  const Tiny tiny(0.3);
-  PolicyEnv env = tiny.rollout_env();
-  EXPECT_EQ(rollout_options(env, "rollout").base_steps, -1);
-  env.params.set("rollout.gnn_steps", "all");
-  EXPECT_EQ(rollout_options(env, "rollout").base_steps, -1);
-  env.params.set("rollout.gnn_steps", 3.0);
-  EXPECT_EQ(rollout_options(env, "rollout").base_steps, 3);
-  env.params.set("rollout.gnn_steps", 0.0);
-  EXPECT_EQ(rollout_options(env, "rollout").base_steps, 0);
+// The SUMO worlds give rollout's options the short-epoch regime's defaults; what a scenario
+// file or --param sets stays; rollout-ce keeps certainty equivalence where the paper used it.
+TEST(Rollout, AWorldsDefaultsGiveTheLookaheadItsRegime) {
+  ScenarioConfig config = testing::load_config(testing::source_dir() + "/configs/default.toml");
+  WorldInfo short_epochs;
+  short_epochs.policy_defaults = short_epoch_lookahead_defaults();
+  const ScenarioConfig sumo = for_world(config, short_epochs, core_policies());
+  for (const char* name : {"rollout", "rollout-ce"}) {
+    const OptionTable<RolloutOptions>& table = std::string(name) == "rollout" ? rollout_table() : rollout_ce_table();
+    const RolloutOptions paper = table.read(for_world(config, model_world_info(), core_policies()).params, name);
+    EXPECT_EQ(paper.terminal, TerminalCost::kCount) << name;
+    EXPECT_EQ(paper.deviate_z, 0) << name;
+    EXPECT_EQ(paper.stops, Stops::kAny) << name;
+    const RolloutOptions o = table.read(sumo.params, name);
+    EXPECT_EQ(o.terminal, TerminalCost::kQueue) << name;
+    EXPECT_EQ(o.deviate_z, 2) << name;
+    EXPECT_EQ(o.stops, Stops::kBase) << name;
+    EXPECT_EQ(o.futures, Futures::kStochastic) << name;
+  }
+  EXPECT_EQ(rollout_ce_table().read(config.params, "rollout-ce").futures, Futures::kCertaintyEquivalent);
+  apply_param_override(config, "rollout.deviate_z=0", core_policies());
+  EXPECT_EQ(rollout_table().read(for_world(config, short_epochs, core_policies()).params, "rollout").deviate_z, 0);
 }
 
 // A taxi greedy sends towards a request may be sent elsewhere, not stopped; a taxi greedy
@@ -457,9 +392,10 @@ TEST(Rollout, StopsAtTheBaseOnlyKeepsStayOutOfAMovingTaxisCandidates) {
   const PlanningModel& model = fixture.model;
   State x = initial_state({0, 4});
   model.step(x, Controls(2), {Request{-1, 9, 5, 0}});
-  for (bool stop_any : {true, false}) {
+  for (Stops stops : {Stops::kAny, Stops::kBase}) {
     RolloutOptions o;
-    o.samples = 4, o.lookahead = 1, o.stop_any = stop_any;
+    o.lookahead_s = 0;  // t steps, whatever the epoch
+    o.samples = 4, o.lookahead = 1, o.stops = stops;
     RolloutPolicy rollout(fixture.env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
     Rng rng(1);
     Controls out;
@@ -467,93 +403,28 @@ TEST(Rollout, StopsAtTheBaseOnlyKeepsStayOutOfAMovingTaxisCandidates) {
     // The last agent decided is taxi 1 at node 4, sent on by greedy (taxi 0 is farther).
     const Controls& c = rollout.last_candidates();
     ASSERT_EQ(c[0], Control::move(5));
-    EXPECT_EQ(std::count(c.begin(), c.end(), Control::stay()), stop_any ? 1 : 0);
+    EXPECT_EQ(std::count(c.begin(), c.end(), Control::stay()), stops == Stops::kAny ? 1 : 0);
     EXPECT_GE(c.size(), 2u);  // the other move is still a candidate
   }
 }
 
-TEST(Rollout, TheLookaheadKeepsItsReachInTimeWithShortEpochs) {
-  const Tiny tiny(0.3);
-  PolicyEnv env = tiny.rollout_env();
-  env.params.set("rollout.lookahead_s", kMinLookaheadSeconds);
-  env.epoch_s = 60;
-  EXPECT_EQ(rollout_options(env, "rollout").lookahead, 10);  // the paper's t: 240 s are 4 steps
-  env.epoch_s = 8;
-  EXPECT_EQ(rollout_options(env, "rollout").lookahead, 30);  // SUMO's epochs: 240 s ahead
-  env.params.set("rollout.lookahead_s", 0);
-  EXPECT_EQ(rollout_options(env, "rollout").lookahead, 10);
-  // Through the registry the default applies (world sumo gets 30 steps unless asked otherwise).
-  PolicyRegistry registry;
-  register_core_policies(registry);
-  const PolicyParams filled = registry.with_defaults("rollout", PolicyParams());
-  EXPECT_DOUBLE_EQ(filled.number("rollout.lookahead_s"), kMinLookaheadSeconds);
-}
-
-// A base policy that never moves a taxi: a rollout over it alone sees no candidate matter.
+// A base policy that never moves a taxi.
 class StayPolicy : public Policy {
  public:
   void decide(const State& state, Rng&, Controls& out) override { out.assign(state.agents.size(), Control::stay()); }
   std::unique_ptr<Policy> clone() const override { return std::make_unique<StayPolicy>(); }
 };
 
-// One taxi at node 0, a request at node 2 of the line, nothing more arriving, t = 2, |r| at
-// truncation. Over "stay" every first control leaves the request waiting all three steps
-// (3, plus 1 at truncation): a tie, so the base's own control, stay, is kept. Greedy as the
-// second base reaches and boards it, so moving toward it is rated lower, and chosen.
-TEST(Rollout, ASecondBaseRanksEachCandidateByTheBetterOfTheTwo) {
-  const LineWithoutArrivals fixture(0);
-  const PlanningModel& model = fixture.model;
-  State x = initial_state({0});
-  model.step(x, Controls(1), {Request{-1, 2, 5, 0}});
+TEST(Rollout, TheLookaheadKeepsItsReachInTimeWithShortEpochs) {
   RolloutOptions o;
-  o.samples = 4, o.lookahead = 2, o.terminal = TerminalCost::kCount;
-  const BasePolicy stay(std::make_unique<StayPolicy>(), "stay");
-  const BasePolicy greedy(std::make_unique<GreedyPolicy>(model), "greedy");
-  Rng rng(1);
-  Controls alone_out, both_out;
-  RolloutPolicy alone(fixture.env, o, stay);
-  alone.decide(x, rng, alone_out);
-  EXPECT_EQ(alone_out[0], Control::stay());
-  o.second_samples = 3;
-  RolloutPolicy both(fixture.env, o, stay, &greedy);
-  both.decide(x, rng, both_out);
-  const Controls& c = both.last_candidates();
-  const int move = static_cast<int>(std::find(c.begin(), c.end(), Control::move(1)) - c.begin());
-  ASSERT_EQ(c[0], Control::stay());
-  ASSERT_LT(move, static_cast<int>(c.size()));
-  EXPECT_EQ(both.last_q(0)[0], 4 * 4);
-  EXPECT_EQ(both.last_q(0)[move], 4 * 4);
-  EXPECT_EQ(both.last_q(1)[0], 3 * 4);  // stay, then greedy: moves to 1 and 2, |r| = 1 left
-  EXPECT_LT(both.last_q(1)[move], both.last_q(1)[0]);
-  EXPECT_EQ(both_out[0], Control::move(1));
-}
-
-// The second base's Q-factors are those of a rollout over it alone with its number of
-// samples: the first samples of the same futures (common random numbers).
-TEST(Rollout, TheSecondBaseIsScoredOnTheFirstSamplesOfTheSameFutures) {
-  const Tiny tiny(0.4);
-  const State x = tiny.state({4}, {{8, 0}});
-  for (int threads : {1, 2}) {
-    RolloutOptions o;
-    o.lookahead = 3, o.threads = threads, o.terminal = TerminalCost::kCount;
-    auto q_alone = [&](int samples) {
-      o.samples = samples;
-      RolloutPolicy alone(tiny.env(), o, tiny.greedy());
-      Rng rng(7);
-      Controls out;
-      alone.decide(x, rng, out);
-      return alone.last_q();
-    };
-    const std::vector<int64_t> q50 = q_alone(50), q20 = q_alone(20);
-    o.samples = 50, o.second_samples = 20;
-    const BasePolicy greedy = tiny.greedy();
-    RolloutPolicy both(tiny.env(), o, tiny.greedy(), &greedy);
-    Rng rng(7);
-    Controls out;
-    both.decide(x, rng, out);
-    EXPECT_EQ(both.last_q(0), q50) << threads << " thread(s)";
-    EXPECT_EQ(both.last_q(1), q20) << threads << " thread(s)";
-  }
+  o.lookahead = 10;
+  EXPECT_EQ(o.steps_for(60), 10);  // the paper's t: 240 s are 4 steps
+  EXPECT_EQ(o.steps_for(8), 30);   // SUMO's epochs: 240 s ahead
+  o.lookahead_s = 0;
+  EXPECT_EQ(o.steps_for(8), 10);
+  // Through the registry the default applies (world sumo gets 30 steps unless asked otherwise).
+  const PolicyParams filled = core_policies().with_defaults("rollout", PolicyParams());
+  EXPECT_DOUBLE_EQ(filled.number("rollout.lookahead_s"), 240);
 }
 
 }  // namespace
@@ -570,6 +441,7 @@ TEST(RolloutGate, SquaredPairedDifferencesAreExactInBothLookaheads) {
   const Tiny tiny(0.3);
   const State x = tiny.state({1, 6}, {{2, 0}});
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 3000, o.lookahead = 3, o.deviate_z = 1, o.terminal = TerminalCost::kCount;
   std::vector<int64_t> sq_of[2];
   for (int batched = 0; batched < 2; ++batched) {
@@ -613,6 +485,7 @@ TEST(RolloutGate, ExactQFactorsAlwaysPassTheGate) {
   State x = initial_state({3});
   fixture.model.step(x, Controls(1), {Request{-1, 3, 5, 0}});
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 8, o.lookahead = 4, o.deviate_z = 100, o.terminal = TerminalCost::kCount;
   RolloutPolicy rollout(fixture.env, o, BasePolicy(std::make_unique<StayPolicy>(), "stay"));
   Rng rng(1);
@@ -636,6 +509,7 @@ TEST(RolloutGate, DeviatesOnlyBeyondZStandardErrors) {
   const Tiny tiny(0.4);
   const State x = tiny.state({4}, {});  // one idle taxi; requests may appear at 6 or 8, greedy stays till then
   RolloutOptions o;
+  o.lookahead_s = 0;  // t steps, whatever the epoch
   o.samples = 400, o.lookahead = 3, o.terminal = TerminalCost::kCount;
   auto run = [&](double z, Controls& out) {
     o.deviate_z = z;

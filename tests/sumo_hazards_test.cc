@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "app/policies.h"
+#include "app/registries.h"
 #include "config/scenario_config.h"
 #include "run/evaluation.h"
 #include "run/ride_edges.h"
@@ -53,10 +53,10 @@ ScenarioConfig hazard_config(const std::string& net) {
   const std::string dir = std::filesystem::path(net).parent_path().string();
   testing::write_file(dir + "/h.toml", "[scenario]\nname = \"hazards\"\nnet = \"h.net.xml\"\ntaxis = 3\nhorizon = 20\n"
                                        "[demand.requests_per_hour]\nhigh = 40\n");
-  ScenarioConfig c = load_scenario_config(dir + "/h.toml", fleetplay_policies());
+  ScenarioConfig c = load_scenario_config(dir + "/h.toml", fleetplay_vocabulary());
   c.params.set("rollout.samples", 200);
   c.params.set("tss.samples", 30);
-  return for_world(c, "sumo");
+  return apply_sumo_table(c);
 }
 
 TEST(SumoHazards, TheNetHasTheHazards) {
@@ -89,8 +89,10 @@ TEST_P(HazardEpisodes, RunToTheHorizonAndServe) {
   const DemandModel& d = s.demand("high");
   int served = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed) {
-    SumoWorld world(s, sumo_world_options(c));
-    const auto policy = fleetplay_policies().make(GetParam(), policy_env(s, world, d, 1));
+    const Controller run = make_controller(fleetplay_worlds().get("sumo"), fleetplay_policies(), GetParam(), s, c,
+                                           WorldSettings(), [&](const World& w) { return policy_env(s, w, d, 1); });
+    World& world = *run.world;
+    Policy* policy = run.policy.get();
     EpisodeOptions options;
     options.seed = seed;
     EpisodeResult r;
@@ -127,23 +129,25 @@ TEST_P(SumoScenarios, BolognaWithBackgroundTraffic) {
     GTEST_SKIP() << "the Bologna scenario is not at " << scenario_dir;
   size_t files_before = 0;
   for (const auto& f : std::filesystem::directory_iterator(scenario_dir)) files_before += f.is_regular_file();
-  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/" + GetParam() + ".toml", fleetplay_policies());
+  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/" + GetParam() + ".toml", fleetplay_vocabulary());
   c.horizon = 15;
-  c = for_world(c, "sumo");
+  c = apply_sumo_table(c);
   const Scenario s = build_scenario(c);
   // Its lights run the "utopia" programs of its additional file, and so does the plan.
   EXPECT_EQ(s.graph->report().replaced_programs, GetParam() == "bologna-joined" ? 13 : 7);
   ScenarioConfig net_programs = c;
   net_programs.sumo.light_programs = "net";
   EXPECT_EQ(build_scenario(net_programs).graph->report().replaced_programs, 0);
-  SumoWorldOptions o = sumo_world_options(c);
-  o.out_dir = testing::temp_dir("sumo_" + GetParam());
+  WorldSettings settings;
+  settings.out_dir = testing::temp_dir("sumo_" + GetParam());
   const DemandModel& d = s.demand("high");
   // SUMO's own dispatcher too: it once sent a taxi to a person it could not reach (SUMO
   // stopped with "no valid route"); such requests and taxi starts are now kept out.
   for (const std::string name : {"sumo:greedyClosest", "greedy"}) {
-    SumoWorld world(s, o);
-    const auto policy = fleetplay_policies().make(name, policy_env(s, world, d, 1));
+    const Controller run = make_controller(fleetplay_worlds().get("sumo"), fleetplay_policies(), name, s, c, settings,
+                                           [&](const World& w) { return policy_env(s, w, d, 1); });
+    World& world = *run.world;
+    Policy* policy = run.policy.get();
     EpisodeOptions options;
     options.seed = episode_seed(1, 0);  // `run --config configs/<scenario>.toml`'s episode
     EpisodeResult r;
@@ -155,13 +159,13 @@ TEST_P(SumoScenarios, BolognaWithBackgroundTraffic) {
     EXPECT_EQ(r.rejected, 0) << name;
   }
   // The background traffic ran: far more vehicles than taxis in SUMO's tripinfo.
-  const std::string tripinfo = testing::read_file(o.out_dir + "/tripinfo.xml");
+  const std::string tripinfo = testing::read_file(settings.out_dir + "/tripinfo.xml");
   size_t vehicles = 0;
   for (size_t at = tripinfo.find("<tripinfo id="); at != std::string::npos; at = tripinfo.find("<tripinfo id=", at + 1))
     ++vehicles;
   EXPECT_GT(vehicles, 500u);
   // The detectors' outputs went to the episode's folder, not into the scenario's.
-  EXPECT_TRUE(std::filesystem::exists(o.out_dir + "/sumo-additional/e1_output.xml"));
+  EXPECT_TRUE(std::filesystem::exists(settings.out_dir + "/sumo-additional/e1_output.xml"));
   size_t files_after = 0;
   for (const auto& f : std::filesystem::directory_iterator(scenario_dir)) files_after += f.is_regular_file();
   EXPECT_EQ(files_after, files_before);

@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "config/scenario_config.h"
-#include "app/policies.h"
+#include "app/registries.h"
 #include "policy/greedy.h"
 #include "run/run_episode.h"
 #include "run/sumo_launch.h"
@@ -26,12 +26,12 @@ namespace fleetplay {
 namespace {
 
 ScenarioConfig default_sumo_config(int minutes) {
-  ScenarioConfig c = load_scenario_config(testing::source_dir() + "/configs/default.toml");
+  ScenarioConfig c = testing::load_config(testing::source_dir() + "/configs/default.toml");
   c.horizon = minutes;  // in the config's one-minute epochs; for_world keeps the duration
   c.params.set("rollout.samples", 200);
   c.params.set("rollout-ce.samples", 100);
   c.params.set("tss.samples", 30);
-  return for_world(c, "sumo");
+  return apply_sumo_table(c);
 }
 
 SumoWorldOptions options_for(const ScenarioConfig& c, const std::string& bridge = "libsumo") {
@@ -43,8 +43,12 @@ SumoWorldOptions options_for(const ScenarioConfig& c, const std::string& bridge 
 // One co-simulated episode of `policy` on the draw of `seed` (or on `draw`).
 EpisodeResult sumo_episode(const Scenario& s, const DemandModel& d, const std::string& policy, uint64_t seed,
                            const SumoWorldOptions& o, const EpisodeDraw* draw = nullptr, EpisodeResult* partial = nullptr) {
-  SumoWorld world(s, o);
-  const std::unique_ptr<Policy> p = fleetplay_policies().make(policy, policy_env(s, world, d, 1));
+  // SUMO's own dispatchers ("sumo:greedyClosest") run inside the world.
+  const WorldDispatcher* own = fleetplay_worlds().get("sumo").dispatcher(policy);
+  SumoWorldOptions with = o;
+  if (own) with.dispatcher = own->algorithm;
+  SumoWorld world(s, with);
+  const std::unique_ptr<Policy> p = own ? world_dispatches() : fleetplay_policies().make(policy, policy_env(s, world, d, 1));
   EpisodeOptions options;
   options.seed = seed;
   return run_episode(world, *p, draw ? *draw : draw_episode(s, d, seed), options, partial);

@@ -17,6 +17,10 @@
 namespace fleetplay::testing {
 namespace fs = std::filesystem;
 
+ConfigVocabulary core_vocabulary() { return {&core_policies(), {"model", "sumo"}, {}}; }
+
+ScenarioConfig load_config(const std::string& path) { return load_scenario_config(path, core_vocabulary()); }
+
 EpisodeResult model_episode(const Scenario& scenario, const DemandModel& demand, const std::string& policy,
                             uint64_t seed, int64_t* wait_epochs) {
   ModelWorld world(scenario);

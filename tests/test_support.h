@@ -2,8 +2,10 @@
 // Shared helpers for the test suites: small hand-checkable graphs, paths, running programs.
 #include <string>
 
+#include "config/scenario_config.h"
 #include "graph/street_graph.h"
 #include "run/episode.h"
+#include "scenario/build_scenario.h"
 
 namespace fleetplay::testing {
 
@@ -14,6 +16,11 @@ StreetGraph grid_graph(int rows, int cols, const GraphOptions& options = {});
 // SUMO net, with an internal lane and a footpath taxis may not use: the tests write it
 // where they need a net file (none is committed: *.net.xml files read as SUMO data).
 std::string grid3_net_xml();
+
+// What scenario files may name in the core tests: the core policies and the worlds by name.
+ConfigVocabulary core_vocabulary();
+// A scenario file read against core_vocabulary().
+ScenarioConfig load_config(const std::string& path);
 
 std::string source_dir();  // the repository
 std::string shared_dir();  // ../shared beside it

@@ -12,10 +12,11 @@
 #include <filesystem>
 
 #include "app/commands.h"
-#include "app/policies.h"
+#include "app/registries.h"
 #include "run/evaluation.h"
 #include "run/ride_edges.h"
 #include "run/sumo_launch.h"
+#include "run/sumo_world.h"
 #include "sumo/sumo_bridge.h"
 #include "util/input_error.h"
 #include "util/rng.h"
@@ -46,7 +47,7 @@ Command add_check_routes_command(CLI::App& app) {
                 "plan without the traffic lights' mean waits (SUMO's router leaves them out too)");
   cmd->add_option("--pairs", *pairs, "random (from, to) junction pairs (default 1000)")->check(CLI::Range(1, 1000000));
   return [=] {
-    ScenarioConfig config = for_world(opts->load(), "sumo");
+    ScenarioConfig config = apply_sumo_table(opts->load());  // SUMO's planning model, whatever run.world says
     if (*no_turns) config.turns = false;
     if (*no_signals) config.signal_delays = false;
     const Scenario scenario = build_scenario(config);

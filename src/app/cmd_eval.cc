@@ -7,7 +7,7 @@
 #include "app/eval_workers.h"
 #include "app/farmed_episode.h"
 #include "app/job_farm.h"
-#include "app/policies.h"
+#include "app/registries.h"
 #include "run/chart.h"
 #include "run/demand_schedule.h"
 #include "run/eval_store.h"
@@ -38,8 +38,8 @@ Command add_eval_command(CLI::App& app) {
   auto shard = std::make_shared<std::string>();
   opts->add_to(*cmd);
   cmd->add_option("--policies", *policies,
-                  "comma-separated policies (default: the scenario's eval.policies); the sumo:* policies are "
-                  "SUMO's own dispatchers (world sumo):" + policy_help());
+                  "comma-separated policies (default: the scenario's eval.policies), or a world's own dispatchers:" +
+                      policy_help());
   cmd->add_option("--demands", *demands, "comma-separated demand levels (default: all of the scenario's)");
   cmd->add_option("--demand-schedule", *schedule,
                   "demand that changes within each episode, \"MINUTE:LEVEL,...\" (e.g. \"0:low,30:high\"): the demand column "
@@ -47,7 +47,7 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_option("--episodes", *episodes, "episodes per (demand, policy) (default: eval.episodes)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--jobs", *jobs, "episodes run at once (threads; worker processes in world sumo); results do not depend on it")
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--world", *world, "model (the paper's DP) or sumo (SUMO moves the taxis)")->check(CLI::IsMember({"model", "sumo"}));
+  add_world_option(*cmd, *world, "what moves the taxis (default: model)");
   cmd->add_option("--bridge", *bridge, "world sumo: libsumo or traci (default: sumo.bridge)")->check(CLI::IsMember({"libsumo", "traci"}));
   cmd->add_option("--out", *out, "output folder for results.csv, table.md and chart.png")->required();
   cmd->add_flag("--progress", *progress, "report progress even when stderr is not a terminal");
@@ -58,13 +58,14 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_option("--shard", *shard, "(internal) run only the episodes i of I as a worker")->group("");
   return [=] {
     handle_interrupts();
-    if (*world == "model" && !bridge->empty())
-      throw InputError("--bridge chooses how to talk to SUMO: it needs --world sumo");
-    const ScenarioConfig config = for_world(opts->load(), *world);
+    const WorldInfo& world_info = fleetplay_worlds().get(*world);
+    if (!world_info.simulator && !bridge->empty())
+      throw InputError("--bridge chooses how to talk to SUMO: it needs a world with a simulator, not --world " + *world);
+    const ScenarioConfig config = opts->load_for(*world);
     EvalSpec spec;
     spec.policies = policies->empty() ? config.eval_policies : split_nonempty(*policies, ',');
     const PolicyRegistry& registry = fleetplay_policies();
-    registry.check(spec.policies, *world);
+    check_controllers(spec.policies, registry, fleetplay_worlds(), world_info);
     refuse_unused_switching_params(config.params, spec.policies);
     refuse_unused_params(opts->params, config.params, spec.policies);
     const Scenario scenario = build_scenario(config);
@@ -85,10 +86,9 @@ Command add_eval_command(CLI::App& app) {
     if (farm && *jobs > 1)
       throw InputError("--jobs " + std::to_string(*jobs) + " under mpirun: each rank runs one episode at a time and the "
                        "ranks are the jobs (mpirun -np N); drop --jobs");
-    SumoWorldOptions so = sumo_world_options(config);
-    if (!bridge->empty()) so.bridge = *bridge;
-    const EpisodeRunner runner =
-        episode_runner(scenario, registry, [&] { return make_world(*world, scenario, so); });
+    WorldSettings settings;
+    settings.bridge = *bridge;
+    const EpisodeRunner runner = episode_runner(scenario, config, registry, world_info, settings);
     if (farm && farm->rank() != 0) {  // a rank that only runs episodes: rank 0 owns the folder
       farm->run({}, farmed_episode(scenario, *world, spec, runner), {});
       return 0;
@@ -137,12 +137,13 @@ Command add_eval_command(CLI::App& app) {
         progress.tick();
       });
       progress.finish();
-    } else if (*world == "model") {
-      execution.threads = spec.jobs;  // the model world is thread-safe
+    } else if (world_info.thread_safe) {
+      execution.threads = spec.jobs;
       run_evaluation(scenario.name, *world, spec, runner, execution);
     } else {
-      // libsumo holds one simulation per process, and a crash of SUMO takes only its worker.
-      run_sumo_workers(spec, store, scenario.name);
+      // A world that cannot share a process (libsumo holds one simulation), and a crash of
+      // its simulator takes only its worker.
+      run_eval_workers(spec, store, scenario.name, *world);
     }
     const EvalOutcome outcome = store.finish();
     const std::vector<ResultRow>& rows = outcome.rows;
@@ -155,7 +156,7 @@ Command add_eval_command(CLI::App& app) {
                               std::to_string(scenario.horizon) + " epochs of " +
                               std::to_string(static_cast<int>(scenario.epoch_s)) + " s, " +
                               std::to_string(spec.episodes) + " episodes, world " + *world +
-                              (*world == "sumo" ? " through " + so.bridge : std::string()) + ", seed " +
+                              (world_info.simulator ? " through " + (bridge->empty() ? config.sumo.bridge : *bridge) : std::string()) + ", seed " +
                               std::to_string(spec.seed);
     // The folder's whole evaluation: a run that added a policy to it tabulates all of them.
     const std::vector<ResultRow>& folder = store.folder_rows();

@@ -20,13 +20,13 @@
 
 #include "app/commands.h"
 #include "app/job_farm.h"
-#include "app/policies.h"
+#include "app/registries.h"
 #include "learn/gnn_policy.h"
 #include "learn/training_data.h"
 #include "policy/core_policies.h"
 #include "policy/rollout.h"
 #include "run/run_episode.h"
-#include "run/scenario.h"
+#include "scenario/scenario.h"
 #include "run/visited_state.h"
 #include "util/input_error.h"
 #include "util/interrupt.h"
@@ -66,33 +66,28 @@ LabelledState label_state(int64_t i, uint64_t seed, const Scenario& scenario, co
   return s;
 }
 
-// deviate_z under `auto` over a long lookahead, per labeller.
-double auto_z_long(const std::string& labeller) { return labeller == "online-play" ? kOnlinePlayAutoDeviateZ : 0; }
-
 // Names what made the labels and, with a visitor, the states (resuming must use the same).
-std::string labeller_text(const PolicyEnv& env, const std::string& labeller, const std::string& model_dir,
-                          const std::string& visit) {
-  const PolicyParams& p = env.params;
-  const RolloutOptions r = rollout_options(env, labeller, auto_z_long(labeller));
+std::string labeller_text(const RolloutPolicy& labeller, const std::string& name, const PolicyParams& p,
+                          const std::string& model_dir, const std::string& visit) {
+  const RolloutOptions& r = labeller.options();
   std::string text;
-  if (labeller == "rollout") {
-    text = "rollout samples=" + std::to_string(p.integer("rollout.samples")) + " lookahead=" +
-           std::to_string(p.integer("rollout.lookahead")) + " base=" + p.text("rollout.base") +
-           " futures=" + p.text("rollout.futures");
+  if (model_dir.empty()) {
+    text = name + " samples=" + std::to_string(r.samples) + " lookahead=" + std::to_string(r.lookahead) +
+           " base=" + r.base + " futures=" + (r.futures == Futures::kStochastic ? "stochastic" : "certainty-equivalent");
   } else {
     // The networks by their bytes, not their folder: a file resumes from a copied or moved
     // model, and not from one retrained in place (its labels would mix two labellers).
-    text = labeller + " samples=" + std::to_string(r.samples) + " lookahead=" + std::to_string(r.lookahead) +
+    text = name + " samples=" + std::to_string(r.samples) + " lookahead=" + std::to_string(labeller.lookahead_steps()) +
            " model=" + shared_gnn_model(model_dir)->info.weights_hash + " terminal=" + terminal_cost_name(r.terminal) +
-           " stops=" + (r.stop_any ? "any" : "base");
+           " stops=" + (r.stops == Stops::kAny ? "any" : "base");
   }
-  // Named only when it gates (SUMO's epochs under auto), so files of the plain argmin resume.
+  // Named only when it gates (SUMO's epochs), so files of the plain argmin resume.
   if (r.deviate_z > 0) {
     char gate[48];
     std::snprintf(gate, sizeof gate, " deviate_z=%g", r.deviate_z);
     text += gate;
   }
-  if (r.base_steps >= 0) text += " gnn_steps=" + std::to_string(r.base_steps);  // named only when set, as the gate
+  if (r.gnn_steps >= 0) text += " gnn_steps=" + std::to_string(r.gnn_steps);  // named only when set, as the gate
   if (!visit.empty()) {
     text += " states=visited-by-" + visit;
     if (p.has(visit + ".model")) text += " model=" + p.text(visit + ".model");
@@ -135,25 +130,38 @@ int gen_data_on_ranks(JobFarm& farm, const GenDataOptions& o, int64_t have, int6
 
 int gen_data(const GenDataOptions& o) {
   handle_interrupts();
-  const ScenarioConfig config = for_world(o.scenario.load(), o.world);
+  fleetplay_policies().check({o.labeller});
+  const ScenarioConfig config = o.scenario.load_for(o.world);
   Scenario scenario = build_scenario(config);
   const DemandModel& demand = scenario.demand(o.demand);
   // One thread per labelling job; the rollout's defaults filled in (the labeller's text names them).
   PolicyEnv env = policy_env(scenario, *scenario.model, demand, 1);
   const PolicyRegistry& registry = fleetplay_policies();
   env.params = registry.with_defaults(o.labeller, env.params);
-  if (o.labeller == "rollout" && env.params.text("rollout.base") != "greedy")
+  auto declares = [&](const std::string& key) {
+    for (const PolicyParamInfo& k : registry.find(o.labeller)->params)
+      if (k.key == key) return true;
+    return false;
+  };
+  // The GNN's features show the later agents greedy's controls: a labeller rolls out over
+  // greedy, or over a trained network (online play: approximate policy iteration).
+  if (declares("base") && env.params.text(o.labeller + ".base") != "greedy")
     throw InputError("gen-data labels with rollout over the greedy base policy (the GNN's features give the later agents "
-                     "greedy controls); rollout.base=" + env.params.text("rollout.base") + " is not supported");
+                     "greedy controls); " + o.labeller + ".base=" + env.params.text(o.labeller + ".base") +
+                     " is not supported");
   std::string model_dir;
-  if (o.labeller != "rollout") {
+  if (declares("model")) {
     model_dir = resolve_gnn_model_dir(env.params.text(o.labeller + ".model"), *scenario.graph, scenario.taxis, demand.name);
     env.params.set(o.labeller + ".model", model_dir);
-    if (!dynamic_cast<RolloutPolicy*>(registry.make(o.labeller, env).get()))  // a model of another map fails here
-      throw InputError("--labeller " + o.labeller + ": only a fixed network labels (" + o.labeller + ".switching=off)");
   }
+  const std::unique_ptr<Policy> labeller = registry.make(o.labeller, env);  // a model of another map fails here
+  const auto* rollout = dynamic_cast<const RolloutPolicy*>(labeller.get());
+  if (!rollout)
+    throw InputError("--labeller " + o.labeller + ": a labeller is a rollout-type policy" +
+                     (declares("switching") ? " over a fixed network (" + o.labeller + ".switching=off)" : std::string()));
   const TrainingDataHeader header = training_data_header(*scenario.graph, scenario.taxis, demand, scenario.horizon,
-                                                         labeller_text(env, o.labeller, model_dir, o.visit), config.seed);
+                                                         labeller_text(*rollout, o.labeller, env.params, model_dir, o.visit),
+                                                         config.seed);
   // Greedy's controls for the records' base (label_state), one per labelling job.
   auto make_greedy = [&] { return std::make_unique<BasePolicy>(registry.make("greedy", env), "greedy"); };
   // The visitor of --visit, one per labelling job (policies are not shared between threads).
@@ -311,8 +319,7 @@ Command add_gen_data_command(CLI::App& app) {
   cmd->add_option("--demand", o->demand, "demand level the states and the rollout's futures are drawn from (default medium)");
   cmd->add_option("--states", o->states, "total states the file should hold (default 1000)")->check(CLI::Range(1, 100000000));
   cmd->add_option("--out", o->out, "data file; appended to and resumed when it exists")->required();
-  cmd->add_option("--world", o->world, "whose planning model: model (the config's [scenario] epochs) or sumo ([sumo] epochs)")
-      ->check(CLI::IsMember({"model", "sumo"}));
+  add_world_option(*cmd, o->world, "whose planning model the states are of (default: model)");
   cmd->add_option("--visit", o->visit,
                   "label the states POLICY meets in its own model-world episodes (at a decision epoch uniform in "
                   "[0, horizon); --horizon sets how long they run) instead of random states: DAgger, e.g. --visit gnn "
@@ -320,7 +327,9 @@ Command add_gen_data_command(CLI::App& app) {
   cmd->add_option("--labeller", o->labeller,
                   "what labels the states: rollout (over greedy, the paper's) or online-play (rollout over a trained "
                   "network, --param online-play.model=DIR: approximate policy iteration, the next network imitating it)")
-      ->check(CLI::IsMember({"rollout", "online-play"}));
+      ->check([](const std::string& name) {
+        return fleetplay_policies().find(name) ? std::string() : "unknown policy '" + name + "'";
+      });
   cmd->add_option("--jobs", o->jobs, "labelling threads (default: every core)")->check(CLI::Range(1, 256));
   cmd->add_flag("--progress", o->progress, "progress line even when stderr is not a terminal");
   cmd->footer("The labels' rollout is set like any policy: --param rollout.samples=N, rollout.lookahead=T (or "

@@ -5,11 +5,11 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/policies.h"
+#include "app/registries.h"
 #include "demand/representative_demands.h"
 #include "demand/wasserstein.h"
 #include "learn/model_library.h"
-#include "run/scenario.h"
+#include "scenario/scenario.h"
 #include "util/input_error.h"
 
 namespace fleetplay {

@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/policies.h"
+#include "app/registries.h"
 #include "graph/street_graph.h"
 #include "run/report.h"
 #include "util/input_error.h"
@@ -21,7 +21,7 @@ Command add_report_command(CLI::App& app) {
   return [=] {
     if (!config->empty() && !net->empty()) throw InputError("--config and --net both name the map: give one");
     const std::string net_path =
-        !net->empty() ? *net : load_scenario_config(config->empty() ? default_config_path() : *config, fleetplay_policies()).net;
+        !net->empty() ? *net : load_scenario_config(config->empty() ? default_config_path() : *config, fleetplay_vocabulary()).net;
     const StreetGraph graph = load_street_graph(net_path);
     const ReportOutcome r = write_report(*results, &graph);
     for (const std::string& note : r.notes) std::fprintf(stderr, "fleetplay: report: %s\n", note.c_str());

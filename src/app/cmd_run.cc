@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "app/policies.h"
+#include "app/registries.h"
 #include "demand/cabspotting.h"
 #include "demand/hourly_demand.h"
 #include "run/demand_schedule.h"
@@ -55,14 +55,12 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--write-routes", *routes,
                   "also write the episode's taxis and requests as a SUMO route file, for SUMO alone to serve");
   cmd->add_option("--policy", *policy,
-                  "dispatch policy (default: the scenario's run.policy); the sumo:* policies are SUMO's own "
-                  "dispatchers (world sumo):" + policy_help());
+                  "dispatch policy (default: the scenario's run.policy), or a world's own dispatcher:" + policy_help());
   cmd->add_option("--demand", *demand, "demand level (default: medium if the scenario has it, else its first)");
   cmd->add_option("--demand-schedule", *schedule,
                   "demand that changes during the run, \"MINUTE:LEVEL,...\" (e.g. \"0:low,30:high\"); policies plan "
                   "with the first piece's model");
-  cmd->add_option("--world", *world, "what moves the taxis: sumo (SUMO) or model (the paper's DP); default: run.world")
-      ->check(CLI::IsMember({"model", "sumo"}));
+  add_world_option(*cmd, *world, "what moves the taxis (default: run.world)");
   cmd->add_option("--bridge", *bridge, "world sumo: libsumo (in-process) or traci (a separate sumo); default: sumo.bridge")
       ->check(CLI::IsMember({"libsumo", "traci"}));
   cmd->add_flag("--gui", *gui, "show the run live in sumo-gui (through TraCI; implies world sumo)");
@@ -79,16 +77,24 @@ Command add_run_command(CLI::App& app) {
     handle_interrupts();
     ScenarioConfig loaded = opts->load();
     // An option that would do nothing is refused: the run must be what the user asked for.
-    const bool needs_sumo = *gui || !connect->empty();
-    const std::string world_name = !world->empty() ? *world : needs_sumo ? "sumo" : loaded.world;
+    const WorldRegistry& worlds = fleetplay_worlds();
+    const bool needs_simulator = *gui || !connect->empty();
+    const WorldInfo* simulator = worlds.first_simulator();
+    const WorldInfo& world_info = worlds.get(!world->empty()                     ? *world
+                                             : needs_simulator && simulator && !worlds.get(loaded.world).simulator
+                                                 ? simulator->name
+                                                 : loaded.world);
+    const std::string& world_name = world_info.name;
     auto refuse_unless = [](bool ok, const std::string& what) {
       if (!ok) throw InputError(what);
     };
-    if (world_name == "model") {
-      refuse_unless(!*gui, "--gui shows SUMO: it needs world sumo, not --world model");
-      refuse_unless(connect->empty(), "--connect joins a SUMO server: it needs world sumo, not --world model");
-      refuse_unless(bridge->empty(), "--bridge chooses how to talk to SUMO: it needs world sumo, not --world model");
-      refuse_unless(!*verbose, "--verbose logs SUMO's warnings and teleports: it needs world sumo, not --world model");
+    if (!world_info.simulator) {
+      const std::string not_here = ": it needs a world with a simulator (" + (simulator ? simulator->name : std::string("none")) +
+                                   "), not --world " + world_name;
+      refuse_unless(!*gui, "--gui shows SUMO" + not_here);
+      refuse_unless(connect->empty(), "--connect joins a SUMO server" + not_here);
+      refuse_unless(bridge->empty(), "--bridge chooses how to talk to SUMO" + not_here);
+      refuse_unless(!*verbose, "--verbose logs SUMO's warnings and teleports" + not_here);
     }
     refuse_unless(*gui || (!*gui_quit && gui_delay_option->count() == 0 && screenshot->empty()),
                   "--gui-delay, --gui-quit and --gui-screenshot go with --gui");
@@ -110,11 +116,11 @@ Command add_run_command(CLI::App& app) {
     const double replay_clock_s = h * 3600.0 + mi * 60.0;
     if (!replay->empty() && loaded.params.has("switching.forecast") && !loaded.params.has("switching.clock_h"))
       loaded.params.set("switching.clock_h", replay_clock_s / 3600.0);
-    const ScenarioConfig config = for_world(loaded, world_name);
+    const ScenarioConfig config = for_world(loaded, world_info, fleetplay_policies());
     const std::string policy_name = policy->empty() ? config.policy : *policy;
-    const bool sumo_world = world_name == "sumo";
+    const bool simulated = world_info.simulator;
     const PolicyRegistry& registry = fleetplay_policies();
-    registry.check({policy_name}, world_name);
+    check_controllers({policy_name}, registry, worlds, world_info);
     refuse_unused_switching_params(config.params, {policy_name});
     refuse_unused_params(opts->params, config.params, {policy_name});
     const Scenario scenario = build_scenario(config);
@@ -136,24 +142,22 @@ Command add_run_command(CLI::App& app) {
     }
     if (!routes->empty()) write_sumo_routes(*routes, scenario, draw, config.sumo.vtype);
     const int threads = std::max(1u, std::thread::hardware_concurrency());
-    SumoWorldOptions so = sumo_world_options(config);
-    if (!bridge->empty()) so.bridge = *bridge;
-    if (*gui || !connect->empty()) so.bridge = "traci";
-    so.gui = *gui;
-    so.gui_delay_ms = *gui_delay;
-    so.gui_quit = *gui_quit;
-    if (*gui) so.gui_settings = (std::filesystem::path(data_dir()) / "sumo_scenarios" / "fleetplay.view.xml").string();
+    WorldSettings settings;
+    settings.bridge = *bridge;
+    settings.gui = *gui;
+    settings.gui_delay_ms = *gui_delay;
+    settings.gui_quit = *gui_quit;
     if (!screenshot->empty()) {
-      so.screenshot = std::filesystem::absolute(*screenshot).string();
-      so.screenshot_s = *screenshot_min >= 0 ? *screenshot_min * 60.0 : scenario.horizon * scenario.epoch_s / 2;
+      settings.screenshot = std::filesystem::absolute(*screenshot).string();
+      settings.screenshot_s = *screenshot_min >= 0 ? *screenshot_min * 60.0 : scenario.horizon * scenario.epoch_s / 2;
     }
-    so.connect = *connect;
-    so.out_dir = *out;
-    so.verbose = *verbose;
+    settings.connect = *connect;
+    settings.out_dir = *out;
+    settings.verbose = *verbose;
     if (*verbose) std::fprintf(stderr, "sumo: logging SUMO's warnings, teleports and every control not carried out (--verbose)\n");
-    const std::string bridge_name = so.bridge;
-    const std::unique_ptr<World> world_impl = make_world(world_name, scenario, so);
-    const std::unique_ptr<Policy> p = registry.make(policy_name, policy_env(scenario, *world_impl, d, threads));
+    const std::string bridge_name = *gui || !connect->empty() ? "traci" : !bridge->empty() ? *bridge : config.sumo.bridge;
+    Controller controller = make_controller(world_info, registry, policy_name, scenario, config, settings,
+                                            [&](const World& w) { return policy_env(scenario, w, d, threads); });
     if (check_only()) return 0;
     EpisodeOptions episode;
     episode.seed = seed;
@@ -165,7 +169,7 @@ Command add_run_command(CLI::App& app) {
     EpisodeResult r;
     int exit_code = 0;
     try {
-      r = run_episode(*world_impl, *p, draw, episode, &r);
+      r = run_episode(*controller.world, *controller.policy, draw, episode, &r);
     } catch (const SumoError& e) {
       std::fprintf(stderr, "fleetplay: SUMO failed during the run: %s\n", e.what());
       exit_code = 1;  // what was measured so far is still reported and written
@@ -176,7 +180,7 @@ Command add_run_command(CLI::App& app) {
     const ResultRow row = make_row(scenario.name, world_name, level, policy_name, 0, seed, r);
     std::printf("scenario   %s (%d nodes, %d edges), world %s%s\n", scenario.name.c_str(), scenario.graph->num_nodes(),
                 scenario.graph->num_edges(), world_name.c_str(),
-                sumo_world ? (" through " + bridge_name + (*gui ? " + sumo-gui" : "")).c_str() : "");
+                simulated ? (" through " + bridge_name + (*gui ? " + sumo-gui" : "")).c_str() : "");
     std::printf("fleet      %d taxis, horizon %d epochs of %.0f s\n", scenario.taxis, scenario.horizon, scenario.epoch_s);
     if (demand_schedule.changes()) {
       std::printf("demand     schedule");
@@ -202,7 +206,7 @@ Command add_run_command(CLI::App& app) {
     if (r.illegal_controls)
       std::printf("illegal    %d controls the planning model does not allow (a bug of policy %s: the taxis stayed)\n",
                   r.illegal_controls, policy_name.c_str());
-    if (sumo_world)
+    if (simulated)
       std::printf("drift      %d taxi-epochs where SUMO's taxi and the planning state disagreed%s\n", r.state_drift,
                   r.state_drift ? " (a bug: please report it)" : "");
     if (r.teleports) std::printf("teleports  %d (SUMO moved a stuck taxi)\n", r.teleports);
@@ -212,7 +216,7 @@ Command add_run_command(CLI::App& app) {
     if (r.detoured_moves)
       std::printf("detours    %d moves SUMO drove by a longer way than the street asked for (--verbose lists them)\n",
                   r.detoured_moves);
-    if (sumo_world)
+    if (simulated)
       std::printf("timing     %.3f s wall for the episode, %.3f s inside SUMO, controller %.2f ms per simulated minute\n",
                   r.wall_s, r.simulator_s, 1000.0 * (r.wall_s - r.simulator_s) / (scenario.horizon * scenario.epoch_s / 60.0));
     if (!out->empty()) {
@@ -222,7 +226,7 @@ Command add_run_command(CLI::App& app) {
       const bool adaptive = !r.switches.empty() || policy_name == "switching" || config.params.has("switching.library");
       if (adaptive) write_switches_csv(*out + "/switches.csv", level, policy_name, 0, r.switches);
       std::printf("wrote      %s/results.csv, %s/requests.csv%s%s\n", out->c_str(), out->c_str(),
-                  adaptive ? (", " + *out + "/switches.csv").c_str() : "", sumo_world ? " and SUMO's tripinfo.xml" : "");
+                  adaptive ? (", " + *out + "/switches.csv").c_str() : "", simulated ? " and SUMO's tripinfo.xml" : "");
     }
     return exit_code;
   };

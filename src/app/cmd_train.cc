@@ -13,7 +13,7 @@
 #include "learn/gnn_samples.h"
 #include "learn/gnn_training.h"
 #include "learn/torch_runtime.h"
-#include "run/scenario.h"
+#include "scenario/scenario.h"
 #include "util/input_error.h"
 #include "util/subprocess.h"
 
@@ -89,7 +89,7 @@ int train(TrainCommandOptions o) {
   // than they gain (measured: 0.6 s per move epoch on 1 thread, 2.7 s on 2); train several
   // levels side by side instead.
   std::printf("%s\n", init_torch_runtime(o.threads > 0 ? o.threads : 1).c_str());
-  const ScenarioConfig config = for_world(o.scenario.load(), o.world);
+  const ScenarioConfig config = o.scenario.load_for(o.world);
   const Scenario scenario = build_scenario(config);
   const StreetGraph& g = *scenario.graph;
   const TrainingDataHeader expected = training_data_header(g, scenario.taxis, scenario.demands.front(), scenario.horizon, "", 0);
@@ -169,8 +169,7 @@ Command add_train_command(CLI::App& app) {
   o->scenario.add_to(*cmd);
   cmd->add_option("--data", o->data, "training-data files of gen-data (the scenario's map and fleet size)")->required();
   cmd->add_option("--out", o->out, "model directory to write")->required();
-  cmd->add_option("--world", o->world, "the planning model the data was made for: model or sumo")
-      ->check(CLI::IsMember({"model", "sumo"}));
+  add_world_option(*cmd, o->world, "the planning model the data was made for (default: model)");
   cmd->add_option("--epochs", o->train.epochs, "passes over the data; the epoch of lowest validation loss is kept (default 40)")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--batch", o->train.batch, "samples per Adam step (default 128)")->check(CLI::Range(1, 1 << 20));

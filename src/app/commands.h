@@ -8,6 +8,7 @@
 #include <string>
 
 #include "config/scenario_config.h"
+#include "scenario/build_scenario.h"
 
 namespace fleetplay {
 
@@ -37,8 +38,11 @@ inline bool check_only() { return std::getenv("FLEETPLAY_CHECK_ONLY") != nullptr
 // "a,b,,c" -> {a, b, c}: the items of a list option, empty ones dropped.
 std::vector<std::string> split_nonempty(const std::string& s, char separator);
 
-// "greedy, rollout, ..." with one-line summaries, for --help.
+// "greedy, rollout, ..." with one-line summaries and their keys, and the worlds' own
+// dispatchers, for --help.
 std::string policy_help();
+// --world: one of the registered worlds, their summaries in its help after `what`.
+CLI::Option* add_world_option(CLI::App& cmd, std::string& world, const std::string& what);
 
 // Options shared by run and eval: --config, --seed, --taxis, --horizon, --param.
 struct ScenarioOptions {
@@ -49,6 +53,8 @@ struct ScenarioOptions {
   void add_to(CLI::App& cmd);
   // Loads the config (the embedded default when none is given) and applies overrides.
   ScenarioConfig load() const;
+  // That, as world `world` runs it (for_world).
+  ScenarioConfig load_for(const std::string& world) const;
 };
 
 }  // namespace fleetplay

@@ -38,7 +38,7 @@ long first_unsettled(const EvalSpec& spec, const EvalStore& store, int shard, in
 
 }  // namespace
 
-void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string& scenario_name) {
+void run_eval_workers(const EvalSpec& spec, EvalStore& store, const std::string& scenario_name, const std::string& world) {
   const int shards = std::max(1, spec.jobs);
   const std::vector<EvalTask> tasks = eval_tasks(spec);
   const TemporaryFolder scratch("fleetplay-eval");
@@ -84,7 +84,7 @@ void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string&
       const std::string how = code < 0 ? "was killed by a signal" : "exited with code " + std::to_string(code);
       std::fprintf(stderr, "fleetplay: worker %d/%d %s during episode %d of %s at %s; going on with the rest\n", i,
                    shards, how.c_str(), t.episode, t.policy.c_str(), t.demand.c_str());
-      store.add(EvalFailure{scenario_name, "sumo", t.demand, t.policy, t.episode, episode_seed(spec.seed, t.episode),
+      store.add(EvalFailure{scenario_name, world, t.demand, t.policy, t.episode, episode_seed(spec.seed, t.episode),
                             "the worker process running it " + how});
       if (first_unsettled(spec, store, i, shards) < 0) break;
       try {
@@ -92,7 +92,7 @@ void run_sumo_workers(const EvalSpec& spec, EvalStore& store, const std::string&
       } catch (const std::exception& e) {
         // The rest of this share cannot run: each of its episodes is a failure, not lost.
         for (long t; (t = first_unsettled(spec, store, i, shards)) >= 0;)
-          store.add(EvalFailure{scenario_name, "sumo", tasks[t].demand, tasks[t].policy, tasks[t].episode,
+          store.add(EvalFailure{scenario_name, world, tasks[t].demand, tasks[t].policy, tasks[t].episode,
                                 episode_seed(spec.seed, tasks[t].episode), e.what()});
         break;
       }

@@ -7,7 +7,7 @@
 #include "run/eval_failures.h"
 #include "run/eval_store.h"
 #include "run/evaluation.h"
-#include "run/scenario.h"
+#include "scenario/scenario.h"
 
 namespace fleetplay {
 

@@ -1,7 +1,7 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/policies.h"
+#include "app/registries.h"
 
 namespace fleetplay {
 namespace {
@@ -23,7 +23,28 @@ std::vector<std::string> split_nonempty(const std::string& s, char separator) {
 }
 
 std::string policy_help() {
-  return fleetplay_policies().help();
+  const WorldRegistry& worlds = fleetplay_worlds();
+  // A key a world gives another default says so: "default count; world sumo: queue".
+  std::string text = fleetplay_policies().help([&](const std::string&, const PolicyParamInfo& k) {
+    std::string note;
+    for (const WorldInfo& w : worlds.worlds()) {
+      const auto it = w.policy_defaults.find(k.key);
+      if (it != w.policy_defaults.end() && it->second != k.default_value) note += "; world " + w.name + ": " + it->second;
+    }
+    return note;
+  });
+  for (const WorldInfo& w : worlds.worlds())
+    for (const WorldDispatcher& d : w.dispatchers) text += "\n  " + d.name + " (world " + w.name + "): " + d.summary;
+  return text;
+}
+
+CLI::Option* add_world_option(CLI::App& cmd, std::string& world, const std::string& what) {
+  const WorldRegistry& worlds = fleetplay_worlds();
+  return cmd.add_option("--world", world, what + ":" + worlds.help())->check(CLI::IsMember(worlds.names()));
+}
+
+ScenarioConfig ScenarioOptions::load_for(const std::string& world) const {
+  return for_world(load(), fleetplay_worlds().get(world), fleetplay_policies());
 }
 
 void ScenarioOptions::add_to(CLI::App& cmd) {
@@ -37,7 +58,7 @@ void ScenarioOptions::add_to(CLI::App& cmd) {
 }
 
 ScenarioConfig ScenarioOptions::load() const {
-  ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config, fleetplay_policies());
+  ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config, fleetplay_vocabulary());
   if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
   if (taxis > 0) c.taxis = taxis;
   if (horizon > 0) c.horizon = horizon;

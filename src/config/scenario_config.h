@@ -8,8 +8,7 @@
 #include <vector>
 
 #include "graph/street_graph.h"
-#include "policy/core_policies.h"
-#include "run/scenario.h"
+#include "policy/policy_params.h"
 
 namespace fleetplay {
 
@@ -71,22 +70,25 @@ struct ScenarioConfig {
   PolicyParams params;
 };
 
-// Parses and validates a scenario file, policy names and parameters against `registry`;
-// throws InputError.
-ScenarioConfig load_scenario_config(const std::string& path, const PolicyRegistry& registry = core_policies());
-// The repository's data (configs/, nets/, models/): $FLEETPLAY_DATA_DIR, else the source tree
-// the program was built from.
-std::string data_dir();
+class PolicyRegistry;
+
+// The names a scenario file may use beside its own: the policies (their parameters too), the
+// worlds (run.world) and the worlds' own dispatchers ("sumo:greedyClosest", as policies).
+struct ConfigVocabulary {
+  const PolicyRegistry* policies = nullptr;
+  std::vector<std::string> worlds;
+  std::vector<std::string> dispatchers;
+};
+
+// Parses and validates a scenario file against `names`; throws InputError.
+ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabulary& names);
+// The scenario as a SUMO world runs it: the [sumo] table's epoch length, the horizon of the
+// same duration, its edge times, turns, signal delays and dropoff stop.
+ScenarioConfig apply_sumo_table(const ScenarioConfig& config);
 // The embedded default scenario (configs/default.toml of the data folder).
 std::string default_config_path();
-// Builds graph, planning model and demand levels; throws InputError.
-Scenario build_scenario(const ScenarioConfig& config);
-// The config as world `world` ("model" or "sumo") runs it: for "sumo" the epoch, the
-// horizon (same duration) and the edge times of the [sumo] table. Throws InputError.
-ScenarioConfig for_world(const ScenarioConfig& config, const std::string& world);
 // Applies "name.key=value" (e.g. "rollout.samples=200", "rollout.base=auction") checked
 // against `registry`; throws InputError.
-void apply_param_override(ScenarioConfig& config, const std::string& assignment,
-                          const PolicyRegistry& registry = core_policies());
+void apply_param_override(ScenarioConfig& config, const std::string& assignment, const PolicyRegistry& registry);
 
 }  // namespace fleetplay

@@ -7,9 +7,9 @@
 #include <set>
 #include <mutex>
 
-#include "config/scenario_config.h"
 #include "demand/demand_model.h"
 #include "learn/load_once.h"
+#include "util/data_dir.h"
 #include "learn/switching_policy.h"
 #include "policy/core_policies.h"
 #include "policy/greedy.h"
@@ -161,36 +161,75 @@ std::unique_ptr<Policy> make_gnn(const PolicyEnv& env, const std::string& model_
 
 }  // namespace
 
+namespace {
+
+// The GNN's own options (gnn, and online play's base policy).
+struct GnnOptions {
+  std::string model = "auto";
+  int batch = 32;
+  bool switching = true;  // change networks when switching.library is set
+};
+
+void declare_gnn_options(OptionTable<GnnOptions>& t) {
+  t.text("model", &GnnOptions::model,
+         "model directory (fleetplay train --out), a folder of them by level (DIR/LEVEL), or auto: "
+         "models/MAP-MTAXIS/LEVEL of the data folder");
+  t.integer("batch", &GnnOptions::batch, 1, 4096, "states per batched forward in a lookahead").hidden();
+  t.choice("switching", &GnnOptions::switching, {{"auto", true}, {"off", false}},
+           "auto: change networks by Wasserstein distance when switching.library is set (Sec. III-C); off: keep this "
+           "one (a fixed-network baseline beside the switching policy)");
+}
+
+const OptionTable<GnnOptions>& gnn_table() {
+  static const OptionTable<GnnOptions> t = [] {
+    OptionTable<GnnOptions> t{GnnOptions{}};
+    declare_gnn_options(t);
+    return t;
+  }();
+  return t;
+}
+
+// Online play: rollout's lookahead over the GNN (200 samples: its base is already rollout's
+// decision, approximated) and the GNN's own options.
+const OptionTable<RolloutOptions>& online_play_table() {
+  static const OptionTable<RolloutOptions> t = [] {
+    RolloutOptions preset;
+    preset.samples = 200;
+    preset.base = "gnn";
+    // Its 200 samples are noisier than rollout's 5000, and its base control is already
+    // rollout's, approximated: a candidate must beat it by a standard error.
+    preset.deviate_z = 1;
+    OptionTable<RolloutOptions> t = lookahead_options(preset);
+    t.integer_or("gnn_steps", &RolloutOptions::gnn_steps, "all", -1, 0, 1000,
+                 "lookahead steps the GNN decides; greedy decides the later ones (a GNN step costs hundreds of greedy "
+                 "ones). all: every step (the paper's); 3: as little wait at a quarter of the time (docs/decisions.md)");
+    return t;
+  }();
+  return t;
+}
+
+std::vector<PolicyParamInfo> concatenated(std::vector<PolicyParamInfo> a, const std::vector<PolicyParamInfo>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
 void register_learned_policies(PolicyRegistry& r) {
-  const PolicyParamInfo model = PolicyParamInfo::text(
-      "model", "auto", "model directory (fleetplay train --out), a folder of them by level (DIR/LEVEL), or auto: "
-      "models/MAP-MTAXIS/LEVEL of the data folder");
-  const PolicyParamInfo switching = PolicyParamInfo::choice(
-      "switching", "auto", {"auto", "off"},
-      "auto: change networks by Wasserstein distance when switching.library is set (Sec. III-C); off: keep this "
-      "one (a fixed-network baseline beside the switching policy)");
   r.add({"gnn", "graph-convolution approximation of one-agent-at-a-time rollout, trained offline (Sec. III-B)",
-         {model, PolicyParamInfo::number("batch", 32, 1, 4096, "states per batched forward in a lookahead"), switching},
-         true, ""},
+         gnn_table().params(), true},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
-          if (auto switching = make_switching_if_asked(env, "gnn")) return switching;
-          return make_gnn(env, env.params.text("gnn.model"), env.params.integer("gnn.batch"));
+          const GnnOptions o = gnn_table().read(env.params, "gnn");
+          if (auto switching = make_switching_if_asked(env, "gnn", o.switching)) return switching;
+          return make_gnn(env, o.model, o.batch);
         });
-  std::vector<PolicyParamInfo> online = lookahead_params(200, 10, kOnlinePlayAutoDeviateZ);
-  online.insert(online.begin(), model);
-  online.push_back(PolicyParamInfo::number("batch", 32, 1, 4096, "lookahead states per batched GNN forward"));
-  online.push_back(PolicyParamInfo::number_or(
-      "gnn_steps", "all", "all", 0, 1000,
-      "lookahead steps the GNN decides; greedy decides the later ones (a GNN step costs hundreds of greedy ones). "
-      "all: every step (the paper's); 3: as little wait at a quarter of the time, at high demand less than "
-      "rollout's at 0.8x rollout's time (BENCHMARKS.md, one-minute epochs)"));
-  online.push_back(switching);
   r.add({"online-play", "one-agent-at-a-time rollout with the GNN as its base policy (online play, Sec. III-A2)",
-         online, false, ""},
+         concatenated(online_play_table().params(), gnn_table().params()), false},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
-          if (auto switching = make_switching_if_asked(env, "online-play")) return switching;
-          BasePolicy base(make_gnn(env, env.params.text("online-play.model"), env.params.integer("online-play.batch")), "gnn");
-          return make_rollout(env, "online-play", base, kOnlinePlayAutoDeviateZ);
+          const GnnOptions o = gnn_table().read(env.params, "online-play");
+          if (auto switching = make_switching_if_asked(env, "online-play", o.switching)) return switching;
+          BasePolicy base(make_gnn(env, o.model, o.batch), "gnn");
+          return make_rollout(env, "online-play", base, online_play_table());
         });
   register_switching_policy(r);
 }

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "config/scenario_config.h"
+#include "policy/option_table.h"
 #include "demand/demand_model.h"
 #include "graph/street_graph.h"
 #include "learn/gnn_policy.h"
@@ -141,29 +141,73 @@ std::vector<std::vector<double>> hourly_eta(const std::string& path, const Stree
   return hourly;
 }
 
+// The switching policy's options as a user gives them (minutes, the radius formula's
+// constants); SwitchingOptions is what the rule runs on, in the library's epochs.
+struct SwitchingKeys {
+  std::string policy = "online-play";
+  std::string library = "auto";
+  int window_min = 30;
+  double q = 0.54, x = 5000;
+  LogBase log = LogBase::kTen;
+  double hold_min = 15, confirm_min = 2;
+  std::string initial = "auto";
+  std::string forecast = "none";
+  int lead_min = 15;
+  double clock_h = 0;
+};
+
+const OptionTable<SwitchingKeys>& switching_table() {
+  static const OptionTable<SwitchingKeys> t = [] {
+    using K = SwitchingKeys;
+    OptionTable<K> t{K{}};
+    t.choice("policy", &K::policy, {{"gnn", "gnn"}, {"online-play", "online-play"}}, "what decides with the active model");
+    t.text("library", &K::library,
+           "folder of trained models, one per representative demand (DIR/NAME/model.toml), or auto: models/MAP-MTAXIS "
+           "of the data folder");
+    t.integer("window_min", &K::window_min, 1, 100000, "minutes of arrivals the demand estimate counts (W)");
+    // The q-valid radius's constants (Sec. III-C): the paper's, kept to study the rule.
+    t.number("q", &K::q, 1e-6, 1 - 1e-6, "probability the q-valid radius holds the demand").hidden();
+    t.number("x", &K::x, 1, 1e12, "data points X of the radius formula").hidden();
+    t.choice("log", &K::log, {{"10", LogBase::kTen}, {"e", LogBase::kE}}, "log base of the radius formula").hidden();
+    t.number("hold_min", &K::hold_min, 0, 100000,
+             "minutes on a model after a switch before the next may come (against flapping)");
+    t.number("confirm_min", &K::confirm_min, 0, 100000,
+             "minutes the estimate must call for the same new model before it is switched to");
+    t.text("initial", &K::initial,
+           "the model of the first decision: a library model's name, or auto: the one of the planning demand (same "
+           "name, else nearest in requests per hour)");
+    t.text("forecast", &K::forecast,
+           "proactive switching: a demand file with a model per hour of the day (h00..h23) whose coming hours fill "
+           "the last lead_min minutes of the estimate's window; none: reactive");
+    t.integer("lead_min", &K::lead_min, 0, 100000, "with forecast: minutes the estimate reaches ahead");
+    t.number("clock_h", &K::clock_h, 0, 24,
+             "with forecast: the time of day at time 0, in hours (run --replay sets it from --replay-start)");
+    return t;
+  }();
+  return t;
+}
+
 std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& inner) {
-  const PolicyParams p = env.registry->with_defaults("switching", env.params);
+  const SwitchingKeys k = switching_table().read(env.params, "switching");
   SwitchingOptions o;
-  o.policy = inner.empty() ? p.text("switching.policy") : inner;
-  o.rule.window_epochs = p.integer("switching.window_min");
-  o.q = p.number("switching.q");
-  o.data_points = p.number("switching.x");
-  o.log_base = parse_log_base(p.text("switching.log"));
-  o.rule.confirm_epochs = p.number("switching.confirm_min");
-  o.rule.hold_epochs = p.number("switching.hold_min");
-  o.initial = p.text("switching.initial");
-  const std::string forecast = p.text("switching.forecast");
-  if (forecast != "none") {
-    o.hourly_eta = hourly_eta(forecast, env.model->graph());
-    o.clock_s = p.number("switching.clock_h") * 3600.0;
-    o.lead_epochs = p.integer("switching.lead_min");
+  o.policy = inner.empty() ? k.policy : inner;
+  o.rule.window_epochs = k.window_min;
+  o.q = k.q;
+  o.data_points = k.x;
+  o.log_base = k.log;
+  o.rule.confirm_epochs = k.confirm_min;
+  o.rule.hold_epochs = k.hold_min;
+  o.initial = k.initial;
+  if (k.forecast != "none") {
+    o.hourly_eta = hourly_eta(k.forecast, env.model->graph());
+    o.clock_s = k.clock_h * 3600.0;
+    o.lead_epochs = k.lead_min;
     if (o.lead_epochs >= o.rule.window_epochs)
       throw InputError("switching.lead_min (" + std::to_string(o.lead_epochs) + ") must be shorter than switching.window_min (" +
                        std::to_string(o.rule.window_epochs) + "): the estimate must see some arrivals");
   }
-  const std::string value = p.text("switching.library");
-  const std::string dir = value == "auto" ? default_model_library(env.model->graph(), env.agents) : value;
-  if (value == "auto" && !std::filesystem::is_directory(dir))
+  const std::string dir = k.library == "auto" ? default_model_library(env.model->graph(), env.agents) : k.library;
+  if (k.library == "auto" && !std::filesystem::is_directory(dir))
     throw InputError("switching.library=auto: no model library for map " + map_name(env.model->graph()) + " with " +
                      std::to_string(env.agents) + " taxis (looked in " + dir +
                      "); build one (tools/build_model_library.sh CONFIG K STATES DIR) and pass --param "
@@ -184,8 +228,8 @@ std::unique_ptr<Policy> make_switching(const PolicyEnv& env, const std::string& 
 
 }  // namespace
 
-std::unique_ptr<Policy> make_switching_if_asked(const PolicyEnv& env, const std::string& inner) {
-  if (!env.params.has("switching.library") || env.params.text(inner + ".switching") == "off") return nullptr;
+std::unique_ptr<Policy> make_switching_if_asked(const PolicyEnv& env, const std::string& inner, bool allowed) {
+  if (!env.params.has("switching.library") || !allowed) return nullptr;
   return make_switching(env, inner);
 }
 
@@ -194,27 +238,7 @@ void register_switching_policy(PolicyRegistry& r) {
          "gnn or online play that changes its network to the library model nearest to the current demand when the "
          "demand leaves the active model's Wasserstein ambiguity set (Sec. III-C); also --policy gnn/online-play "
          "with switching.library set",
-         {PolicyParamInfo::choice("policy", "online-play", {"gnn", "online-play"}, "what decides with the active model"),
-          PolicyParamInfo::text("library", "auto",
-                                "folder of trained models, one per representative demand (DIR/NAME/model.toml), or "
-                                "auto: models/MAP-MTAXIS of the data folder"),
-          PolicyParamInfo::number("window_min", 30, 1, 100000, "minutes of arrivals the demand estimate counts (W)"),
-          PolicyParamInfo::number("q", 0.54, 1e-6, 1 - 1e-6, "probability the q-valid radius holds the demand"),
-          PolicyParamInfo::number("x", 5000, 1, 1e12, "data points X of the radius formula"),
-          PolicyParamInfo::choice("log", "10", {"10", "e"}, "log base of the radius formula"),
-          PolicyParamInfo::number("hold_min", 15, 0, 100000,
-                                  "minutes on a model after a switch before the next may come (against flapping)"),
-          PolicyParamInfo::number("confirm_min", 2, 0, 100000,
-                                  "minutes the estimate must call for the same new model before it is switched to"),
-          PolicyParamInfo::text("initial", "auto",
-                                "the model of the first decision: a library model's name, or auto: the one of the "
-                                "planning demand (same name, else nearest in requests per hour)"),
-          PolicyParamInfo::text("forecast", "none",
-                                "proactive switching: a demand file with a model per hour of the day (h00..h23) whose "
-                                "coming hours fill the last lead_min minutes of the estimate's window; none: reactive"),
-          PolicyParamInfo::number("lead_min", 15, 0, 100000, "with forecast: minutes the estimate reaches ahead"),
-          PolicyParamInfo::number("clock_h", 0, 0, 24, "with forecast: the time of day at time 0, in hours (run --replay sets it from --replay-start)")},
-         false, ""},
+         switching_table().params(), false},
         [](const PolicyEnv& env) { return make_switching(env, ""); });
 }
 

@@ -60,7 +60,7 @@ class SwitchingPolicy : public Policy {
 // switching.library is set.
 void register_switching_policy(PolicyRegistry& registry);
 // For the gnn and online-play factories: the switching policy over `inner` when the user set
-// switching.library and not INNER.switching=off, else nullptr.
-std::unique_ptr<Policy> make_switching_if_asked(const PolicyEnv& env, const std::string& inner);
+// switching.library and `allowed` (not INNER.switching=off), else nullptr.
+std::unique_ptr<Policy> make_switching_if_asked(const PolicyEnv& env, const std::string& inner, bool allowed);
 
 }  // namespace fleetplay

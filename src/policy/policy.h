@@ -69,10 +69,6 @@ class Policy {
   // How many states decide_batch serves best at once (1: no gain from batching).
   virtual int preferred_batch() const { return 1; }
 
-  // Non-empty for a policy that hands dispatching to the simulator's own dispatcher (SUMO's
-  // "greedyClosest", ...): the world then runs that and never asks decide().
-  virtual std::string delegated_dispatcher() const { return {}; }
-
  private:
   Controls batch_controls_;
 };

@@ -1,13 +1,15 @@
 #include "policy/policy_params.h"
 
+#include "policy/option_table.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
 namespace fleetplay {
-namespace {
-std::string format_number(double v) {
+
+std::string format_param_number(double v) {
   char buf[32];
   if (v == std::floor(v) && std::fabs(v) < 1e15) {  // whole numbers as written: 5000, not 5e+03
     std::snprintf(buf, sizeof buf, "%.0f", v);
@@ -23,6 +25,9 @@ std::string format_number(double v) {
   return buf;
 }
 
+namespace {
+
+std::string format_number(double v) { return format_param_number(v); }
 
 PolicyParamInfo declared(std::string key, ParamKind kind, std::string default_value, std::string help) {
   PolicyParamInfo p;

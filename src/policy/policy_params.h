@@ -1,8 +1,8 @@
 #pragma once
 // Named parameters of policies ("rollout.samples" = 5000, "rollout.base" = "auction"), from
 // the config file and the command line, as text. Each policy declares its keys with a kind
-// (PolicyParamInfo); the registry checks values against them and fills in the defaults, so a
-// policy reads every declared key and never guesses a fallback.
+// (PolicyParamInfo, made by an OptionTable); the registry checks values against them and
+// fills in the defaults, so a policy reads every declared key and never guesses a fallback.
 #include <map>
 #include <string>
 #include <vector>
@@ -23,6 +23,8 @@ struct PolicyParamInfo {
   double min_value = 0, max_value = 0;  // kNumber
   std::vector<std::string> choices;     // kChoice; kNumber: words it takes beside numbers
   std::string help;
+  // Accepted and checked, but not in --help: speed-only, or kept to reproduce older tables.
+  bool hidden = false;
 
   static PolicyParamInfo number(std::string key, double default_value, double min_value, double max_value,
                                 std::string help);

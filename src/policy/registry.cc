@@ -19,17 +19,15 @@ const PolicyInfo* PolicyRegistry::find(const std::string& name) const {
   return nullptr;
 }
 
-void PolicyRegistry::check(const std::vector<std::string>& names, const std::string& world) const {
-  for (const auto& name : names) {
-    const PolicyInfo* info = find(name);
-    if (!info) {
-      std::string known;
-      for (const auto& p : infos_) known += (known.empty() ? "" : ", ") + p.name;
-      throw InputError("unknown policy '" + name + "' (known: " + known + ")");
-    }
-    if (!world.empty() && !info->world.empty() && info->world != world)
-      throw InputError("policy '" + name + "' runs only in world " + info->world + ", not in world " + world);
-  }
+void PolicyRegistry::check(const std::vector<std::string>& names) const {
+  for (const auto& name : names)
+    if (!find(name)) throw InputError("unknown policy '" + name + "' (known: " + this->names() + ")");
+}
+
+std::string PolicyRegistry::names() const {
+  std::string known;
+  for (const auto& p : infos_) known += (known.empty() ? "" : ", ") + p.name;
+  return known;
 }
 
 void PolicyRegistry::check_param(const std::string& policy, const std::string& key, const std::string& value,
@@ -97,12 +95,14 @@ PolicyParams PolicyRegistry::with_defaults(const std::string& name, PolicyParams
   return params;
 }
 
-std::string PolicyRegistry::help() const {
+std::string PolicyRegistry::help(const ParamNote& note) const {
   std::string text;
   for (const auto& p : infos_) {
     text += "\n  " + p.name + ": " + p.summary;
     for (const auto& k : p.params)
-      text += "\n      " + p.name + "." + k.key + " (" + k.expected() + ", default " + k.default_value + "): " + k.help;
+      if (!k.hidden)
+        text += "\n      " + p.name + "." + k.key + " (" + k.expected() + ", default " + k.default_value +
+                (note ? note(p.name, k) : std::string()) + "): " + k.help;
   }
   return text;
 }

@@ -17,7 +17,6 @@ struct PolicyInfo {
   std::string summary;
   std::vector<PolicyParamInfo> params;
   bool base_capable = false;  // deterministic and clonable: usable as rollout.base
-  std::string world;          // "" = every world; else the only world it runs in
 };
 
 class PolicyRegistry {
@@ -28,9 +27,10 @@ class PolicyRegistry {
   void add(PolicyInfo info, Factory make);
   const std::vector<PolicyInfo>& policies() const { return infos_; }
   const PolicyInfo* find(const std::string& name) const;
-  // Throws InputError naming the known policies for an unknown name, or the world a
-  // policy needs when `world` is given and it does not run there.
-  void check(const std::vector<std::string>& names, const std::string& world = "") const;
+  // Throws InputError naming the known policies for an unknown name.
+  void check(const std::vector<std::string>& names) const;
+  // The registered names, comma-separated (for messages).
+  std::string names() const;
   // Builds `name` with `env`; the declared parameters the caller did not set get their
   // defaults, and every set value is checked (InputError). env.registry is set to this.
   std::unique_ptr<Policy> make(const std::string& name, const PolicyEnv& env) const;
@@ -41,8 +41,10 @@ class PolicyRegistry {
   // ("FILE:LINE" or "--param") in front.
   void check_param(const std::string& policy, const std::string& key, const std::string& value,
                    const std::string& where) const;
-  // "name: summary" lines with their parameters, for --help.
-  std::string help() const;
+  // "name: summary" lines with their parameters (not the hidden ones), for --help; `note`
+  // may add to a parameter's default (e.g. "; world sumo: queue").
+  using ParamNote = std::function<std::string(const std::string& policy, const PolicyParamInfo& param)>;
+  std::string help(const ParamNote& note = nullptr) const;
 
  private:
   std::vector<PolicyInfo> infos_;

@@ -71,15 +71,17 @@ std::vector<EvalTask> eval_tasks(const EvalSpec& spec) {
   return tasks;
 }
 
-EpisodeRunner episode_runner(const Scenario& scenario, const PolicyRegistry& registry, WorldFactory make_world) {
-  return [&scenario, &registry, make_world](const std::string& demand, const std::string& policy, uint64_t seed,
-                                            int threads) {
+EpisodeRunner episode_runner(const Scenario& scenario, const ScenarioConfig& config, const PolicyRegistry& registry,
+                             const WorldInfo& world, const WorldSettings& settings) {
+  return [&scenario, &config, &registry, &world, settings](const std::string& demand, const std::string& policy,
+                                                           uint64_t seed, int threads) {
     const DemandSchedule schedule = parse_demand_schedule(demand, scenario);
-    const std::unique_ptr<World> world = make_world();
-    const std::unique_ptr<Policy> p = registry.make(policy, policy_env(scenario, *world, schedule.first(), threads));
+    Controller c = make_controller(world, registry, policy, scenario, config, settings, [&](const World& w) {
+      return policy_env(scenario, w, schedule.first(), threads);
+    });
     EpisodeOptions options;
     options.seed = seed;
-    return run_episode(*world, *p, draw_episode(scenario, schedule, seed), options);
+    return run_episode(*c.world, *c.policy, draw_episode(scenario, schedule, seed), options);
   };
 }
 
@@ -164,11 +166,13 @@ EvalOutcome run_evaluation(const std::string& scenario_name, const std::string& 
 std::vector<ResultRow> run_model_evaluation(const Scenario& scenario, const EvalSpec& spec,
                                             const PolicyRegistry* registry) {
   const PolicyRegistry& r = registry ? *registry : core_policies();
-  r.check(spec.policies, "model");
+  r.check(spec.policies);
   for (const auto& d : spec.demands) scenario.demand(d);  // unknown level: fail before work
   EvalExecution execution;
   execution.threads = spec.jobs;
-  const EpisodeRunner runner = episode_runner(scenario, r, [&scenario] { return std::make_unique<ModelWorld>(scenario); });
+  static const WorldInfo model = model_world_info();
+  const ScenarioConfig config;  // the model world reads none of it
+  const EpisodeRunner runner = episode_runner(scenario, config, r, model, WorldSettings());
   EvalOutcome outcome = run_evaluation(scenario.name, "model", spec, runner, execution);
   if (!outcome.failures.empty())
     throw std::runtime_error("episode " + std::to_string(outcome.failures[0].episode) + " of " +

@@ -12,7 +12,7 @@
 
 #include "run/episode.h"
 #include "run/eval_failures.h"
-#include "run/scenario.h"
+#include "scenario/scenario.h"
 
 namespace fleetplay {
 
@@ -38,14 +38,17 @@ struct EvalSpec {
 uint64_t episode_seed(uint64_t seed, int episode);
 
 class PolicyRegistry;
-class World;
+struct ScenarioConfig;
+struct WorldInfo;
+struct WorldSettings;
 // One episode of some world: (demand level, policy, seed, thread budget) -> result.
 using EpisodeRunner = std::function<EpisodeResult(const std::string& demand, const std::string& policy,
                                                   uint64_t seed, int threads)>;
-// A fresh world for one episode.
-using WorldFactory = std::function<std::unique_ptr<World>()>;
-// Episodes of `scenario` in the worlds `make_world` builds, policies from `registry`.
-EpisodeRunner episode_runner(const Scenario& scenario, const PolicyRegistry& registry, WorldFactory make_world);
+// Episodes of `scenario` in `world` (a fresh one each, built from `config` and `settings`),
+// policies from `registry` or the world's own dispatchers. Holds references to all but
+// `settings`.
+EpisodeRunner episode_runner(const Scenario& scenario, const ScenarioConfig& config, const PolicyRegistry& registry,
+                             const WorldInfo& world, const WorldSettings& settings);
 
 struct EvalTask {
   std::string demand, policy;

@@ -6,9 +6,17 @@
 
 namespace fleetplay {
 
-void World::delegate_dispatch(const std::string& algorithm) {
-  throw InputError("world " + name() + " has no dispatcher of its own ('" + algorithm + "' needs world sumo)");
+WorldInfo model_world_info() {
+  WorldInfo w;
+  w.name = "model";
+  w.summary = "the paper's DP is the world (Sec. II-D): waits counted in epochs, exactly; the paper's tables";
+  w.make = [](const Scenario& scenario, const ScenarioConfig&, const WorldSettings&) -> std::unique_ptr<World> {
+    return std::make_unique<ModelWorld>(scenario);
+  };
+  return w;
 }
+
+void register_model_world(WorldRegistry& registry) { registry.add(model_world_info()); }
 
 void ModelWorld::reset(const EpisodeDraw& draw, uint64_t /*seed*/) {
   draw_ = &draw;

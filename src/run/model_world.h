@@ -2,6 +2,7 @@
 // World "model": the paper's DP is the world (Sec. II-D). Waits are counted in epochs by the
 // stage cost, exactly.
 #include "run/world.h"
+#include "run/world_registry.h"
 
 namespace fleetplay {
 
@@ -30,5 +31,9 @@ class ModelWorld : public World {
   int requests_ = 0, illegal_ = 0;
   int64_t total_wait_epochs_ = 0;
 };
+
+// World "model", the paper's tables' world: thread-safe, no simulator, the scenario as it is.
+WorldInfo model_world_info();
+void register_model_world(WorldRegistry& registry);
 
 }  // namespace fleetplay

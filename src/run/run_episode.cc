@@ -29,8 +29,6 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
   const int horizon = static_cast<int>(draw.arrivals.size());
-  const std::string delegated = policy.delegated_dispatcher();
-  if (!delegated.empty()) world.delegate_dispatch(delegated);
   Rng policy_rng(mix_seed(options.seed, 0x706f6c696379ull));  // "policy"
   double decision_ms_total = 0, decision_ms_max = 0;
   int decisions = 0;
@@ -38,24 +36,21 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
     r.decision_ms_mean = decisions ? decision_ms_total / decisions : 0;
     r.decision_ms_max = decision_ms_max;
     r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    if (delegated.empty()) {
-      r.switches = policy.switches();
-      r.policy_fallbacks = policy.fallbacks();
-    }
+    r.switches = policy.switches();
+    r.policy_fallbacks = policy.fallbacks();
     return r;
   };
   Progress progress("episode", horizon, options.progress);
   try {
     world.reset(draw, options.seed);
-    if (delegated.empty()) {
-      policy.begin_episode(initial_state(draw.taxi_nodes));
-      if (policy.wants_foresight()) policy.set_foresight({draw.arrivals});
-    }
+    policy.begin_episode(initial_state(draw.taxi_nodes));
+    if (policy.wants_foresight()) policy.set_foresight({draw.arrivals});
     Controls controls;
     for (int k = 0; k < horizon; ++k) {
       throw_if_interrupted();
-      if (delegated.empty()) {
-        const State& state = world.observe();
+      const State& state = world.observe();
+      // A world that shows no taxi (one that dispatches its own) asks no decision.
+      if (!state.agents.empty()) {
         const auto t0 = Clock::now();
         policy.decide(state, policy_rng, controls);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -67,7 +62,7 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
         world.apply(controls);
       }
       const std::vector<Request>& entered = world.advance();
-      if (delegated.empty()) policy.observe_arrivals(k, entered);
+      policy.observe_arrivals(k, entered);
       for (EpisodeObserver* o : options.observers) o->on_arrivals(k, entered);
       progress.tick();
     }

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "config/sumocfg.h"
+#include "sumo_files/sumocfg.h"
 #include "run/ride_edges.h"
 #include "util/input_error.h"
 

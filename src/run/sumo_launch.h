@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "run/scenario.h"
+#include "scenario/scenario.h"
 #include "run/sumo_world.h"
 #include "sumo/sumo_bridge.h"
 

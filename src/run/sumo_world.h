@@ -11,17 +11,18 @@
 //      SUMO's own dispatcher would have seen them in that step too.
 // Requests and taxi starts come from the same episode draw as in the model world. A
 // request waits from its injection until SUMO reports it boarded (tripinfo), or until the
-// horizon. With SUMO's own dispatcher (the "sumo:NAME" policies, delegate_dispatch) the
-// controller only injects the requests: the baseline a SUMO user already has.
+// horizon. With SUMO's own dispatcher (SumoWorldOptions::dispatcher; runs name it
+// "sumo:greedyClosest", ...) the controller only injects the requests and shows the policy
+// no taxi: the baseline a SUMO user already has.
 #include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "config/scenario_config.h"
-#include "policy/registry.h"
 #include "run/sumo_request.h"
 #include "run/world.h"
+#include "run/world_registry.h"
 #include "util/temporary_folder.h"
 
 namespace fleetplay {
@@ -31,6 +32,7 @@ struct TaxiSnapshot;
 
 struct SumoWorldOptions {
   std::string bridge = "libsumo";  // or "traci"
+  std::string dispatcher = "traci";  // SUMO's dispatch algorithm; "traci": fleetplay's policy
   bool gui = false;                // sumo-gui through TraCI
   int gui_delay_ms = 50;           // per simulated second: 20x real time
   bool gui_quit = false;           // close sumo-gui at the end (else it stays open until closed)
@@ -52,8 +54,8 @@ struct SumoWorldOptions {
 // The options a scenario's [sumo] table sets (bridge, configuration, taxi type).
 SumoWorldOptions sumo_world_options(const ScenarioConfig& config);
 
-// SUMO's own dispatch algorithms as policies "sumo:greedyClosest", ... (world sumo only).
-void register_sumo_dispatchers(PolicyRegistry& registry);
+// World "sumo", with SUMO's own dispatch algorithms as "sumo:greedyClosest", ...
+void register_sumo_world(WorldRegistry& registry);
 
 class SumoWorld : public World {
  public:
@@ -62,7 +64,6 @@ class SumoWorld : public World {
   ~SumoWorld() override;
   std::string name() const override { return "sumo"; }
   const PlanningModel& planning_model() const override { return live_model_ ? *live_model_ : *scenario_->model; }
-  void delegate_dispatch(const std::string& algorithm) override { dispatcher_ = algorithm; }
   void reset(const EpisodeDraw& draw, uint64_t seed) override;
   const State& observe() override;
   void apply(const Controls& controls) override;
@@ -71,7 +72,7 @@ class SumoWorld : public World {
 
  private:
   const StreetGraph& graph() const { return planning_model().graph(); }
-  bool delegated() const { return dispatcher_ != "traci"; }
+  bool delegated() const { return options_.dispatcher != "traci"; }
   double now_s() const;    // SUMO's time at this epoch's decision (decision_time_s)
   void sync_epoch();       // edge times, reservations and teleports, once per epoch
   void read_taxis();       // (a)
@@ -88,7 +89,6 @@ class SumoWorld : public World {
 
   const Scenario* scenario_;
   SumoWorldOptions options_;
-  std::string dispatcher_ = "traci";  // SUMO's dispatch algorithm; "traci" = ours
   std::unique_ptr<StreetGraph> live_graph_;
   std::unique_ptr<PlanningModel> live_model_;
   std::unique_ptr<SumoBridge> sumo_;

@@ -9,7 +9,7 @@
 
 #include "model/state.h"
 #include "policy/policy.h"
-#include "run/scenario.h"
+#include "scenario/scenario.h"
 #include "util/rng.h"
 
 namespace fleetplay {

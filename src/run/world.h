@@ -1,6 +1,7 @@
 #pragma once
 // What moves the taxis: the planning model itself ("model", ModelWorld) or SUMO ("sumo",
-// SumoWorld). run_episode drives either the same way, one epoch at a time:
+// SumoWorld); run/world_registry.h has them by name. run_episode drives every world the same
+// way, one epoch at a time:
 //   reset(draw) -> [ observe() -> policy decides -> apply(controls) -> advance() ] x N -> finish()
 #include <cstdint>
 #include <string>
@@ -17,13 +18,11 @@ class World {
   virtual std::string name() const = 0;
   // The planning model policies plan on (SUMO's may follow its current travel times).
   virtual const PlanningModel& planning_model() const = 0;
-  // Hands dispatching to the simulator's own dispatcher `algorithm` for the next episode;
-  // a world without one throws InputError.
-  virtual void delegate_dispatch(const std::string& algorithm);
   // Starts an episode at time 0 with the draw's taxis; its requests enter epoch by epoch.
   // `seed` seeds the world's own randomness (SUMO's).
   virtual void reset(const EpisodeDraw& draw, uint64_t seed) = 0;
-  // The planning state x_k of the current epoch.
+  // The planning state x_k of the current epoch: the taxis the controller dispatches (none
+  // when the world runs its own dispatcher) and the requests waiting for them.
   virtual const State& observe() = 0;
   // Applies the controls of the taxis available in the state last observed.
   virtual void apply(const Controls& controls) = 0;

@@ -1,4 +1,4 @@
-#include "run/scenario.h"
+#include "scenario/scenario.h"
 
 #include "util/input_error.h"
 

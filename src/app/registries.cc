@@ -1,37 +1,70 @@
-#include "app/policies.h"
+#include "app/registries.h"
 
 #include <set>
 
 #include "learn/gnn_policy.h"
 #include "policy/core_policies.h"
 #include "run/model_world.h"
+#include "run/sumo_world.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
+namespace {
+
+const char kSwitching[] = "switching";
+
+// Whether `policy` switches networks when switching.* is set: the switching policy, or one
+// that declares a `switching` option not set to off.
+bool switches(const PolicyRegistry& registry, const PolicyParams& params, const std::string& policy) {
+  if (policy == kSwitching) return true;
+  const PolicyInfo* info = registry.find(policy);
+  if (!info) return false;
+  for (const PolicyParamInfo& k : info->params)
+    if (k.key == kSwitching) {
+      const std::string key = policy + "." + kSwitching;
+      return (params.has(key) ? params.text(key) : k.default_value) != "off";
+    }
+  return false;
+}
+
+}  // namespace
 
 const PolicyRegistry& fleetplay_policies() {
   static const PolicyRegistry registry = [] {
     PolicyRegistry r;
     register_core_policies(r);
-    register_sumo_dispatchers(r);
     register_learned_policies(r);
     return r;
   }();
   return registry;
 }
 
+const WorldRegistry& fleetplay_worlds() {
+  static const WorldRegistry registry = [] {
+    WorldRegistry r;
+    register_model_world(r);
+    register_sumo_world(r);
+    return r;
+  }();
+  return registry;
+}
+
+ConfigVocabulary fleetplay_vocabulary() {
+  return {&fleetplay_policies(), fleetplay_worlds().names(), fleetplay_worlds().dispatcher_names()};
+}
+
 void refuse_unused_switching_params(const PolicyParams& params, const std::vector<std::string>& policies) {
   std::string key;
   for (const auto& [k, v] : params.values)
-    if (k.rfind("switching.", 0) == 0) key = k;
+    if (k.rfind(std::string(kSwitching) + ".", 0) == 0) key = k;
   if (key.empty()) return;
-  for (const auto& p : policies) {
-    const bool off = params.has(p + ".switching") && params.text(p + ".switching") == "off";
-    if (p == "switching" || ((p == "gnn" || p == "online-play") && !off)) return;
-  }
-  std::string list;
+  for (const auto& p : policies)
+    if (switches(fleetplay_policies(), params, p)) return;
+  std::string list, switchable;
   for (const auto& p : policies) list += (list.empty() ? "" : ", ") + p;
-  throw InputError(key + " switches the network of gnn, online-play or switching; " + list +
+  for (const PolicyInfo& p : fleetplay_policies().policies())
+    if (switches(fleetplay_policies(), PolicyParams(), p.name)) switchable += (switchable.empty() ? "" : ", ") + p.name;
+  throw InputError(key + " switches the network of " + switchable + "; " + list +
                    " would ignore it (choose one of those policies, or drop the parameter)");
 }
 
@@ -52,17 +85,11 @@ void refuse_unused_params(const std::vector<std::string>& assignments, const Pol
   }
   for (const std::string& a : assignments) {
     const std::string policy = a.substr(0, a.find('.'));
-    if (policy == "switching" || used.count(policy)) continue;  // switching.*: refuse_unused_switching_params
+    if (policy == kSwitching || used.count(policy)) continue;  // switching.*: refuse_unused_switching_params
     std::string list;
     for (const auto& p : used) list += (list.empty() ? "" : ", ") + p;
     throw InputError("--param " + a + ": the run uses " + list + ", not " + policy + ", so it would do nothing");
   }
-}
-
-std::unique_ptr<World> make_world(const std::string& name, const Scenario& scenario, const SumoWorldOptions& sumo) {
-  if (name == "model") return std::make_unique<ModelWorld>(scenario);
-  if (name == "sumo") return std::make_unique<SumoWorld>(scenario, sumo);
-  throw InputError("unknown world '" + name + "' (expected model or sumo)");
 }
 
 }  // namespace fleetplay

@@ -1,4 +1,4 @@
-#include "config/sumocfg.h"
+#include "sumo_files/sumocfg.h"
 
 #include <pugixml.hpp>
 

@@ -1,0 +1,56 @@
+#pragma once
+// The options of every rollout-type policy (rollout, rollout-ce, online-play), each declared
+// once (OptionTable): a key is the name of its field here.
+#include <map>
+#include <string>
+
+#include "policy/option_table.h"
+
+namespace fleetplay {
+
+// The futures each candidate is scored on: independent draws of the demand model, or its
+// expected arrivals in every sample (certainty equivalence, Sec. IV-H).
+enum class Futures { kStochastic, kCertaintyEquivalent };
+// The cost charged where the lookahead is truncated (policy/truncation_cost.h).
+enum class TerminalCost { kCount, kQueue };
+// Which free taxis rollout may stop: any (the paper's), or only those the base policy stops.
+enum class Stops { kAny, kBase };
+
+struct RolloutOptions {
+  int samples = 5000;        // Monte-Carlo trajectories per candidate control
+  int lookahead = 10;        // t, base-policy steps after the first
+  double lookahead_s = 240;  // ... and at least this many seconds ahead
+  int threads = 0;           // per decision; 0: the evaluation's share of the cores
+  std::string base = "greedy";
+  Futures futures = Futures::kStochastic;
+  TerminalCost terminal = TerminalCost::kCount;
+  double deviate_z = 0;      // > 0: the significance gate (policy/significance_gate.h)
+  Stops stops = Stops::kAny;
+  int gnn_steps = -1;        // online play: steps the GNN decides before greedy; -1: all
+
+  // The lookahead's base-policy steps over epochs of `epoch_s`: t, or more to reach lookahead_s.
+  int steps_for(double epoch_s) const;
+};
+
+// samples, lookahead, lookahead_s, threads, terminal, deviate_z, stops with `preset`'s
+// defaults: the keys of every rollout-type policy.
+OptionTable<RolloutOptions> lookahead_options(const RolloutOptions& preset);
+// Those, base and futures: rollout's and rollout-ce's.
+OptionTable<RolloutOptions> rollout_option_table(const RolloutOptions& preset);
+
+// The lookahead regime of SUMO's 8-s epochs, which the SUMO worlds give as their defaults of
+// these keys (the declared defaults are the paper's one-minute regime). Their 30 steps reach
+// 240 s ahead where the paper's t = 10 reached 11 minutes:
+//  terminal = queue: |r| is blind to a request no taxi reaches within the lookahead, so far
+//    requests were left waiting; the queue charges each its time to the taxi free first.
+//  deviate_z = 2: most candidates' true differences are within the noise, and the plain argmin
+//    redirected idle taxis for nothing (the winner's curse).
+//  stops = base: a stop in SUMO is a parking manoeuvre and a merge the plan does not charge.
+//  futures = stochastic: certainty equivalence put the few requests of a short lookahead at
+//    the same junctions in every sample and decision, and steered idle taxis to them.
+// docs/decisions.md has the measurements.
+const std::map<std::string, std::string>& short_epoch_lookahead_defaults();
+
+const char* terminal_cost_name(TerminalCost cost);
+
+}  // namespace fleetplay

@@ -1,0 +1,30 @@
+#pragma once
+// The cost rollout charges where its lookahead is truncated.
+//  count: the paper's |r|, each outstanding request waits one more epoch.
+//  queue: that, plus each outstanding request's wait for a taxi: oldest first, each by the
+//    taxi free to reach it first (after its trip or street, then the shortest path), that taxi
+//    then busy with the boarding and the trip. |r| is blind to a request no taxi reaches
+//    within the lookahead; the queue sees it, and when requests outnumber the free taxis the
+//    later ones wait for a trip to end instead of all counting on the same nearest taxi.
+#include <cstdint>
+#include <vector>
+
+#include "model/planning_model.h"
+#include "policy/rollout_options.h"
+
+namespace fleetplay {
+
+class TruncationCost {
+ public:
+  TruncationCost() = default;
+  TruncationCost(const PlanningModel& model, TerminalCost kind) : model_(&model), kind_(kind) {}
+  // In epochs of wait; allocation-free once its buffers have grown to the fleet.
+  int64_t operator()(const State& st);
+
+ private:
+  const PlanningModel* model_ = nullptr;
+  TerminalCost kind_ = TerminalCost::kCount;
+  std::vector<int32_t> free_at_, free_node_;  // when and where each taxi is next free
+};
+
+}  // namespace fleetplay
