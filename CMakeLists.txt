@@ -57,6 +57,8 @@ add_library(fleetplay_core STATIC
   src/graph/strongly_connected.cc
   src/graph/turn_graph.cc
   src/graph/street_graph.cc
+  src/graph/street_graph_paths.cc
+  src/graph/nearest_node_index.cc
   src/graph/projection.cc
   src/graph/map_import.cc
   src/demand/categorical.cc
@@ -124,7 +126,9 @@ target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlp
 # No torch: the lookahead calls the networks from here.
 add_library(fleetplay_learn_core STATIC
   src/learn/gnn_features.cc
+  src/learn/gcn_adjacency.cc
   src/learn/gnn_network.cc
+  src/learn/gnn_network_io.cc
   src/learn/nonzero_inputs.cc
   src/learn/gnn_model.cc
   src/learn/gnn_policy.cc
@@ -163,6 +167,7 @@ target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO
 # The co-simulation controller: the planning core driven by SUMO through the bridge.
 add_library(fleetplay_cosim STATIC
   src/run/sumo_world.cc
+  src/run/sumo_world_info.cc
   src/run/sumo_launch.cc
   src/run/sumo_request.cc
 )

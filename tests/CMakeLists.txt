@@ -19,6 +19,14 @@ else()
 endif()
 set(FLEETPLAY_TEST_ENV "SUMO_HOME=/usr/share/sumo")
 
+# What the compiler cannot check: the layers of src/, file sizes, the documents sources name.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Structure.LayersFileSizesAndReferences
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_structure.py ${CMAKE_SOURCE_DIR})
+# The check fails on a repository that breaks a rule (a copy with a lower layer including a higher one).
+add_test(NAME Structure.ACheckThatCanFail
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_structure.py --self-test)
+
 # Planning-core tests: no SUMO, no torch, fast to start.
 add_executable(core_tests
   test_support.cc

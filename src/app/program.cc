@@ -19,18 +19,16 @@ int fleetplay_main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   bool version = false;
   app.add_flag("--version", version, "print the versions of fleetplay, SUMO and libtorch");
-  const Command run = add_run_command(app);
-  const Command eval = add_eval_command(app);
-  const Command graph = add_graph_command(app);
-  const Command import_map = add_import_map_command(app);
-  const Command import_trips = add_import_trips_command(app);
-  const Command demand = add_demand_command(app);
-  const Command check_routes = add_check_routes_command(app);
-  const Command gen_data = add_gen_data_command(app);
-  const Command train = add_train_command(app);
-  const Command models = add_models_command(app);
-  const Command report = add_report_command(app);
-  const Command sweep = add_sweep_command(app);
+  // Every subcommand: `fleetplay --help` lists them in this order; without one, run.
+  const std::vector<Command (*)(CLI::App&)> commands = {
+      add_run_command,    add_eval_command,       add_graph_command,  add_import_map_command,
+      add_import_trips_command, add_demand_command, add_check_routes_command, add_gen_data_command,
+      add_train_command,  add_models_command,     add_report_command, add_sweep_command};
+  std::vector<std::pair<CLI::App*, Command>> subcommands;
+  for (auto add : commands) {
+    Command command = add(app);
+    subcommands.emplace_back(app.get_subcommands([](CLI::App*) { return true; }).back(), std::move(command));
+  }
   set_command_line(argc, argv);
   try {
     app.parse(argc, argv);
@@ -45,18 +43,9 @@ int fleetplay_main(int argc, char** argv) {
       std::printf("fleetplay 0.1\n%s\n%s\n", linked_sumo_version().c_str(), init_torch_runtime(0).c_str());
       return 0;
     }
-    if (app.got_subcommand("eval")) return eval();
-    if (app.got_subcommand("graph")) return graph();
-    if (app.got_subcommand("import-map")) return import_map();
-    if (app.got_subcommand("import-trips")) return import_trips();
-    if (app.got_subcommand("demand")) return demand();
-    if (app.got_subcommand("check-routes")) return check_routes();
-    if (app.got_subcommand("gen-data")) return gen_data();
-    if (app.got_subcommand("train")) return train();
-    if (app.got_subcommand("models")) return models();
-    if (app.got_subcommand("report")) return report();
-    if (app.got_subcommand("sweep")) return sweep();
-    return run();
+    for (const auto& [sub, command] : subcommands)
+      if (sub->parsed()) return command();
+    return subcommands.front().second();  // run
   } catch (const Interrupted&) {
     std::fprintf(stderr, "fleetplay: interrupted\n");
     return interrupted_exit_code();

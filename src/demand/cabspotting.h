@@ -49,7 +49,7 @@ void trips_of_trace(const std::string& text, const std::string& name, const Stre
                     const NetProjection& projection, double max_distance_m, std::vector<Trip>& out,
                     TripImportReport& report);
 
-// trips.csv (DESIGN, Output files); node columns are graph node indices, -1 outside.
+// trips.csv (docs/files.md); node columns are graph node indices, -1 outside.
 void write_trips_csv(const std::string& path, const std::vector<Trip>& trips);
 std::vector<Trip> read_trips_csv(const std::string& path, int num_nodes);
 

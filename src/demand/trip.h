@@ -1,5 +1,5 @@
 #pragma once
-// A historical taxi trip, the row format of trips.csv (DESIGN, Output files).
+// A historical taxi trip, the row format of trips.csv (docs/files.md).
 #include <string>
 #include <vector>
 

@@ -13,8 +13,8 @@ namespace fleetplay {
 double wasserstein1(const std::vector<double>& p, const std::vector<double>& q);
 
 // The log base in the radius formula. The paper prints 0.114 for B = 6, q = 0.54,
-// X = 5000; base 10 gives 0.1113 and base e 0.1693, so neither reproduces it exactly
-// (DESIGN, Adaptivity: why base 10 is the default).
+// X = 5000; base 10 gives 0.1113 (the nearer: the default) and base e 0.1693, so neither
+// reproduces it exactly.
 enum class LogBase { kTen, kE };
 LogBase parse_log_base(const std::string& text);  // "10" or "e"; std::invalid_argument else
 const char* log_base_name(LogBase base);

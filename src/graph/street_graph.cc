@@ -31,14 +31,14 @@ StreetGraph::StreetGraph(const SumoNet& net, const GraphOptions& options) : opti
   for (const auto& e : net.edges) edges.push_back({e.id, e.from, e.to, e.length_m, e.speed_ms, 1});
   location_ = net.location;
   if (options.turns && options.edge_time == EdgeTime::kFreeFlow && !net.connections.empty()) {
-    turns_ = std::make_shared<TurnGraph>(net, options.signal_delays);
+    turn_.graph = std::make_shared<TurnGraph>(net, options.signal_delays);
     report_.turn_aware = true;
-    report_.turns = turns_->num_turns();
+    report_.turns = turn_.graph->num_turns();
     report_.signalled_turns = net.signalled_connections;
     report_.replaced_programs = net.replaced_programs;
     for (const auto& e : net.edges) {
-      street_from_.push_back(e.from);
-      street_to_.push_back(e.to);
+      turn_.street_from.push_back(e.from);
+      turn_.street_to.push_back(e.to);
       street_ids_.push_back(e.id);
       street_s_.push_back(e.length_m / e.speed_ms);
     }
@@ -131,7 +131,7 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
     }
   }
   report_.dropped_nodes = touched_total - static_cast<int>(nodes_.size());
-  for (auto* v : {&street_from_, &street_to_})
+  for (auto* v : {&turn_.street_from, &turn_.street_to})
     for (int32_t& j : *v) j = new_index[j];
   for (auto& e : unique) {
     if (new_index[e.from] < 0 || new_index[e.to] < 0) {
@@ -156,23 +156,23 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
     adj_target_[k] = edges_[k].to;
     adj_edge_[k] = static_cast<int32_t>(k);
   }
-  if (turns_) {
+  if (turn_.graph) {
     std::unordered_map<std::string, int32_t> street_of;
     for (size_t f = 0; f < street_ids_.size(); ++f) street_of.emplace(street_ids_[f], static_cast<int32_t>(f));
-    for (const auto& e : edges_) edge_street_.push_back(street_of.at(e.id));
-    street_kept_ = turns_->largest_component();
-    for (size_t f = 0; f < street_kept_.size(); ++f)
-      if (street_from_[f] < 0 || street_to_[f] < 0) street_kept_[f] = 0;
-    for (int32_t f : edge_street_) report_.streets_outside_turns += !street_kept_[f];
-    turns_after_.assign(edges_.size(), ~0u);
-    enterable_.assign(nodes_.size(), ~0u);
+    for (const auto& e : edges_) turn_.edge_street.push_back(street_of.at(e.id));
+    turn_.street_kept = turn_.graph->largest_component();
+    for (size_t f = 0; f < turn_.street_kept.size(); ++f)
+      if (turn_.street_from[f] < 0 || turn_.street_to[f] < 0) turn_.street_kept[f] = 0;
+    for (int32_t f : turn_.edge_street) report_.streets_outside_turns += !turn_.street_kept[f];
+    turn_.after.assign(edges_.size(), ~0u);
+    turn_.enterable.assign(nodes_.size(), ~0u);
     for (size_t v = 0; v < nodes_.size(); ++v)
       for (int k = 0; k < std::min(32, adj_offset_[v + 1] - adj_offset_[v]); ++k)
-        if (!street_kept_[edge_street_[adj_edge_[adj_offset_[v] + k]]]) enterable_[v] &= ~(1u << k);
+        if (!turn_.street_kept[turn_.edge_street[adj_edge_[adj_offset_[v] + k]]]) turn_.enterable[v] &= ~(1u << k);
     for (size_t e = 0; e < edges_.size(); ++e) {
       const int v = edges_[e].to;
       for (int k = 0; k < std::min(32, adj_offset_[v + 1] - adj_offset_[v]); ++k)
-        if (!turns_->permits(edge_street_[e], edge_street_[adj_edge_[adj_offset_[v] + k]])) turns_after_[e] &= ~(1u << k);
+        if (!turn_.graph->permits(turn_.edge_street[e], turn_.edge_street[adj_edge_[adj_offset_[v] + k]])) turn_.after[e] &= ~(1u << k);
     }
   } else {
     for (const auto& e : edges_) {
@@ -182,13 +182,13 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
   }
   choose_parking_edges();
   compute_shortest_paths();
-  build_spatial_index();
+  nearest_ = NearestNodeIndex(nodes_);
 }
 
 int32_t StreetGraph::next_hop_after(int e, int i, int j) const {
   if (i == j) return -1;
   const int32_t hop = next_hop(i, j);
-  if (turns_after_.empty()) return hop;
+  if (turn_.after.empty()) return hop;
   int best = -1;
   int64_t best_d = 0;
   for (int k = 0; k < adj_offset_[i + 1] - adj_offset_[i]; ++k) {
@@ -204,7 +204,7 @@ int32_t StreetGraph::next_hop_after(int e, int i, int j) const {
 // The first street into the junction long enough to stop on, else the longest; with turns
 // streets SUMO can drive around from come first.
 void StreetGraph::choose_parking_edges() {
-  auto kept = [&](int e) { return !turns_ || street_kept_[edge_street_[e]]; };
+  auto kept = [&](int e) { return !turn_.graph || turn_.street_kept[turn_.edge_street[e]]; };
   parking_.assign(nodes_.size(), -1);
   for (int e = 0; e < num_edges(); ++e) {
     int32_t& best = parking_[edges_[e].to];
@@ -213,117 +213,6 @@ void StreetGraph::choose_parking_edges() {
     if (best < 0 || better_kept ||
         (same_kept && edges_[best].length_m < kMinHoldLength_m && edges_[e].length_m > edges_[best].length_m))
       best = e;
-  }
-}
-
-void StreetGraph::compute_shortest_paths() {
-  if (turns_) {
-    compute_turn_paths();
-    return;
-  }
-  std::vector<int32_t> epochs(edges_.size());
-  for (size_t e = 0; e < edges_.size(); ++e) epochs[e] = edges_[e].epochs;
-  compute_node_paths(epochs);
-}
-
-// One Dijkstra over the turns from each junction's parking edge gives the distances. A move
-// to a neighbour takes what driving onto that street from the parking edge takes (a detour
-// where the turn is forbidden). Next hops are the street graph's shortest paths over those
-// move times: the planning state is the junction, not the street a taxi came by, so first
-// hops of the turn paths need not chain into a path (from the next junction's parking
-// edge the best way may lead back); these always do. Pairs the turns cannot connect keep
-// the street graph's own distances.
-void StreetGraph::compute_turn_paths() {
-  const int n = num_nodes();
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> turn_s(static_cast<size_t>(n) * n, inf);
-  std::vector<int32_t> epochs(edges_.size());
-  // A street outside the drivable component is a trap in SUMO (no way on, or none back):
-  // no plan should take it, so it costs kOutsideTurnsEpochs.
-  for (size_t e = 0; e < edges_.size(); ++e)
-    epochs[e] = street_kept_[edge_street_[e]]
-                    ? std::max<int32_t>(1, static_cast<int32_t>(std::lround(street_s_[edge_street_[e]] / options_.epoch_s)))
-                    : kOutsideTurnsEpochs;
-  std::vector<double> seconds;
-  std::vector<int32_t> first;
-  for (int s = 0; s < n; ++s) {
-    const int32_t source = edge_street_[parking_[s]];
-    if (!street_kept_[source]) continue;
-    turns_->shortest_from(source, street_s_, seconds, first);
-    double* row = turn_s.data() + static_cast<size_t>(s) * n;
-    for (size_t f = 0; f < seconds.size(); ++f) {
-      const int32_t j = street_to_[f];
-      if (!street_kept_[f] || j < 0 || !(seconds[f] < row[j])) continue;
-      row[j] = seconds[f];
-    }
-    row[s] = 0;
-    for (int k = adj_offset_[s]; k < adj_offset_[s + 1]; ++k) {
-      const int32_t f = edge_street_[adj_edge_[k]];
-      if (street_kept_[f] && std::isfinite(seconds[f]))
-        epochs[adj_edge_[k]] = std::max<int32_t>(1, static_cast<int32_t>(std::lround(seconds[f] / options_.epoch_s)));
-    }
-  }
-  for (size_t e = 0; e < edges_.size(); ++e) edges_[e].epochs = epochs[e];
-  compute_node_paths(epochs);
-  report_.pairs_without_turn_route = 0;
-  turn_routed_.assign(static_cast<size_t>(n) * n, 0);
-  for (int s = 0; s < n; ++s)
-    for (int j = 0; j < n; ++j) {
-      const size_t k = static_cast<size_t>(s) * n + j;
-      if (!std::isfinite(turn_s[k])) {
-        report_.pairs_without_turn_route += s != j;
-        continue;
-      }
-      seconds_[k] = turn_s[k];
-      turn_routed_[k] = 1;
-      dist_[k] = s == j ? 0 : std::max<int32_t>(1, static_cast<int32_t>(std::lround(turn_s[k] / options_.epoch_s)));
-    }
-}
-
-// Dijkstra from every node on integer epochs per edge; ties broken by fewer metres, then by
-// the lower node index, so next hops are deterministic.
-void StreetGraph::compute_node_paths(const std::vector<int32_t>& edge_epochs) {
-  const int n = num_nodes();
-  dist_.assign(static_cast<size_t>(n) * n, kUnreachable);
-  next_.assign(static_cast<size_t>(n) * n, -1);
-  seconds_.assign(static_cast<size_t>(n) * n, 0.0);
-  std::vector<double> metres(n), secs(n);
-  std::vector<int32_t> first(n);
-  std::vector<char> done(n);
-  using Item = std::tuple<int32_t, double, int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  for (int s = 0; s < n; ++s) {
-    int32_t* dist = dist_.data() + static_cast<size_t>(s) * n;
-    int32_t* next = next_.data() + static_cast<size_t>(s) * n;
-    std::fill(metres.begin(), metres.end(), std::numeric_limits<double>::infinity());
-    std::fill(done.begin(), done.end(), 0);
-    dist[s] = 0;
-    metres[s] = 0;
-    secs[s] = 0;
-    first[s] = s;
-    queue.emplace(0, 0.0, s);
-    while (!queue.empty()) {
-      const auto [d, len, v] = queue.top();
-      queue.pop();
-      if (done[v]) continue;
-      done[v] = 1;
-      next[v] = first[v];
-      seconds_[static_cast<size_t>(s) * n + v] = secs[v];
-      for (int k = adj_offset_[v]; k < adj_offset_[v + 1]; ++k) {
-        const GraphEdge& e = edges_[adj_edge_[k]];
-        const int w = e.to;
-        const int32_t nd = d + edge_epochs[adj_edge_[k]];
-        const double nl = len + e.length_m;
-        if (done[w]) continue;
-        if (nd < dist[w] || (nd == dist[w] && nl < metres[w])) {
-          dist[w] = nd;
-          metres[w] = nl;
-          secs[w] = secs[v] + street_s_[turns_ ? edge_street_[adj_edge_[k]] : adj_edge_[k]];
-          first[w] = (v == s) ? w : first[v];
-          queue.emplace(nd, nl, w);
-        }
-      }
-    }
   }
 }
 
@@ -344,7 +233,7 @@ bool StreetGraph::set_street_seconds(const std::vector<double>& seconds) {
                                 std::to_string(street_s_.size()) + " streets");
   for (size_t f = 0; f < seconds.size(); ++f) street_s_[f] = std::max(0.0, seconds[f]);
   const std::vector<int32_t> before = dist_;
-  if (!turns_)
+  if (!turn_.graph)
     for (size_t e = 0; e < edges_.size(); ++e)
       edges_[e].epochs = std::max<int32_t>(1, static_cast<int32_t>(std::lround(street_s_[e] / options_.epoch_s)));
   compute_shortest_paths();
@@ -357,69 +246,8 @@ int StreetGraph::find_node(const std::string& id) const {
   return -1;
 }
 
-void StreetGraph::build_spatial_index() {
-  double x1 = -std::numeric_limits<double>::infinity(), y1 = x1;
-  grid_x0_ = grid_y0_ = std::numeric_limits<double>::infinity();
-  for (const auto& v : nodes_) {
-    grid_x0_ = std::min(grid_x0_, v.x);
-    grid_y0_ = std::min(grid_y0_, v.y);
-    x1 = std::max(x1, v.x);
-    y1 = std::max(y1, v.y);
-  }
-  const double area = std::max(1.0, (x1 - grid_x0_) * (y1 - grid_y0_));
-  // About one node per cell, but never more than 4096 cells a side: a map of a few far-apart
-  // junctions (a long thin net) must not ask for a grid of billions of cells.
-  grid_cell_ = std::max({1.0, std::sqrt(area / nodes_.size()), (x1 - grid_x0_) / 4096, (y1 - grid_y0_) / 4096});
-  grid_w_ = static_cast<int>((x1 - grid_x0_) / grid_cell_) + 1;
-  grid_h_ = static_cast<int>((y1 - grid_y0_) / grid_cell_) + 1;
-  std::vector<int32_t> cell(nodes_.size());
-  grid_offset_.assign(static_cast<size_t>(grid_w_) * grid_h_ + 1, 0);
-  for (size_t i = 0; i < nodes_.size(); ++i) {
-    const int cx = static_cast<int>((nodes_[i].x - grid_x0_) / grid_cell_);
-    const int cy = static_cast<int>((nodes_[i].y - grid_y0_) / grid_cell_);
-    cell[i] = cy * grid_w_ + cx;
-    ++grid_offset_[cell[i] + 1];
-  }
-  for (size_t c = 1; c < grid_offset_.size(); ++c) grid_offset_[c] += grid_offset_[c - 1];
-  grid_nodes_.resize(nodes_.size());
-  std::vector<int32_t> fill(grid_offset_.begin(), grid_offset_.end() - 1);
-  for (size_t i = 0; i < nodes_.size(); ++i) grid_nodes_[fill[cell[i]]++] = static_cast<int32_t>(i);
-}
-
 int StreetGraph::nearest_node(double x, double y, double* distance_m) const {
-  const int cx = std::clamp(static_cast<int>(std::floor((x - grid_x0_) / grid_cell_)), 0, grid_w_ - 1);
-  const int cy = std::clamp(static_cast<int>(std::floor((y - grid_y0_) / grid_cell_)), 0, grid_h_ - 1);
-  // Distance from the query to the clamped cell: rings start there.
-  const double outside = std::max({0.0, grid_x0_ - x, x - (grid_x0_ + grid_w_ * grid_cell_),
-                                   grid_y0_ - y, y - (grid_y0_ + grid_h_ * grid_cell_)});
-  int best = -1;
-  double best_d2 = std::numeric_limits<double>::infinity();
-  for (int ring = 0;; ++ring) {
-    for (int gy = cy - ring; gy <= cy + ring; ++gy) {
-      if (gy < 0 || gy >= grid_h_) continue;
-      const bool edge_row = (gy == cy - ring || gy == cy + ring);
-      for (int gx = cx - ring; gx <= cx + ring; gx += edge_row ? 1 : 2 * ring) {
-        if (gx >= 0 && gx < grid_w_) {
-          const int c = gy * grid_w_ + gx;
-          for (int k = grid_offset_[c]; k < grid_offset_[c + 1]; ++k) {
-            const GraphNode& v = nodes_[grid_nodes_[k]];
-            const double d2 = (v.x - x) * (v.x - x) + (v.y - y) * (v.y - y);
-            if (d2 < best_d2 || (d2 == best_d2 && grid_nodes_[k] < best)) {
-              best_d2 = d2;
-              best = grid_nodes_[k];
-            }
-          }
-        }
-        if (ring == 0) break;
-      }
-    }
-    // Every node not yet seen lies at least max(ring * cell, outside) away.
-    const double reach = std::max(ring * grid_cell_, outside);
-    if (best >= 0 && reach * reach >= best_d2) break;
-    if (ring > grid_w_ + grid_h_) break;
-  }
-  if (distance_m) *distance_m = std::sqrt(best_d2);
-  return best;
+  return nearest_.nearest(nodes_, x, y, distance_m);
 }
 
 StreetGraph load_street_graph(const std::string& net_path, const GraphOptions& options) {

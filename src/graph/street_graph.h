@@ -3,12 +3,14 @@
 // edges, one-way streets kept. Built from a SUMO network and restricted to its largest
 // strongly connected component, so every node can reach every other. All-pairs shortest
 // travel times (in decision epochs) and next hops are precomputed into flat n*n arrays:
-// the planning model and every policy look them up in O(1).
+// the planning model and every policy look them up in O(1) (street_graph_paths.cc computes
+// them, over the net's permitted turns when asked).
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "graph/nearest_node_index.h"
 #include "graph/sumo_net.h"
 #include "graph/turn_graph.h"
 
@@ -43,11 +45,6 @@ struct GraphOptions {
 // Streets shorter than this are no place to park a taxi or to wait for one: a taxi cannot
 // brake on them (OSM nets have pieces of 0.2 m) and SUMO refuses stops there.
 constexpr double kMinHoldLength_m = 10.0;
-
-struct GraphNode {
-  std::string id;  // SUMO junction id
-  double x = 0, y = 0;
-};
 
 struct GraphEdge {
   std::string id;  // SUMO edge id
@@ -121,10 +118,10 @@ class StreetGraph {
   // Whether a taxi can stop at i and drive on from there and back: always without turns;
   // with them, its parking street and some street out of it lie in the drivable component.
   bool servable(int i) const {
-    if (!turns_) return true;
-    if (!street_kept_[edge_street_[parking_[i]]]) return false;
+    if (!turn_.graph) return true;
+    if (!turn_.street_kept[turn_.edge_street[parking_[i]]]) return false;
     for (int k = adj_offset_[i]; k < adj_offset_[i + 1]; ++k)
-      if (street_kept_[edge_street_[adj_edge_[k]]]) return true;
+      if (turn_.street_kept[turn_.edge_street[adj_edge_[k]]]) return true;
     return false;
   }
   const std::vector<int32_t>& parking_edges() const { return parking_; }
@@ -136,16 +133,16 @@ class StreetGraph {
   const int32_t* distance_row(int i) const { return dist_.data() + static_cast<size_t>(i) * nodes_.size(); }
 
   // Whether distances follow the net's turns (GraphOptions::turns and the net had them).
-  bool turn_aware() const { return turns_ != nullptr; }
+  bool turn_aware() const { return turn_.graph != nullptr; }
   // Whether a vehicle at `node` that came by street e (-1: unknown) may take neighbour k:
   // with turns, a street SUMO can drive on from (never into a dead end it cannot leave),
   // by a turn SUMO permits from e. The planning state is the junction; the street a taxi
   // came by decides which moves SUMO can drive without a detour around the block. Always
   // true without turns and past the 32nd neighbour.
   bool may_take(int e, int node, int k) const {
-    if (k >= 32 || turns_after_.empty()) return true;
-    if (!(enterable_[node] >> k & 1u)) return false;
-    return e < 0 || edges_[e].to != node || (turns_after_[e] >> k & 1u);
+    if (k >= 32 || turn_.after.empty()) return true;
+    if (!(turn_.enterable[node] >> k & 1u)) return false;
+    return e < 0 || edges_[e].to != node || (turn_.after[e] >> k & 1u);
   }
   // The first node toward j from i for a vehicle that came to i by street e: next_hop(i, j)
   // where may_take allows it, else the allowed neighbour v of least epochs(i, v) +
@@ -156,7 +153,7 @@ class StreetGraph {
   double travel_s(int i, int j) const { return seconds_[static_cast<size_t>(i) * nodes_.size() + j]; }
   // With turns, whether a permitted way leads from i's parking edge into j (else distance and
   // travel_s are the street graph's: GraphReport::pairs_without_turn_route).
-  bool turn_routed(int i, int j) const { return turns_ && turn_routed_[static_cast<size_t>(i) * nodes_.size() + j]; }
+  bool turn_routed(int i, int j) const { return turn_.graph && turn_.routed[static_cast<size_t>(i) * nodes_.size() + j]; }
 
   // New travel times (epochs >= 1, one per edge); shortest paths are recomputed. Returns
   // whether anything changed. For graphs without turns.
@@ -181,7 +178,6 @@ class StreetGraph {
   void compute_shortest_paths();
   void compute_node_paths(const std::vector<int32_t>& edge_epochs);
   void compute_turn_paths();
-  void build_spatial_index();
 
   GraphOptions options_;
   GraphReport report_;
@@ -197,17 +193,16 @@ class StreetGraph {
   std::vector<double> street_s_;         // seconds per timed street
   // With turns: the turn graph over the net's streets, each street's graph nodes (-1 when
   // dropped), whether it lies in the drivable component, and each graph edge's street.
-  std::shared_ptr<const TurnGraph> turns_;
-  std::vector<int32_t> street_from_, street_to_;
-  std::vector<char> street_kept_;
-  std::vector<char> turn_routed_;  // n * n
-  std::vector<int32_t> edge_street_;
-  std::vector<uint32_t> turns_after_;  // per edge, with turns: bit k = SUMO permits the turn onto neighbour k of its end
-  std::vector<uint32_t> enterable_;    // per node, with turns: neighbours whose street is drivable on from
-  // Uniform grid of node indices for nearest-node queries.
-  double grid_x0_ = 0, grid_y0_ = 0, grid_cell_ = 1;
-  int grid_w_ = 1, grid_h_ = 1;
-  std::vector<int32_t> grid_offset_, grid_nodes_;
+  struct Turns {
+    std::shared_ptr<const TurnGraph> graph;
+    std::vector<int32_t> street_from, street_to;
+    std::vector<char> street_kept;
+    std::vector<char> routed;          // n * n: turn_routed
+    std::vector<int32_t> edge_street;
+    std::vector<uint32_t> after;       // per edge: bit k = SUMO permits the turn onto neighbour k of its end
+    std::vector<uint32_t> enterable;   // per node: neighbours whose street is drivable on from
+  } turn_;
+  NearestNodeIndex nearest_;
 };
 
 // Reads a SUMO net and builds its street graph.

@@ -8,24 +8,17 @@
 //   H_0 = node features (n x c), H_{i+1} = relu(A_hat H_i W_i^T + b_i) for each GCN layer;
 //   z_0 = [flatten(H_L) node-major, global features]; z_{j+1} = relu(V_j z_j + c_j) for every
 //   linear layer but the last, which gives the outputs (no activation).
-// A_hat = D^-1/2 (A + I) D^-1/2 (Kipf & Welling) with A the street graph made undirected: a
-// street i->j links i and j both ways. Direction is not lost: the flattened readout keeps
-// every node's own embedding, and the move network scores the agent's out-neighbours only.
+// A_hat is gcn_adjacency.h's. Direction is not lost: the flattened readout keeps every
+// node's own embedding, and the move network scores the agent's out-neighbours only.
 #include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
 
+#include "learn/gcn_adjacency.h"
+
 namespace fleetplay {
 
-class StreetGraph;
-
-struct GcnAdjacency {  // CSR, symmetric
-  int nodes = 0;
-  std::vector<int32_t> offset, index;
-  std::vector<float> value;
-};
-GcnAdjacency gcn_adjacency(const StreetGraph& graph);
 
 struct DenseLayer {
   int in = 0, out = 0;

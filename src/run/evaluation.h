@@ -16,7 +16,7 @@
 
 namespace fleetplay {
 
-// One row of results.csv (DESIGN, Output files).
+// One row of results.csv (docs/files.md).
 struct ResultRow {
   std::string scenario, world, demand, policy;
   int episode = 0;

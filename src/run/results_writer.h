@@ -1,5 +1,5 @@
 #pragma once
-// results.csv and table.md (DESIGN, Output files): the paper's min-max normalised form,
+// results.csv and table.md (docs/files.md): the paper's min-max normalised form,
 // (J - min) / (max - min) over the evaluated policies per demand level, with the raw
 // min/max of the mean total wait in minutes.
 #include <string>

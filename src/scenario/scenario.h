@@ -1,6 +1,6 @@
 #pragma once
 // A scenario: street graph + fleet + demand levels + horizon + policy parameters
-// (DESIGN, Data flow). Built from a ScenarioConfig (src/config/) after command-line
+// (docs/design.md). Built from a ScenarioConfig (src/config/) after command-line
 // overrides are applied.
 #include <cmath>
 #include <cstdint>
