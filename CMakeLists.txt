@@ -166,6 +166,7 @@ target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO
 
 # The co-simulation controller: the planning core driven by SUMO through the bridge.
 add_library(fleetplay_cosim STATIC
+  src/run/sumo_taxis.cc
   src/run/sumo_world.cc
   src/run/sumo_world_info.cc
   src/run/sumo_launch.cc

@@ -21,6 +21,7 @@
 
 #include "config/scenario_config.h"
 #include "run/sumo_request.h"
+#include "run/sumo_taxis.h"
 #include "run/world.h"
 #include "run/world_registry.h"
 #include "util/temporary_folder.h"
@@ -28,7 +29,6 @@
 namespace fleetplay {
 
 class SumoBridge;
-struct TaxiSnapshot;
 
 struct SumoWorldOptions {
   std::string bridge = "libsumo";  // or "traci"
@@ -76,16 +76,9 @@ class SumoWorld : public World {
   double now_s() const;    // SUMO's time at this epoch's decision (decision_time_s)
   void sync_epoch();       // edge times, reservations and teleports, once per epoch
   void read_taxis();       // (a)
-  void show_state(int l, const TaxiSnapshot& s);  // taxi colours in sumo-gui
   void inject(const std::vector<Request>& arrivals, double now_s);  // (d)
-  bool detoured(const Agent& a, const std::vector<std::string>& before, const std::vector<std::string>& after) const;
   void close_simulation();
   void discard_temporary_out();
-  // Whether SUMO can drive from the hub to `edge` and back (cached per episode).
-  bool fleet_can_reach(const std::string& edge);
-  // `node`, or where its parking edge is one the fleet cannot reach and leave, the nearest
-  // junction whose parking edge is (taxi starts, taxis SUMO removed).
-  int junction_to_hold_at(int node);
 
   const Scenario* scenario_;
   SumoWorldOptions options_;
@@ -97,19 +90,11 @@ class SumoWorld : public World {
   double simulator_s_ = 0;
 
   const EpisodeDraw* draw_ = nullptr;
-  std::vector<int> in_edge_;  // per node the edge taxis park on
-  std::vector<std::vector<std::string>> streets_into_;  // per node its streets in, parking edge first
-  std::unordered_map<std::string, int> edge_index_;
-  double mean_speed_ = 0, next_refresh_s_ = 0;
+  double next_refresh_s_ = 0;
   bool dropoff_noted_ = false;  // said once that fleetplay overrides the vType's drop-off stop
-  std::vector<std::string> taxi_id_;
-  std::vector<double> dropping_since_s_;  // when each taxi was first seen stopped at its dropoff, -1
-  std::vector<int> last_node_, carrying_;  // carrying: request dispatched to each taxi, -1
+  SumoTaxis taxis_;
   SumoRequests requests_;
-  std::string hub_edge_;
-  std::unordered_map<std::string, bool> reachable_;
-  int k_ = 0, synced_epoch_ = -1, teleports_ = 0, unhonoured_ = 0, detoured_ = 0, illegal_ = 0, drift_ = 0;
-  std::vector<int> shown_colour_;  // per taxi, what sumo-gui draws (-1: not set yet)
+  int k_ = 0, synced_epoch_ = -1, teleports_ = 0;
   bool screenshot_taken_ = false;
   State state_;
   std::vector<Request> entered_;

@@ -1,0 +1,197 @@
+#include "run/sumo_taxis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "run/ride_edges.h"
+#include "sumo/sumo_bridge.h"
+
+namespace fleetplay {
+
+void SumoTaxis::begin(SumoBridge& sumo, const StreetGraph& g, const std::string& vtype) {
+  sumo_ = &sumo;
+  vtype_ = vtype;
+  in_edge_ = fleetplay::parking_edges(g);
+  edge_index_.clear();
+  for (int e = 0; e < g.num_edges(); ++e) edge_index_.emplace(g.edge(e).id, e);
+  streets_into_.assign(g.num_nodes(), {});
+  for (int v = 0; v < g.num_nodes(); ++v) streets_into_[v].push_back(g.edge(in_edge_[v]).id);
+  for (int e = 0; e < g.num_edges(); ++e)
+    if (e != in_edge_[g.edge(e).to]) streets_into_[g.edge(e).to].push_back(g.edge(e).id);
+  mean_speed_ = 0;
+  for (const auto& e : g.edges()) mean_speed_ += e.speed_ms / g.num_edges();
+  // The hub: a street of the busiest junction. SUMO can drive between two streets when both
+  // reach it and are reached from it (its strongly connected part, turn restrictions and
+  // lane permissions included); the street graph alone cannot tell.
+  int hub_node = 0;
+  for (int v = 1; v < g.num_nodes(); ++v)
+    if (g.out_degree(v) > g.out_degree(hub_node)) hub_node = v;
+  hub_edge_ = g.edge(in_edge_[hub_node]).id;
+  reachable_.clear();
+  ids_.clear();
+  last_node_.clear();
+  carrying_.clear();
+  dropping_since_s_.clear();
+  shown_colour_.clear();
+  counts_ = SumoTaxiCounts();
+}
+
+void SumoTaxis::add(const std::string& id, int node) {
+  ids_.push_back(id);
+  last_node_.push_back(node);
+  carrying_.push_back(-1);
+  dropping_since_s_.push_back(-1);
+  shown_colour_.push_back(-1);
+}
+
+void SumoTaxis::remove(size_t l) {
+  ids_.erase(ids_.begin() + l);
+  last_node_.erase(last_node_.begin() + l);
+  carrying_.erase(carrying_.begin() + l);
+  dropping_since_s_.erase(dropping_since_s_.begin() + l);
+  shown_colour_.erase(shown_colour_.begin() + l);
+}
+
+void SumoTaxis::put_back(size_t l, int node) {
+  last_node_[l] = node;
+  carrying_[l] = -1;
+  dropping_since_s_[l] = -1;
+}
+
+int SumoTaxis::junction_to_hold_at(const StreetGraph& g, int node) {
+  if (can_reach(g.edge(in_edge_[node]).id)) return node;
+  int best = -1;
+  for (int v = 0; v < g.num_nodes(); ++v)
+    if ((best < 0 || g.distance(node, v) < g.distance(node, best)) && can_reach(g.edge(in_edge_[v]).id)) best = v;
+  return best >= 0 ? best : node;
+}
+
+bool SumoTaxis::can_reach(const std::string& edge) {
+  const auto it = reachable_.find(edge);
+  if (it != reachable_.end()) return it->second;
+  const bool both = sumo_->route_exists(hub_edge_, edge, vtype_) && sumo_->route_exists(edge, hub_edge_, vtype_);
+  return reachable_[edge] = both;
+}
+
+void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, double now, const SumoRequests& requests,
+                     bool show, std::vector<Agent>& agents) {
+  agents.assign(ids_.size(), Agent());
+  for (size_t l = 0; l < ids_.size(); ++l) {
+    const TaxiSnapshot s = sumo_->taxi(ids_[l]);
+    Agent& a = agents[l];
+    // The node at the end of its route: where a moving taxi arrives, and where an occupied
+    // one becomes free again (the planning model lets it wait there for tau).
+    const auto e = edge_index_.find(s.target_edge.empty() ? s.edge : s.target_edge);
+    a.node = e != edge_index_.end() ? g.edge(e->second).to : last_node_[l];
+    // The street it arrives by: which moves SUMO can drive from there without a detour.
+    a.street = e != edge_index_.end() ? e->second : -1;
+    // Drift: what SUMO shows that the planning state cannot say (a street the graph lacks,
+    // a passenger on board of a taxi with no ride recorded).
+    if (e == edge_index_.end() || ((s.taxi_state & 2) && carrying_[l] < 0)) ++counts_.drift;
+    const double seconds_left = s.remaining_route_m / (0.8 * mean_speed_);
+    const int epochs_left = static_cast<int>(std::lround(seconds_left / epoch));
+    if (s.taxi_state != 0 && carrying_[l] >= 0) {
+      const LiveRequest& q = requests.live[carrying_[l]];
+      a.dropoff = q.request.dropoff;
+      // The drive to the dropoff and then its whole stop, or, standing there, what is left of it.
+      double stop_left_s = dropoff_s;
+      int drive = std::max(epochs_left, g.distance(a.node, a.dropoff));
+      if (s.stopped && (s.taxi_state & 2) && s.edge == g.edge(q.dropoff_edge).id) {
+        if (dropping_since_s_[l] < 0) dropping_since_s_[l] = now;
+        stop_left_s = std::max(0.0, dropoff_s - (now - dropping_since_s_[l]));
+        drive = 0;
+      } else {
+        dropping_since_s_[l] = -1;
+      }
+      a.tau = std::max(1, drive + dropoff_epochs(stop_left_s, epoch));
+    } else if (s.taxi_state != 0 || (!s.stopped && seconds_left > epoch)) {
+      // Driving to a move target it will not reach this epoch (or finishing a ride we lost
+      // track of).
+      a.transit = std::max(1, epochs_left);
+    } else {
+      // Parked, or reaching its target within this epoch: free to decide now, so a taxi
+      // going on passes the junction without stopping.
+      carrying_[l] = -1;
+      dropping_since_s_[l] = -1;
+    }
+    last_node_[l] = a.node;
+    if (show) show_state(l, s);
+  }
+}
+
+// What a viewer of sumo-gui sees of a taxi: green driving empty, grey parked empty, orange
+// on the way to a pickup, red carrying a passenger. Sent only when it changes.
+void SumoTaxis::show_state(size_t l, const TaxiSnapshot& s) {
+  static const int kColours[4][3] = {{40, 170, 60}, {150, 150, 150}, {245, 140, 0}, {215, 30, 30}};
+  const int c = s.taxi_state >= 2 ? 3 : s.taxi_state == 1 ? 2 : s.stopped ? 1 : 0;
+  if (shown_colour_[l] == c) return;
+  sumo_->set_colour(ids_[l], kColours[c][0], kColours[c][1], kColours[c][2]);
+  shown_colour_[l] = c;
+}
+
+void SumoTaxis::apply(const PlanningModel& model, State& state, const Controls& controls, SumoRequests& requests,
+                      double now_s, bool verbose) {
+  const StreetGraph& g = model.graph();
+  const int m = static_cast<int>(state.agents.size());
+  counts_.illegal += model.illegal_controls(state, controls);
+  for (int l = 0; l < m && l < static_cast<int>(controls.size()); ++l) {
+    const Agent& a = state.agents[l];
+    if (!a.available()) continue;
+    const Control& c = controls[l];
+    if (c.type == ControlType::kPickup) {
+      const int i = PlanningModel::pickup_index(state, a.node, c.target);
+      if (i < 0) continue;
+      const int32_t id = state.outstanding[i].id;
+      LiveRequest& q = requests.live[id];
+      if (q.reservation.empty()) continue;  // SUMO has not registered it yet
+      if (!sumo_->dispatch(ids_[l], q.reservation)) {
+        ++counts_.unhonoured;
+        if (verbose)
+          std::fprintf(stderr, "sumo: %s refused to serve %s at %.0f s\n", ids_[l].c_str(), q.person.c_str(),
+                       now_s);
+        continue;
+      }
+      q.state |= 4;
+      q.taxi = ids_[l];
+      // Later agents must not board the same request this epoch.
+      state.outstanding.erase(state.outstanding.begin() + i);
+      carrying_[l] = id;
+    } else if (c.type == ControlType::kMove) {
+      const int e = g.edge_between(a.node, c.target);
+      if (e < 0) continue;
+      const std::vector<std::string> before = sumo_->route_ahead(ids_[l]);
+      const bool honoured = sumo_->move_and_hold(ids_[l], g.edge(e).id, parking_position(g.edge(e)), streets_into_[c.target]);
+      const std::vector<std::string> route = honoured ? sumo_->route_ahead(ids_[l]) : std::vector<std::string>();
+      if (honoured && detoured(g, a, before, route)) {
+        ++counts_.detoured;
+        if (verbose) {
+          std::string way;
+          for (const std::string& street : route) way += " " + street;
+          std::fprintf(stderr, "sumo: %s drives to %s at %.0f s by a detour:%s\n", ids_[l].c_str(),
+                       g.edge(e).id.c_str(), now_s, way.c_str());
+        }
+      }
+      if (!honoured) {
+        ++counts_.unhonoured;
+        if (verbose)
+          std::fprintf(stderr, "sumo: %s cannot park on %s at %.0f s: parked at the nearest place ahead\n",
+                       ids_[l].c_str(), g.edge(e).id.c_str(), now_s);
+      }
+    }
+  }
+}
+
+// A move is driven as asked when the taxi's new route is its old one up to the street it
+// arrives at its junction by, then straight onto the street asked for.
+bool SumoTaxis::detoured(const StreetGraph& graph, const Agent& a, const std::vector<std::string>& before, const std::vector<std::string>& after) const {
+  if (before.empty() || after.size() < 2) return false;
+  size_t keep = 1;  // the street it is on
+  if (a.street >= 0) {
+    const auto it = std::find(before.begin(), before.end(), graph.edge(a.street).id);
+    if (it != before.end()) keep = static_cast<size_t>(it - before.begin()) + 1;
+  }
+  return after.size() != keep + 1 || !std::equal(before.begin(), before.begin() + keep, after.begin());
+}
+
+}  // namespace fleetplay
