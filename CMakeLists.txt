@@ -90,6 +90,8 @@ add_library(fleetplay_core STATIC
   src/util/thread_pool.cc
   src/util/data_dir.cc
   src/sumo_files/sumocfg.cc
+  src/sumo_files/taxi_rides.cc
+  src/demand/online_demand.cc
   src/scenario/scenario.cc
   src/scenario/build_scenario.cc
   src/run/episode.cc
@@ -112,6 +114,7 @@ add_library(fleetplay_core STATIC
   src/run/replay.cc
   src/config/toml_table_reader.cc
   src/config/scenario_config.cc
+  src/config/sumocfg_scenario.cc
   src/util/progress.cc
   src/util/subprocess.cc
   src/util/interrupt.cc
@@ -167,6 +170,7 @@ target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO
 # The co-simulation controller: the planning core driven by SUMO through the bridge.
 add_library(fleetplay_cosim STATIC
   src/run/sumo_taxis.cc
+  src/run/sumo_session.cc
   src/run/sumo_world.cc
   src/run/sumo_world_info.cc
   src/run/sumo_launch.cc

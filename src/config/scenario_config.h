@@ -32,6 +32,9 @@ struct ScenarioConfig {
   // Demand: a demand file, or synthetic levels (requests per hour) on the graph.
   std::string demand_file;
   std::vector<std::string> demand_levels;  // the file's default levels (run, eval); empty = all
+  // No demand model given: one learnt while the run goes (a SUMO user's scenario, its
+  // requests its own persons'), named "online".
+  bool online_demand = false;
   std::map<std::string, double> synthetic_requests_per_hour;
   std::vector<std::string> synthetic_order;
   int max_per_epoch = 6;

@@ -102,7 +102,7 @@ void register_core_policies(PolicyRegistry& r) {
           return std::make_unique<TssPolicy>(env, o.samples, o.time_limit_s);
         });
   r.add({"oracle", "the minimum total wait knowing every future request (MILP, a lower bound)", oracle_table().params(),
-         false},
+         false, true},
         [](const PolicyEnv& env) {
           return std::make_unique<OraclePolicy>(env, oracle_table().read(env.params, "oracle").time_limit_s);
         });

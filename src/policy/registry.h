@@ -17,6 +17,7 @@ struct PolicyInfo {
   std::string summary;
   std::vector<PolicyParamInfo> params;
   bool base_capable = false;  // deterministic and clonable: usable as rollout.base
+  bool clairvoyant = false;   // needs the episode's future requests (wants_foresight)
 };
 
 class PolicyRegistry {

@@ -81,7 +81,7 @@ EpisodeRunner episode_runner(const Scenario& scenario, const ScenarioConfig& con
     });
     EpisodeOptions options;
     options.seed = seed;
-    return run_episode(*c.world, *c.policy, draw_episode(scenario, schedule, seed), options);
+    return run_episode(*c.world, *c.policy, draw_for(world, scenario, schedule, seed), options);
   };
 }
 

@@ -9,7 +9,8 @@
 namespace fleetplay {
 
 PolicyEnv policy_env(const Scenario& scenario, const World& world, const DemandModel& demand, int threads) {
-  return policy_env(scenario, world.planning_model(), demand, threads);
+  const DemandModel* live = world.planning_demand();
+  return policy_env(scenario, world.planning_model(), live ? *live : demand, threads);
 }
 
 PolicyEnv policy_env(const Scenario& scenario, const PlanningModel& model, const DemandModel& demand, int threads) {
@@ -46,7 +47,7 @@ EpisodeResult run_episode(World& world, Policy& policy, const EpisodeDraw& draw,
     policy.begin_episode(initial_state(draw.taxi_nodes));
     if (policy.wants_foresight()) policy.set_foresight({draw.arrivals});
     Controls controls;
-    for (int k = 0; k < horizon; ++k) {
+    for (int k = 0; k < horizon && !world.finished(); ++k) {
       throw_if_interrupted();
       const State& state = world.observe();
       // A world that shows no taxi (one that dispatches its own) asks no decision.

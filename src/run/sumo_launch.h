@@ -22,4 +22,11 @@ bool sumocfg_loads_routes(const std::string& sumocfg);
 SumoLaunch sumo_launch(const Scenario& scenario, const SumoWorldOptions& options, const std::string& dispatcher,
                        uint64_t seed, const std::string& out_dir);
 
+// SUMO's command line for one episode of a user's own scenario (`sumocfg` as it is): its
+// fleet and persons, dispatched by options.dispatcher ("traci": fleetplay), writing
+// tripinfo.xml into `out_dir`; SUMO's --seed only when `seed` is given. With
+// options.connect, nothing: the user's SUMO is running already.
+SumoLaunch sumo_scenario_launch(const std::string& sumocfg, const SumoWorldOptions& options, double epoch_s,
+                                 const long* seed, const std::string& out_dir);
+
 }  // namespace fleetplay

@@ -14,17 +14,6 @@
 
 namespace fleetplay {
 namespace fs = std::filesystem;
-namespace {
-
-// Runs f and adds its wall time to `total` (time inside SUMO).
-template <typename F>
-void timed(double& total, F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 SumoWorld::SumoWorld(const Scenario& scenario, const SumoWorldOptions& options)
     : scenario_(&scenario), options_(options) {
@@ -38,49 +27,15 @@ SumoWorld::SumoWorld(const Scenario& scenario, const SumoWorldOptions& options)
   }
 }
 
-SumoWorld::~SumoWorld() {
-  close_simulation();
-  discard_temporary_out();
-}
-
-// A temporary folder of SUMO's outputs goes once the episode is measured, and also when it
-// never is (SUMO failed, the episode threw, the next reset came first).
-void SumoWorld::discard_temporary_out() {
-  temporary_out_.reset();
-  out_dir_.clear();
-}
-
-void SumoWorld::close_simulation() {
-  if (sumo_) {
-    try {
-      timed(simulator_s_, [&] { sumo_->close(); });
-    } catch (const SumoError& e) {
-      std::fprintf(stderr, "fleetplay: warning: closing SUMO: %s\n", e.what());
-    }
-    sumo_.reset();
-  }
-}
+SumoWorld::~SumoWorld() = default;
 
 void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
-  close_simulation();
-  discard_temporary_out();
+  session_.prepare(options_.out_dir);
   draw_ = &draw;
-  out_dir_ = options_.out_dir;
-  if (out_dir_.empty()) {
-    temporary_out_ = std::make_unique<TemporaryFolder>("fleetplay-sumo");
-    out_dir_ = temporary_out_->path();
-  }
-  fs::create_directories(out_dir_);
-  simulator_s_ = 0;
-  sumo_ = make_sumo_bridge(options_.bridge);
-  try {
-    timed(simulator_s_, [&] { sumo_->start(sumo_launch(*scenario_, options_, options_.dispatcher, seed, out_dir_)); });
-  } catch (const SumoError& e) {
-    sumo_.reset();
-    throw InputError(std::string("SUMO failed to start: ") + e.what());
-  }
+  session_.start(options_.bridge, sumo_launch(*scenario_, options_, options_.dispatcher, seed, session_.out_dir()));
+  SumoBridge& sumo = session_.sumo();
   const StreetGraph& g = graph();
-  taxis_.begin(*sumo_, g, options_.vtype);
+  taxis_.begin(sumo, g, options_.vtype);
   // SUMO's taxis stop at each dropoff for device.taxi.dropOffDuration (SUMO's default 60 s:
   // "pay and collect bags"); the planning model plans with the scenario's, so SUMO is told it.
   {
@@ -89,7 +44,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
     std::snprintf(value, sizeof value, "%g", scenario_->dropoff_s);
     std::string own;
     try {
-      own = sumo_->vtype_parameter(options_.vtype, key);
+      own = sumo.vtype_parameter(options_.vtype, key);
     } catch (const SumoError&) {
       // read only to say that it is overridden
     }
@@ -98,7 +53,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
                    options_.vtype.c_str(), key.c_str(), own.c_str(), value);
       dropoff_noted_ = true;
     }
-    sumo_->set_vtype_parameter(options_.vtype, key, value);
+    sumo.set_vtype_parameter(options_.vtype, key, value);
   }
   const int m = scenario_->taxis;
   for (int l = 0; l < m; ++l) {
@@ -112,7 +67,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
                    g.node(start).id.c_str());
     taxis_.add(id, start);
     const GraphEdge& e = g.edge(taxis_.parking_edge(start));
-    sumo_->add_taxi(id, options_.vtype, e.id, parking_position(e));
+    sumo.add_taxi(id, options_.vtype, e.id, parking_position(e));
   }
   requests_ = SumoRequests();
   k_ = 0;
@@ -123,7 +78,7 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   // Every episode starts from the scenario's times, whatever the last one measured.
   if (live_graph_) *live_graph_ = *scenario_->graph;
   state_ = State();
-  timed(simulator_s_, [&] { sumo_->step_to(now_s()); });  // the first decision
+  session_.step_to(now_s());  // the first decision
 }
 
 double SumoWorld::now_s() const { return decision_time_s(k_, scenario_->epoch_s); }
@@ -133,21 +88,12 @@ void SumoWorld::sync_epoch() {
   synced_epoch_ = k_;
   const double now = now_s();
   if (live_graph_ && now >= next_refresh_s_) {
-    // SUMO's estimate is the last step's mean speed on the street: a car waiting at a red
-    // light makes it spike. Halfway to it each refresh, and never above 10x free flow.
-    const std::vector<std::string>& streets = live_graph_->timed_streets();
-    const std::vector<double>& free_flow = scenario_->graph->street_seconds();
-    std::vector<double> seconds = live_graph_->street_seconds();
-    for (size_t f = 0; f < streets.size(); ++f) {
-      const double estimate = std::clamp(sumo_->edge_travel_time(streets[f]), free_flow[f], 10 * free_flow[f]);
-      seconds[f] = 0.5 * (seconds[f] + estimate);
-    }
-    live_graph_->set_street_seconds(seconds);
+    follow_sumo_street_times(session_.sumo(), *scenario_->graph, *live_graph_);
     next_refresh_s_ += options_.refresh_edge_times_s;
   }
   // SUMO's reservation list exists only under dispatch-algorithm traci.
   if (!delegated()) {
-    for (const ReservationInfo& r : sumo_->reservations()) {
+    for (const ReservationInfo& r : session_.sumo().reservations()) {
       const auto it = requests_.by_person.find(r.person);
       if (it == requests_.by_person.end()) continue;
       LiveRequest& q = requests_.live[it->second];
@@ -160,13 +106,13 @@ void SumoWorld::sync_epoch() {
     for (const LiveRequest& q : requests_.live)
       if ((q.state & 4) && !(q.state & 8)) dispatched.push_back(q.person);
     if (!dispatched.empty())
-      for (const std::string& p : sumo_->boarded(dispatched)) {
+      for (const std::string& p : session_.sumo().boarded(dispatched)) {
         LiveRequest& q = requests_.live[requests_.by_person.at(p)];
         q.state |= 8;
         q.boarded_s = now;
       }
   }
-  for (const std::string& v : sumo_->teleporting()) {
+  for (const std::string& v : session_.sumo().teleporting()) {
     ++teleports_;
     if (options_.verbose) std::fprintf(stderr, "sumo: %s teleported at %.0f s\n", v.c_str(), now);
   }
@@ -194,12 +140,12 @@ void SumoWorld::read_taxis() {
   // A taxi whose route ran out without a stop (SUMO removes it) is put back where it was
   // last seen: the fleet never shrinks.
   const std::vector<std::string>& ids = taxis_.ids();
-  for (const std::string& id : sumo_->missing(ids)) {
+  for (const std::string& id : session_.sumo().missing(ids)) {
     const size_t l = static_cast<size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
     const int node = taxis_.junction_to_hold_at(g, taxis_.last_node(l));  // not back into a street SUMO cannot leave
     taxis_.put_back(l, node);
     const GraphEdge& e = g.edge(taxis_.parking_edge(node));
-    sumo_->add_taxi(id, options_.vtype, e.id, parking_position(e));
+    session_.sumo().add_taxi(id, options_.vtype, e.id, parking_position(e));
     ++teleports_;
     std::fprintf(stderr, "fleetplay: warning: SUMO removed %s at %.0f s (its route ended); put back at junction %s\n",
                  id.c_str(), now, g.node(node).id.c_str());
@@ -225,7 +171,7 @@ void SumoWorld::inject(const std::vector<Request>& arrivals, double now) {
     const GraphEdge& from = g.edge(edges.pickup_edge);
     const GraphEdge& to = g.edge(edges.dropoff_edge);
     q.dropoff_edge = edges.dropoff_edge;
-    const char* why = !sumo_->route_exists(from.id, to.id, options_.vtype) ? "has no route in SUMO"
+    const char* why = !session_.sumo().route_exists(from.id, to.id, options_.vtype) ? "has no route in SUMO"
                       : !taxis_.can_reach(from.id) || !taxis_.can_reach(to.id)
                           ? "starts or ends where SUMO cannot take the fleet (turn restrictions, lanes)"
                           : nullptr;
@@ -235,7 +181,7 @@ void SumoWorld::inject(const std::vector<Request>& arrivals, double now) {
       std::fprintf(stderr, "fleetplay: warning: request %s from %s to %s %s: rejected\n", q.person.c_str(),
                    g.node(r.pickup).id.c_str(), g.node(r.dropoff).id.c_str(), why);
     } else {
-      sumo_->add_request(q.person, from.id, edges.pickup_pos, to.id);
+      session_.sumo().add_request(q.person, from.id, edges.pickup_pos, to.id);
       entered_.push_back(q.request);
     }
     requests_.by_person[q.person] = requests_.live.size();
@@ -247,31 +193,31 @@ const std::vector<Request>& SumoWorld::advance() {
   sync_epoch();
   ++k_;
   if (!options_.screenshot.empty() && !screenshot_taken_ && now_s() >= options_.screenshot_s) {
-    sumo_->screenshot(options_.screenshot);  // written at the end of the coming step
+    session_.sumo().screenshot(options_.screenshot);  // written at the end of the coming step
     screenshot_taken_ = true;
   }
   // The epoch's requests appear at its end, and the next decision comes a step later
   // (appear_time_s, decision_time_s).
   const double appear_s = appear_time_s(k_ - 1, scenario_->epoch_s);
-  if (appear_s > decision_time_s(k_ - 1, scenario_->epoch_s)) timed(simulator_s_, [&] { sumo_->step_to(appear_s); });
+  if (appear_s > decision_time_s(k_ - 1, scenario_->epoch_s)) session_.step_to(appear_s);
   inject(draw_->arrivals[k_ - 1], appear_s);
-  timed(simulator_s_, [&] { sumo_->step_to(now_s()); });
+  session_.step_to(now_s());
   return entered_;
 }
 
 EpisodeResult SumoWorld::finish() {
-  close_simulation();
+  session_.close();
   EpisodeResult r;
   // Nothing to measure when SUMO never ran (it failed to start): no warning about its files.
-  if (!out_dir_.empty() && !requests_.live.empty())
-    measure_waits(requests_, out_dir_ + "/tripinfo.xml", scenario_->horizon * scenario_->epoch_s, r);
+  if (!session_.out_dir().empty() && !requests_.live.empty())
+    measure_waits(requests_, session_.out_dir() + "/tripinfo.xml", scenario_->horizon * scenario_->epoch_s, r);
   r.teleports = teleports_;
   r.unhonoured_controls = taxis_.counts().unhonoured;
   r.detoured_moves = taxis_.counts().detoured;
   r.illegal_controls = taxis_.counts().illegal;
   r.state_drift = taxis_.counts().drift;
-  r.simulator_s = simulator_s_;
-  discard_temporary_out();
+  r.simulator_s = session_.simulator_s();
+  session_.discard_out();
   return r;
 }
 

@@ -21,10 +21,10 @@
 
 #include "config/scenario_config.h"
 #include "run/sumo_request.h"
+#include "run/sumo_session.h"
 #include "run/sumo_taxis.h"
 #include "run/world.h"
 #include "run/world_registry.h"
-#include "util/temporary_folder.h"
 
 namespace fleetplay {
 
@@ -40,6 +40,7 @@ struct SumoWorldOptions {
   std::string screenshot;          // with gui: a PNG of the view at screenshot_s
   double screenshot_s = 0;
   std::string connect;             // host:port of a running SUMO server (TraCI)
+  int order = 0;                   // with connect, to a SUMO of several clients: this one's place
   std::string sumocfg;             // SUMO configuration to load; else -n net -a vtype_file
   std::string vtype_file;          // additional file defining `vtype`
   std::string vtype = "fleetplay_taxi";
@@ -77,17 +78,12 @@ class SumoWorld : public World {
   void sync_epoch();       // edge times, reservations and teleports, once per epoch
   void read_taxis();       // (a)
   void inject(const std::vector<Request>& arrivals, double now_s);  // (d)
-  void close_simulation();
-  void discard_temporary_out();
 
   const Scenario* scenario_;
   SumoWorldOptions options_;
   std::unique_ptr<StreetGraph> live_graph_;
   std::unique_ptr<PlanningModel> live_model_;
-  std::unique_ptr<SumoBridge> sumo_;
-  std::string out_dir_;
-  std::unique_ptr<TemporaryFolder> temporary_out_;  // out_dir_ when options_.out_dir is empty
-  double simulator_s_ = 0;
+  SumoSession session_;
 
   const EpisodeDraw* draw_ = nullptr;
   double next_refresh_s_ = 0;

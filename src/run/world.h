@@ -29,6 +29,13 @@ class World {
   // Advances one epoch: the epoch's new requests enter (the ones returned, ids as the world
   // numbers them) and the taxis move.
   virtual const std::vector<Request>& advance() = 0;
+  // Whether the episode is over before its horizon (a SUMO scenario whose persons have all
+  // arrived, and no more will come).
+  virtual bool finished() const { return false; }
+  // The demand policies should plan with when the world estimates it as it runs (a scenario
+  // that brings no demand model: learnt from the requests seen so far); nullptr: the one the
+  // run was given. The object stays the same for the world's life; its content changes.
+  virtual const DemandModel* planning_demand() const { return nullptr; }
   // Ends the episode and measures it; also after a failure part-way (the episode so far).
   virtual EpisodeResult finish() = 0;
 };

@@ -27,6 +27,13 @@ class WorldDispatches : public Policy {
 
 }  // namespace
 
+EpisodeDraw draw_for(const WorldInfo& world, const Scenario& scenario, const DemandSchedule& demand, uint64_t seed) {
+  if (!world.own_demand) return draw_episode(scenario, demand, seed);
+  EpisodeDraw none;
+  none.arrivals.resize(scenario.horizon);
+  return none;
+}
+
 std::unique_ptr<Policy> world_dispatches() { return std::make_unique<WorldDispatches>(); }
 
 const WorldDispatcher* WorldInfo::dispatcher(const std::string& n) const {
@@ -90,7 +97,13 @@ ScenarioConfig for_world(const ScenarioConfig& config, const WorldInfo& world, c
 void check_controllers(const std::vector<std::string>& names, const PolicyRegistry& policies,
                        const WorldRegistry& worlds, const WorldInfo& world) {
   for (const std::string& n : names) {
-    if (policies.find(n) || world.dispatcher(n)) continue;
+    if (const PolicyInfo* p = policies.find(n)) {
+      if (p->clairvoyant && world.own_demand)
+        throw InputError("policy '" + n + "' needs every request of the episode in advance; world " + world.name +
+                         " learns of them as its persons ask");
+      continue;
+    }
+    if (world.dispatcher(n)) continue;
     std::vector<std::string> where;
     for (const WorldInfo& w : worlds.worlds())
       if (w.dispatcher(n)) where.push_back(w.name);

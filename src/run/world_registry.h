@@ -14,6 +14,8 @@
 
 #include "config/scenario_config.h"
 #include "policy/policy.h"
+#include "run/demand_schedule.h"
+#include "run/episode.h"
 #include "run/world.h"
 
 namespace fleetplay {
@@ -45,6 +47,9 @@ struct WorldInfo {
   std::string name, summary;
   bool simulator = false;    // drives a simulator: takes WorldSettings' bridge, gui and connect
   bool thread_safe = true;   // episodes may run on threads of one process (else worker processes)
+  // Brings its own taxis and requests (a SUMO user's scenario): episodes draw none, and a
+  // policy that must know the requests in advance (the oracle) cannot run in it.
+  bool own_demand = false;
   std::vector<WorldDispatcher> dispatchers;
   // Option defaults for every policy that declares the key ("terminal" -> "queue"), below
   // what a scenario file or --param sets.
@@ -82,7 +87,8 @@ class WorldRegistry {
 ScenarioConfig for_world(const ScenarioConfig& config, const WorldInfo& world, const PolicyRegistry& policies);
 
 // Each name is a policy of `policies` or a dispatcher of `world`; InputError otherwise (a
-// dispatcher of another world names the worlds it runs in).
+// dispatcher of another world names the worlds it runs in; a clairvoyant policy in a world
+// with its own demand says why).
 void check_controllers(const std::vector<std::string>& names, const PolicyRegistry& policies,
                        const WorldRegistry& worlds, const WorldInfo& world);
 
@@ -92,6 +98,10 @@ struct Controller {
   std::unique_ptr<World> world;
   std::unique_ptr<Policy> policy;
 };
+// The draw of one episode in `world`: taxi starts and requests from `demand` and `seed`, or
+// none at all (but the horizon's epochs) where the world brings its own.
+EpisodeDraw draw_for(const WorldInfo& world, const Scenario& scenario, const DemandSchedule& demand, uint64_t seed);
+
 // The policy of an episode whose world runs its own dispatcher: the world shows it no taxi,
 // so it is never asked to decide.
 std::unique_ptr<Policy> world_dispatches();

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "demand/online_demand.h"
 #include "sumo_files/sumocfg.h"
 #include "util/input_error.h"
 
@@ -62,6 +63,7 @@ Scenario build_scenario(const ScenarioConfig& c) {
       s.demand(level);  // throws for a level the file lacks
     s.levels = c.demand_levels;
   }
+  if (c.online_demand) s.demands.push_back(OnlineDemand(graph->num_nodes(), c.epoch_s, c.max_per_epoch).model());
   for (const auto& level : c.synthetic_order) {
     const double rate = c.synthetic_requests_per_hour.at(level);
     const double mean = rate * c.epoch_s / 3600.0;

@@ -85,10 +85,32 @@ class BRIDGE_CLASS : public SumoBridge {
       // reservation whose person it has deleted, and reading that one crashes it (seen on
       // the SF cut). Which requests are assigned the controller knows (it dispatched them);
       // which are on board, boarded() tells.
-      for (const auto& r : API::Person::getTaxiReservations(1 | 2))
-        out.push_back({r.id, r.persons.empty() ? std::string() : r.persons[0], r.state});
+      for (const auto& r : API::Person::getTaxiReservations(1 | 2)) {
+        ReservationInfo info;
+        info.id = r.id;
+        info.person = r.persons.empty() ? std::string() : r.persons[0];
+        info.state = r.state;
+        info.persons = r.persons;
+        info.from_edge = r.fromEdge;
+        info.to_edge = r.toEdge;
+        info.depart_pos = r.departPos;
+        info.reservation_s = r.reservationTime;
+        out.push_back(info);
+      }
       return out;
     });
+  }
+  std::vector<std::string> taxi_fleet() override {
+    return guarded("reading the taxi fleet", [] { return API::Vehicle::getTaxiFleet(-1); });
+  }
+  std::string vehicle_type(const std::string& vehicle) override {
+    return guarded("reading a vehicle type", [&] { return API::Vehicle::getTypeID(vehicle); });
+  }
+  std::string vehicle_parameter(const std::string& vehicle, const std::string& key) override {
+    return guarded("reading a vehicle parameter", [&] { return API::Vehicle::getParameter(vehicle, key); });
+  }
+  int expected_number() override {
+    return guarded("reading the expected number of vehicles", [] { return API::Simulation::getMinExpectedNumber(); });
   }
   std::vector<std::string> boarded(const std::vector<std::string>& persons) override {
     return guarded("reading persons", [&] {
@@ -138,6 +160,7 @@ class BRIDGE_CLASS : public SumoBridge {
   }
   bool dispatch(const std::string& taxi, const std::string& reservation) override {
     return guarded(("dispatching " + taxi).c_str(), [&] {
+      learn_vehicle_class(taxi);
       release_hold(taxi);
       try {
         API::Vehicle::dispatchTaxi(taxi, {reservation});
@@ -154,6 +177,7 @@ class BRIDGE_CLASS : public SumoBridge {
   bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos,
                      const std::vector<std::string>& same_junction) override {
     return guarded(("moving " + taxi + " to " + edge).c_str(), [&] {
+      learn_vehicle_class(taxi);
       release_hold(taxi);
       bool routed = false;
       try {
@@ -209,6 +233,11 @@ class BRIDGE_CLASS : public SumoBridge {
   }
 
  private:
+  // The taxis' vehicle class (which lanes they may park on): from the type fleetplay adds
+  // them with, or from a taxi of the scenario's own fleet.
+  void learn_vehicle_class(const std::string& taxi) {
+    if (vehicle_class_.empty()) vehicle_class_ = API::Vehicle::getVehicleClass(taxi);
+  }
   // Lets a held taxi go: resumes it where it is parked, or drops the parking stop it is
   // still driving to, so that it passes the junction without braking.
   static void release_hold(const std::string& taxi) {

@@ -24,6 +24,7 @@ struct SumoLaunch {
   std::string gui_settings;       // sumo-gui: a view settings file ("" = SUMO's default view)
   bool gui_quit = false;          // sumo-gui: close at the end; else wait until the user closes it
   std::string connect;            // "host:port" of a running SUMO (TraCI only): args unused
+  int order = 0;                  // with connect to a SUMO of several clients (--num-clients): this one's place
 };
 
 struct TaxiSnapshot {
@@ -37,8 +38,12 @@ struct TaxiSnapshot {
 
 struct ReservationInfo {
   std::string id;
-  std::string person;
-  int state = 0;  // bits: 1 new, 2 retrieved, 4 assigned, 8 picked up
+  std::string person;                // the first of `persons`
+  int state = 0;                     // bits: 1 new, 2 retrieved, 4 assigned, 8 picked up
+  std::vector<std::string> persons;  // who ride together (a group)
+  std::string from_edge, to_edge;
+  double depart_pos = 0;             // where on from_edge they wait
+  double reservation_s = 0;          // when they asked
 };
 
 class SumoBridge {
@@ -62,6 +67,15 @@ class SumoBridge {
 
   // Reservations not yet assigned to a taxi (new or retrieved).
   virtual std::vector<ReservationInfo> reservations() = 0;
+  // The taxis of the simulation (SUMO's taxi fleet, getTaxiFleet(-1)): every vehicle with a
+  // taxi device that has departed and not left.
+  virtual std::vector<std::string> taxi_fleet() = 0;
+  // A vehicle's type, and one of its (or its device's) parameters.
+  virtual std::string vehicle_type(const std::string& vehicle) = 0;
+  virtual std::string vehicle_parameter(const std::string& vehicle, const std::string& key) = 0;
+  // SUMO's count of vehicles and persons in the net and still to come; 0 also while only
+  // idle taxis remain (the scenario has ended).
+  virtual int expected_number() = 0;
   // Of `persons` (dispatched ones), those now riding or already delivered.
   virtual std::vector<std::string> boarded(const std::vector<std::string>& persons) = 0;
   virtual TaxiSnapshot taxi(const std::string& id) = 0;

@@ -86,7 +86,10 @@ void TraciBridge::start(const SumoLaunch& launch) {
     }
   }
   try {
-    guarded("connecting to SUMO over TraCI", [&] { API::Simulation::init(port, 1, host); });
+    guarded("connecting to SUMO over TraCI", [&] {
+      API::Simulation::init(port, 1, host);
+      if (launch.order > 0) API::Simulation::setOrder(launch.order);  // before any other command
+    });
   } catch (const SumoError& e) {
     if (launch.connect.empty()) throw;
     throw SumoError("no SUMO answers at " + launch.connect + " (start one with `sumo -c SCENARIO.sumocfg --remote-port " +

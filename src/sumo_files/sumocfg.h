@@ -11,6 +11,14 @@ namespace fleetplay {
 // option is absent; InputError when the configuration is missing or not readable XML.
 std::vector<std::string> sumocfg_files(const std::string& sumocfg, const std::string& option);
 
+// The value of `option` wherever the configuration sets it (any section), "" when unset.
+std::string sumocfg_option(const std::string& sumocfg, const std::string& option);
+// A time option (begin, end) in seconds; `fallback` when unset. InputError for a value that
+// is not a number of seconds.
+double sumocfg_seconds(const std::string& sumocfg, const std::string& option, double fallback);
+// Its net file (absolute), which must exist.
+std::string sumocfg_net_file(const std::string& sumocfg);
+
 // Its additional files, each of which must exist (InputError naming the configuration and
 // the missing file): what SUMO and the plan's light programs load.
 std::vector<std::string> sumocfg_additional_files(const std::string& sumocfg);
