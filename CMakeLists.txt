@@ -172,6 +172,7 @@ add_library(fleetplay_cosim STATIC
   src/run/sumo_taxis.cc
   src/run/sumo_session.cc
   src/run/sumo_world.cc
+  src/run/sumo_scenario_world.cc
   src/run/sumo_world_info.cc
   src/run/sumo_launch.cc
   src/run/sumo_request.cc

@@ -46,6 +46,7 @@ Command add_run_command(CLI::App& app) {
   auto replay_hours = std::make_shared<double>(0);
   auto routes = std::make_shared<std::string>();
   opts->add_to(*cmd);
+  opts->add_sumocfg_to(*cmd);
   cmd->add_option("--replay", *replay, "replay real trips (trips.csv of import-trips) as the requests instead of sampling");
   cmd->add_option("--replay-start", *replay_start, "local start of the replayed window, \"YYYY-MM-DD HH:MM\"");
   cmd->add_option("--replay-hours", *replay_hours,
@@ -56,7 +57,10 @@ Command add_run_command(CLI::App& app) {
                   "also write the episode's taxis and requests as a SUMO route file, for SUMO alone to serve");
   cmd->add_option("--policy", *policy,
                   "dispatch policy (default: the scenario's run.policy), or a world's own dispatcher:" + policy_help());
-  cmd->add_option("--demand", *demand, "demand level (default: medium if the scenario has it, else its first)");
+  cmd->add_option("--demand", *demand,
+                  "demand level (default: medium if the scenario has it, else its first); with --sumocfg, what the "
+                  "lookahead plans with: online (learnt from the reservations so far, the default) or a demand file "
+                  "(fleetplay demand --from-routes; its model of the hour)");
   cmd->add_option("--demand-schedule", *schedule,
                   "demand that changes during the run, \"MINUTE:LEVEL,...\" (e.g. \"0:low,30:high\"); policies plan "
                   "with the first piece's model");
@@ -75,6 +79,7 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--out", *out, "folder for results.csv (one row) and SUMO's outputs (tripinfo.xml)");
   return [=] {
     handle_interrupts();
+    if (!opts->sumocfg.empty() && !demand->empty() && *demand != "online") opts->demand_file = *demand;
     ScenarioConfig loaded = opts->load();
     // An option that would do nothing is refused: the run must be what the user asked for.
     const WorldRegistry& worlds = fleetplay_worlds();
@@ -88,6 +93,14 @@ Command add_run_command(CLI::App& app) {
     auto refuse_unless = [](bool ok, const std::string& what) {
       if (!ok) throw InputError(what);
     };
+    if (!opts->sumocfg.empty() && world_name != loaded.world)
+      throw InputError("--sumocfg runs a SUMO user's scenario in world " + loaded.world + ", not --world " + world_name);
+    if (world_info.own_demand) {
+      refuse_unless(replay->empty() && schedule->empty() && routes->empty(),
+                    "--replay, --demand-schedule and --write-routes make requests; world " + world_name +
+                        " serves the scenario's own persons");
+      refuse_unless(opts->taxis == 0, "--taxis sets fleetplay's fleet; world " + world_name + " has the scenario's own");
+    }
     if (!world_info.simulator) {
       const std::string not_here = ": it needs a world with a simulator (" + (simulator ? simulator->name : std::string("none")) +
                                    "), not --world " + world_name;
@@ -124,7 +137,8 @@ Command add_run_command(CLI::App& app) {
     refuse_unused_switching_params(config.params, {policy_name});
     refuse_unused_params(opts->params, config.params, {policy_name});
     const Scenario scenario = build_scenario(config);
-    std::string level = !schedule->empty() ? *schedule : *demand;
+    std::string level = !schedule->empty() ? *schedule : opts->demand_file.empty() ? *demand : std::string();
+    if (level == "online" && world_info.own_demand) level.clear();
     if (level.empty()) {
       const auto names = scenario.demand_names();
       level = std::find(names.begin(), names.end(), "medium") != names.end() ? "medium" : names.front();
@@ -133,7 +147,7 @@ Command add_run_command(CLI::App& app) {
     level = demand_schedule.label;
     const DemandModel& d = demand_schedule.first();
     const uint64_t seed = episode_seed(config.seed, 0);
-    EpisodeDraw draw = draw_episode(scenario, demand_schedule, seed);
+    EpisodeDraw draw = draw_for(world_info, scenario, demand_schedule, seed);
     if (!replay->empty()) {
       char date[16];
       std::snprintf(date, sizeof date, "%04d-%02d-%02d", y, mo, day);
@@ -154,6 +168,7 @@ Command add_run_command(CLI::App& app) {
     settings.connect = *connect;
     settings.out_dir = *out;
     settings.verbose = *verbose;
+    settings.seed_simulator = opts->seed >= 0;  // a scenario of its own keeps its SUMO seed unless asked
     if (*verbose) std::fprintf(stderr, "sumo: logging SUMO's warnings, teleports and every control not carried out (--verbose)\n");
     const std::string bridge_name = *gui || !connect->empty() ? "traci" : !bridge->empty() ? *bridge : config.sumo.bridge;
     Controller controller = make_controller(world_info, registry, policy_name, scenario, config, settings,
@@ -181,13 +196,21 @@ Command add_run_command(CLI::App& app) {
     std::printf("scenario   %s (%d nodes, %d edges), world %s%s\n", scenario.name.c_str(), scenario.graph->num_nodes(),
                 scenario.graph->num_edges(), world_name.c_str(),
                 simulated ? (" through " + bridge_name + (*gui ? " + sumo-gui" : "")).c_str() : "");
-    std::printf("fleet      %d taxis, horizon %d epochs of %.0f s\n", scenario.taxis, scenario.horizon, scenario.epoch_s);
+    if (world_info.own_demand)
+      std::printf("fleet      the scenario's own taxis, at most %d epochs of %.0f s (to its end)\n", scenario.horizon,
+                  scenario.epoch_s);
+    else
+      std::printf("fleet      %d taxis, horizon %d epochs of %.0f s\n", scenario.taxis, scenario.horizon, scenario.epoch_s);
     if (demand_schedule.changes()) {
       std::printf("demand     schedule");
       for (const auto& piece : demand_schedule.pieces)
         std::printf(" %s from minute %g (%.1f requests/hour)", piece.demand->name.c_str(), piece.start_min,
                     piece.demand->requests_per_hour());
       std::printf("\n");
+    } else if (world_info.own_demand) {
+      std::printf("demand     the scenario's persons; planned with %s\n",
+                  config.online_demand ? "the demand learnt from their reservations so far"
+                                       : ("the models of " + config.demand_file + " (the hour's)").c_str());
     } else {
       std::printf("demand     %s: %.1f requests/hour expected\n", level.c_str(), d.requests_per_hour());
     }

@@ -44,13 +44,17 @@ std::string policy_help();
 // --world: one of the registered worlds, their summaries in its help after `what`.
 CLI::Option* add_world_option(CLI::App& cmd, std::string& world, const std::string& what);
 
-// Options shared by run and eval: --config, --seed, --taxis, --horizon, --param.
+// Options shared by run and eval: --config, --sumocfg, --seed, --taxis, --horizon, --param.
 struct ScenarioOptions {
   std::string config;
+  std::string sumocfg;       // a SUMO user's scenario (world sumo-scenario)
+  std::string demand_file;   // with sumocfg: the demand it plans with ("" = learnt online)
   long seed = -1;
   int taxis = 0, horizon = 0;
   std::vector<std::string> params;
   void add_to(CLI::App& cmd);
+  // --sumocfg, for the commands that can run a user's scenario.
+  void add_sumocfg_to(CLI::App& cmd);
   // Loads the config (the embedded default when none is given) and applies overrides.
   ScenarioConfig load() const;
   // That, as world `world` runs it (for_world).

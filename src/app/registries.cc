@@ -5,6 +5,7 @@
 #include "learn/gnn_policy.h"
 #include "policy/core_policies.h"
 #include "run/model_world.h"
+#include "run/sumo_scenario_world.h"
 #include "run/sumo_world.h"
 #include "util/input_error.h"
 
@@ -44,6 +45,7 @@ const WorldRegistry& fleetplay_worlds() {
     WorldRegistry r;
     register_model_world(r);
     register_sumo_world(r);
+    register_sumo_scenario_world(r);
     return r;
   }();
   return registry;

@@ -2,6 +2,7 @@
 
 #include "app/commands.h"
 #include "app/registries.h"
+#include "config/sumocfg_scenario.h"
 
 namespace fleetplay {
 namespace {
@@ -57,8 +58,16 @@ void ScenarioOptions::add_to(CLI::App& cmd) {
                  "(repeatable; each policy's keys are listed with --policy)");
 }
 
+void ScenarioOptions::add_sumocfg_to(CLI::App& cmd) {
+  cmd.add_option("--sumocfg", sumocfg,
+                 "run a SUMO scenario as it is (world sumo-scenario): its own taxis (has.taxi.device) and persons "
+                 "(taxi rides), no scenario file needed; waits from SUMO's tripinfo")
+      ->check(CLI::ExistingFile);
+}
+
 ScenarioConfig ScenarioOptions::load() const {
   ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config, fleetplay_vocabulary());
+  if (!sumocfg.empty()) c = sumocfg_scenario_config(sumocfg, c, demand_file);
   if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
   if (taxis > 0) c.taxis = taxis;
   if (horizon > 0) c.horizon = horizon;

@@ -14,7 +14,8 @@ namespace fleetplay {
 struct RequestRecord {
   int32_t id = -1;
   double arrival_s = 0;             // when it entered
-  int32_t pickup = -1, dropoff = -1;  // graph nodes
+  int32_t pickup = -1, dropoff = -1;  // graph nodes (-1: unknown)
+  std::string pickup_edge, dropoff_edge;  // a user's scenario: its person's streets ("" = from the nodes)
   double boarded_s = -1;            // -1: not boarded by the horizon
   double wait_min = 0;              // until boarding, or until the horizon
   std::string taxi;                 // who boarded it ("taxi3"), "" if nobody

@@ -20,17 +20,24 @@ std::string format_request_rows(const StreetGraph& g, const std::string& demand,
   std::string out;
   char number[64];
   for (const RequestRecord& r : log) {
-    const RideEdges edges = ride_edges(g, r.pickup, r.dropoff, parking);
+    // The streets it rode between: as SUMO's person had them, else where fleetplay put it.
+    std::string pickup_edge = r.pickup_edge, dropoff_edge = r.dropoff_edge;
+    if (pickup_edge.empty() && r.pickup >= 0 && r.dropoff >= 0) {
+      const RideEdges edges = ride_edges(g, r.pickup, r.dropoff, parking);
+      pickup_edge = g.edge(edges.pickup_edge).id;
+      dropoff_edge = g.edge(edges.dropoff_edge).id;
+    }
     out += demand + "," + policy + "," + std::to_string(episode) + "," + std::to_string(r.id) + ",";
     std::snprintf(number, sizeof number, "%.1f", r.arrival_s);
-    out += std::string(number) + "," + g.node(r.pickup).id + "," + g.edge(edges.pickup_edge).id + "," +
-           g.node(r.dropoff).id + "," + g.edge(edges.dropoff_edge).id + ",";
+    out += std::string(number) + "," + (r.pickup >= 0 ? g.node(r.pickup).id : "") + "," + pickup_edge + "," +
+           (r.dropoff >= 0 ? g.node(r.dropoff).id : "") + "," + dropoff_edge + ",";
     if (r.boarded_s >= 0) {
       std::snprintf(number, sizeof number, "%.1f", r.boarded_s);
       out += number;
     }
     std::snprintf(number, sizeof number, "%.4f", r.wait_min);
-    out += std::string(",") + (r.rejected ? "" : number) + "," + r.taxi + "," +
+    // A rejected request has no wait, but in a user's scenario (SUMO's measure) it waited too.
+    out += std::string(",") + (r.rejected && r.wait_min == 0 ? "" : number) + "," + r.taxi + "," +
            (r.rejected ? "rejected" : r.boarded_s >= 0 ? "served" : "unserved") + "\n";
   }
   return out;

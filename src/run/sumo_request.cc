@@ -1,6 +1,7 @@
 #include "run/sumo_request.h"
 
 #include <cstdio>
+#include <unordered_set>
 
 #include <pugixml.hpp>
 
@@ -64,6 +65,65 @@ void measure_waits(const SumoRequests& requests, const std::string& tripinfo_pat
     }
     r.request_log.push_back(rec);
   }
+}
+
+bool measure_scenario_waits(const std::unordered_map<std::string, ScenarioPerson>& persons,
+                            const std::vector<std::string>& taxis, const SumoRequests& requests,
+                            const std::string& tripinfo_path, double end_s, EpisodeResult& r) {
+  r.requests = 0, r.served = 0, r.total_wait_min = 0;
+  r.rejected = requests.rejected;
+  r.waits_min.clear();
+  r.request_log.clear();
+  auto record = [&](const std::string& person, double waited_s, double boarded_s, const std::string& taxi) {
+    RequestRecord rec;
+    rec.id = static_cast<int32_t>(r.request_log.size());
+    const auto it = persons.find(person);
+    if (it != persons.end()) {
+      const ScenarioPerson& p = it->second;
+      rec.pickup = p.pickup, rec.dropoff = p.dropoff, rec.rejected = p.rejected;
+      rec.pickup_edge = p.from_edge, rec.dropoff_edge = p.to_edge;
+    }
+    const bool served = boarded_s >= 0;
+    rec.arrival_s = (served ? boarded_s : end_s) - waited_s;
+    rec.wait_min = waited_s / 60.0;
+    if (served) rec.boarded_s = boarded_s, rec.taxi = taxi;
+    ++r.requests;
+    r.served += served;
+    r.waits_min.push_back(rec.wait_min);
+    r.total_wait_min += rec.wait_min;
+    r.request_log.push_back(rec);
+  };
+  pugi::xml_document doc;
+  if (tripinfo_path.empty() || !doc.load_file(tripinfo_path.c_str())) {
+    for (const LiveRequest& q : requests.live) {
+      const double boarded = q.boarded_s >= 0 && q.boarded_s <= end_s ? q.boarded_s : -1;
+      record(q.person, (boarded >= 0 ? boarded : end_s) - q.injected_s, boarded, q.taxi);
+    }
+    return false;
+  }
+  const std::unordered_set<std::string> fleet(taxis.begin(), taxis.end());
+  for (const pugi::xml_node p : doc.child("tripinfos").children("personinfo")) {
+    const std::string id = p.attribute("id").value();
+    if (!persons.count(id)) continue;
+    pugi::xml_node ride;
+    for (const pugi::xml_node stage : p.children("ride"))
+      if (fleet.count(stage.attribute("vehicle").value())) {
+        ride = stage;
+        break;
+      }
+    if (!ride)
+      for (const pugi::xml_node stage : p.children("ride"))
+        if (stage.attribute("depart").as_double(-1) < 0) {
+          ride = stage;
+          break;
+        }
+    if (!ride) continue;  // its taxi ride never began (it was still on its way to it)
+    // A ride along one street SUMO records as arrived without a departure.
+    const double depart = ride.attribute("depart").as_double(-1), arrival = ride.attribute("arrival").as_double(-1);
+    const double boarded = depart >= 0 ? depart : arrival;
+    record(id, ride.attribute("waitingTime").as_double(0), boarded, ride.attribute("vehicle").value());
+  }
+  return true;
 }
 
 }  // namespace fleetplay

@@ -35,4 +35,19 @@ struct SumoRequests {
 void measure_waits(const SumoRequests& requests, const std::string& tripinfo_path, double horizon_s,
                    EpisodeResult& result);
 
+// A taxi person of a user's scenario, as the results name it.
+struct ScenarioPerson {
+  int pickup = -1, dropoff = -1;  // junctions
+  std::string from_edge, to_edge;
+  bool rejected = false;          // a ride SUMO's taxis cannot give (the world said why)
+};
+
+// The waits of a user's scenario as SUMO measures them: for each of `persons` in SUMO's
+// tripinfo (with write-unfinished), its taxi ride's waitingTime (the ride of one of `taxis`,
+// else its ride not begun by the end). Without a tripinfo to read, the waits as polled: from
+// each of `requests`' reservation to its boarding, or to `end_s`; returns false then.
+bool measure_scenario_waits(const std::unordered_map<std::string, ScenarioPerson>& persons,
+                            const std::vector<std::string>& taxis, const SumoRequests& requests,
+                            const std::string& tripinfo_path, double end_s, EpisodeResult& result);
+
 }  // namespace fleetplay

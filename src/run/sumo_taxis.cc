@@ -82,7 +82,10 @@ void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, doubl
     Agent& a = agents[l];
     // The node at the end of its route: where a moving taxi arrives, and where an occupied
     // one becomes free again (the planning model lets it wait there for tau).
-    const auto e = edge_index_.find(s.target_edge.empty() ? s.edge : s.target_edge);
+    // A free taxi parked on its way (a scenario's taxi waiting at its first stop, whose trip
+    // goes on beyond it) is where it stands.
+    const bool parked_free = s.stopped && s.taxi_state == 0 && !s.edge.empty();
+    const auto e = edge_index_.find(parked_free || s.target_edge.empty() ? s.edge : s.target_edge);
     a.node = e != edge_index_.end() ? g.edge(e->second).to : last_node_[l];
     // The street it arrives by: which moves SUMO can drive from there without a detour.
     a.street = e != edge_index_.end() ? e->second : -1;

@@ -54,6 +54,10 @@ struct SumoWorldOptions {
 
 // The options a scenario's [sumo] table sets (bridge, configuration, taxi type).
 SumoWorldOptions sumo_world_options(const ScenarioConfig& config);
+// Those, with what a command asks of the world (bridge, viewer, connection, outputs).
+SumoWorldOptions sumo_world_options(const ScenarioConfig& config, const WorldSettings& settings);
+// SUMO's own dispatch algorithms, as every SUMO world names them ("sumo:greedyClosest", ...).
+std::vector<WorldDispatcher> sumo_dispatchers();
 
 // World "sumo", with SUMO's own dispatch algorithms as "sumo:greedyClosest", ...
 void register_sumo_world(WorldRegistry& registry);

@@ -35,6 +35,9 @@ struct WorldSettings {
   std::string screenshot;  // a PNG of the view at screenshot_s
   double screenshot_s = 0;
   std::string connect;     // host:port of a running simulator
+  int order = 0;           // with connect, to a simulator of several clients: this one's place
+  std::string tripinfo;    // with connect: where that simulator writes its trip records ("" unknown)
+  bool seed_simulator = true;  // give the simulator the episode's seed (false: a scenario's own)
 };
 
 struct WorldDispatcher {

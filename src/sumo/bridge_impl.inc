@@ -100,8 +100,21 @@ class BRIDGE_CLASS : public SumoBridge {
       return out;
     });
   }
+  int person_count() override {
+    return guarded("counting persons", [] { return API::Person::getIDCount(); });
+  }
   std::vector<std::string> taxi_fleet() override {
     return guarded("reading the taxi fleet", [] { return API::Vehicle::getTaxiFleet(-1); });
+  }
+  bool edge_end(const std::string& edge, double& x, double& y) override {
+    try {
+      const libsumo::TraCIPositionVector shape = API::Lane::getShape(edge + "_0");
+      if (shape.value.empty()) return false;
+      x = shape.value.back().x, y = shape.value.back().y;
+      return true;
+    } catch (const libsumo::TraCIException&) {
+      return false;
+    }
   }
   std::string vehicle_type(const std::string& vehicle) override {
     return guarded("reading a vehicle type", [&] { return API::Vehicle::getTypeID(vehicle); });

@@ -70,12 +70,16 @@ class SumoBridge {
   // The taxis of the simulation (SUMO's taxi fleet, getTaxiFleet(-1)): every vehicle with a
   // taxi device that has departed and not left.
   virtual std::vector<std::string> taxi_fleet() = 0;
+  // Where `edge` ends (network x, y of its first lane's last point); false for an unknown edge.
+  virtual bool edge_end(const std::string& edge, double& x, double& y) = 0;
   // A vehicle's type, and one of its (or its device's) parameters.
   virtual std::string vehicle_type(const std::string& vehicle) = 0;
   virtual std::string vehicle_parameter(const std::string& vehicle, const std::string& key) = 0;
   // SUMO's count of vehicles and persons in the net and still to come; 0 also while only
   // idle taxis remain (the scenario has ended).
   virtual int expected_number() = 0;
+  // Persons in the simulation (walking, waiting, riding).
+  virtual int person_count() = 0;
   // Of `persons` (dispatched ones), those now riding or already delivered.
   virtual std::vector<std::string> boarded(const std::vector<std::string>& persons) = 0;
   virtual TaxiSnapshot taxi(const std::string& id) = 0;
