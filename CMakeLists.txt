@@ -197,6 +197,7 @@ add_library(fleetplay_app STATIC
   src/app/farmed_episode.cc
   src/app/scenario_options.cc
   src/app/cmd_run.cc
+  src/app/cmd_dispatch.cc
   src/app/cmd_eval.cc
   src/app/eval_workers.cc
   src/app/cmd_graph.cc

@@ -30,13 +30,14 @@ Command add_eval_command(CLI::App& app) {
   auto schedule = std::make_shared<std::string>();
   auto episodes = std::make_shared<int>(0);
   auto jobs = std::make_shared<int>(1);
-  auto world = std::make_shared<std::string>("model");
+  auto world = std::make_shared<std::string>();
   auto bridge = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto progress = std::make_shared<bool>(false);
   auto resume = std::make_shared<bool>(false);
   auto shard = std::make_shared<std::string>();
   opts->add_to(*cmd);
+  opts->add_sumocfg_to(*cmd);
   cmd->add_option("--policies", *policies,
                   "comma-separated policies (default: the scenario's eval.policies), or a world's own dispatchers:" +
                       policy_help());
@@ -58,10 +59,19 @@ Command add_eval_command(CLI::App& app) {
   cmd->add_option("--shard", *shard, "(internal) run only the episodes i of I as a worker")->group("");
   return [=] {
     handle_interrupts();
+    // With --sumocfg: one demand, what the lookahead plans with (online, or a demand file).
+    if (!opts->sumocfg.empty() && !demands->empty() && *demands != "online") opts->demand_file = *demands;
+    const ScenarioConfig loaded = opts->load();
+    if (!opts->sumocfg.empty()) {
+      if (!world->empty() && *world != loaded.world)
+        throw InputError("--sumocfg runs a SUMO user's scenario in world " + loaded.world + ", not --world " + *world);
+      *world = loaded.world;
+    }
+    if (world->empty()) *world = "model";
     const WorldInfo& world_info = fleetplay_worlds().get(*world);
     if (!world_info.simulator && !bridge->empty())
       throw InputError("--bridge chooses how to talk to SUMO: it needs a world with a simulator, not --world " + *world);
-    const ScenarioConfig config = opts->load_for(*world);
+    const ScenarioConfig config = for_world(loaded, world_info, fleetplay_policies());
     EvalSpec spec;
     spec.policies = policies->empty() ? config.eval_policies : split_nonempty(*policies, ',');
     const PolicyRegistry& registry = fleetplay_policies();
@@ -69,8 +79,11 @@ Command add_eval_command(CLI::App& app) {
     refuse_unused_switching_params(config.params, spec.policies);
     refuse_unused_params(opts->params, config.params, spec.policies);
     const Scenario scenario = build_scenario(config);
-    spec.demands = demands->empty() ? (config.eval_demands.empty() ? scenario.demand_names() : config.eval_demands)
-                                    : split_nonempty(*demands, ',');
+    if (world_info.own_demand && !schedule->empty())
+      throw InputError("--demand-schedule makes requests; world " + *world + " serves the scenario's own persons");
+    spec.demands = world_info.own_demand ? std::vector<std::string>{scenario.demands.front().name}
+                   : demands->empty() ? (config.eval_demands.empty() ? scenario.demand_names() : config.eval_demands)
+                                      : split_nonempty(*demands, ',');
     if (!schedule->empty()) {
       const std::string label = parse_demand_schedule(*schedule, scenario).label;
       if (demands->empty()) spec.demands.clear();  // the schedule alone unless --demands asks for more
@@ -88,6 +101,8 @@ Command add_eval_command(CLI::App& app) {
                        "ranks are the jobs (mpirun -np N); drop --jobs");
     WorldSettings settings;
     settings.bridge = *bridge;
+    // A scenario of its own keeps its SUMO seed, unless asked for one or for several episodes.
+    settings.seed_simulator = opts->seed >= 0 || spec.episodes > 1;
     const EpisodeRunner runner = episode_runner(scenario, config, registry, world_info, settings);
     if (farm && farm->rank() != 0) {  // a rank that only runs episodes: rank 0 owns the folder
       farm->run({}, farmed_episode(scenario, *world, spec, runner), {});

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
 
 #include "config/sumocfg_scenario.h"
 #include "policy/rollout_options.h"
@@ -14,6 +18,27 @@
 #include "util/input_error.h"
 
 namespace fleetplay {
+namespace {
+
+// Waits up to `seconds` until `path` ends with `closing` (a file another process finishes).
+void wait_for_complete_xml(const std::string& path, const std::string& closing, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::ifstream in(path, std::ios::ate);
+    if (in) {
+      const std::streamoff size = in.tellg();
+      if (size >= static_cast<std::streamoff>(closing.size() + 1)) {
+        in.seekg(size - static_cast<std::streamoff>(closing.size() + 2));
+        std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (tail.find(closing) != std::string::npos) return;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::fprintf(stderr, "fleetplay: warning: %s was not complete after %.0f s\n", path.c_str(), seconds);
+}
+
+}  // namespace
 
 SumoScenarioWorld::SumoScenarioWorld(const Scenario& scenario, const SumoScenarioOptions& options)
     : scenario_(&scenario),
@@ -234,6 +259,8 @@ EpisodeResult SumoScenarioWorld::finish() {
       p.pickup = q.request.pickup, p.dropoff = q.request.dropoff, p.rejected = q.rejected;
     }
     const std::string tripinfo = !options_.sumo.connect.empty() ? options_.tripinfo : session_.out_dir() + "/tripinfo.xml";
+    // The user's SUMO writes it as it ends, after this client has gone: give it a moment.
+    if (!options_.sumo.connect.empty() && !tripinfo.empty()) wait_for_complete_xml(tripinfo, "</tripinfos>", 20.0);
     if (!measure_scenario_waits(persons, fleet_seen_, requests_, tripinfo, end, r) && options_.sumo.connect.empty())
       std::fprintf(stderr, "fleetplay: warning: cannot read SUMO's %s: the waits are as polled every epoch\n",
                    tripinfo.c_str());
