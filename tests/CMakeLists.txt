@@ -45,6 +45,7 @@ add_executable(core_tests
   thread_pool_test.cc
   temporary_folder_test.cc
   adaptivity_test.cc
+  sumo_files_test.cc
 )
 target_link_libraries(core_tests PRIVATE fleetplay_core GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(core_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
@@ -72,7 +73,7 @@ gtest_discover_tests(cli_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" TI
 
 # Real SUMO: a libsumo-linked binary (starts fast; libsumo allows one simulation per
 # process, and gtest_discover_tests runs every test in a process of its own).
-add_executable(sumo_tests test_support.cc sumo_test.cc every_policy_test.cc sumo_hazards_test.cc)
+add_executable(sumo_tests test_support.cc sumo_test.cc every_policy_test.cc sumo_hazards_test.cc sumo_scenario_test.cc)
 target_link_libraries(sumo_tests PRIVATE fleetplay_registry GTest::gtest_main)
 target_compile_definitions(sumo_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 gtest_discover_tests(sumo_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)

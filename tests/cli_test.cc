@@ -10,6 +10,8 @@
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include "learn/gnn_model.h"
 #include "test_support.h"
 
@@ -957,6 +959,46 @@ TEST(CliSweep, EveryPointIsItsEvalAndTheSummaryComparesThem) {
     r = run_command(bin() + " sweep" + common + " --grid '" + bad + "' --out " + dir + "/bad");
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
   }
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// A user's SUMO dispatched over TraCI by `fleetplay dispatch` gives the in-process run's
+// waits, person by person (both read SUMO's tripinfo).
+TEST(CliSumoScenario, DispatchOverTraciGivesTheInProcessResult) {
+  const std::string cfg = testing::shared_dir() + "/data/scenarios/sumo-taxi-tests/2taxis_10persons/run.sumocfg";
+  if (!std::filesystem::exists(cfg)) GTEST_SKIP() << "SUMO's taxi tests are not at " << cfg;
+  const std::string dir = testing::temp_dir("cli_dispatch");
+  const int port = 21000 + static_cast<int>(getpid() % 20000);
+  const std::string server = "SUMO_HOME=/usr/share/sumo sumo -c " + cfg + " --device.taxi.dispatch-algorithm traci " +
+                             "--remote-port " + std::to_string(port) + " --tripinfo-output " + dir +
+                             "/sumo-tripinfo.xml --tripinfo-output.write-unfinished true --no-step-log true > " + dir +
+                             "/sumo.log 2>&1 &";
+  ASSERT_EQ(std::system(server.c_str()), 0);
+  testing::CommandResult d;
+  for (int attempt = 0; attempt < 50; ++attempt) {  // until SUMO listens
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    d = testing::run_command(bin() + " dispatch --connect 127.0.0.1:" + std::to_string(port) + " --sumocfg " + cfg +
+                             " --policy greedy --tripinfo " + dir + "/sumo-tripinfo.xml --out " + dir + "/dispatch");
+    if (d.output.find("no SUMO answers") == std::string::npos) break;
+  }
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  const auto run = testing::run_command(bin() + " run --sumocfg " + cfg + " --policy greedy --out " + dir + "/run");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  auto rows = [](const std::string& path) {
+    std::istringstream in(testing::read_file(path));
+    std::vector<std::string> out;
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  };
+  const std::vector<std::string> a = rows(dir + "/dispatch/requests.csv"), b = rows(dir + "/run/requests.csv");
+  ASSERT_EQ(a.size(), 11u);  // the header and the ten persons
+  EXPECT_EQ(a, b);
+  EXPECT_NE(run.output.find("served 10"), std::string::npos) << run.output;
 }
 
 }  // namespace

@@ -27,6 +27,9 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.policy << " in world " 
 std::vector<Case> every_policy_in_every_world() {
   std::vector<Case> cases;
   for (const WorldInfo& w : fleetplay_worlds().worlds()) {
+    // A world with its own taxis and persons (a user's SUMO scenario) draws none: its every-
+    // policy test runs SUMO's taxi scenarios (sumo_scenario_test.cc).
+    if (w.own_demand) continue;
     for (const PolicyInfo& p : fleetplay_policies().policies()) cases.push_back({p.name, w.name});
     for (const WorldDispatcher& d : w.dispatchers) cases.push_back({d.name, w.name});
   }

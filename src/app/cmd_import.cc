@@ -2,10 +2,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <unordered_map>
 
 #include "app/commands.h"
 #include "demand/cabspotting.h"
 #include "demand/hourly_demand.h"
+#include "sumo_files/taxi_rides.h"
 #include "graph/map_import.h"
 #include "graph/projection.h"
 #include "util/input_error.h"
@@ -73,6 +75,49 @@ Command add_import_trips_command(CLI::App& app) {
   };
 }
 
+namespace {
+
+// `demand --from-routes`: the persons' taxi rides of route files (a day each) as trips, and
+// the models of every hour of the day from them.
+int demand_from_routes(const StreetGraph& graph, const std::vector<std::string>& files, const std::string& out,
+                       DemandEstimateOptions options) {
+  std::unordered_map<std::string, int> edge;
+  for (int e = 0; e < graph.num_edges(); ++e) edge.emplace(graph.edge(e).id, e);
+  std::vector<Trip> trips;
+  int outside = 0;
+  for (size_t day = 0; day < files.size(); ++day) {
+    for (const TaxiRide& r : read_taxi_scenario_files({files[day]}).rides) {
+      const auto from = edge.find(r.from_edge), to = edge.find(r.to_edge);
+      if (from == edge.end() || to == edge.end()) {
+        ++outside;
+        continue;
+      }
+      Trip t;
+      t.request_time_s = static_cast<double>(day) * 86400.0 + r.depart_s;
+      t.dropoff_time_s = t.request_time_s;
+      t.pickup_node = graph.edge(from->second).from;  // persons wait near a street's start
+      t.dropoff_node = graph.edge(to->second).to;
+      trips.push_back(t);
+    }
+  }
+  if (trips.empty()) throw InputError(files.front(), 0, "no person of these route files rides a taxi on this net");
+  options.utc_offset_h = 0;  // the files' seconds are the time of day
+  int days = 0;
+  const std::vector<DemandModel> hourly = estimate_hourly(trips, graph.num_nodes(), options, &days);
+  std::ostringstream comment;
+  comment << "estimated by fleetplay demand --from-routes from " << files.size() << " route file(s), " << trips.size()
+          << " taxi rides";
+  write_demand_file(out, graph, hourly, comment.str());
+  std::printf("%zu taxi rides of %zu route file(s)%s\n", trips.size(), files.size(),
+              outside ? (" (" + std::to_string(outside) + " on streets the net's taxis cannot use: left out)").c_str() : "");
+  for (const DemandModel& m : hourly)
+    if (m.requests_per_hour() > 0.05) std::printf("  %s  %8.2f requests/h\n", m.name.c_str(), m.requests_per_hour());
+  std::printf("wrote    %s (%zu models, one per hour of the day)\n", out.c_str(), hourly.size());
+  return 0;
+}
+
+}  // namespace
+
 Command add_demand_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("demand", "Estimate per-hour demand models from trips (Sec. IV-B) and pick low/medium/high hours");
   auto trips_path = std::make_shared<std::string>();
@@ -84,7 +129,12 @@ Command add_demand_command(CLI::App& app) {
   auto day = std::make_shared<std::string>();
   auto hour = std::make_shared<int>(-1);
   auto o = std::make_shared<DemandEstimateOptions>();
-  cmd->add_option("--trips", *trips_path, "trips.csv made by import-trips")->required();
+  auto routes = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--trips", *trips_path, "trips.csv made by import-trips");
+  cmd->add_option("--from-routes", *routes,
+                  "instead of --trips: SUMO route files of other days or runs (one day each), whose persons' taxi "
+                  "rides are the trips (seconds of the file are the time of day); writes the models h00..h23")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--net", *net, "the SUMO network the trips were imported for")->required();
   cmd->add_option("--out", *out, "demand file to write")->required();
   cmd->add_option("--hours", *hours, "hours of the day A-B to write (local time)");
@@ -96,7 +146,9 @@ Command add_demand_command(CLI::App& app) {
   cmd->add_option("--max-per-epoch", o->max_per_epoch, "B, the largest count of p_eta (default: the largest observed)");
   cmd->add_option("--utc-offset", o->utc_offset_h, "local time minus UTC in hours (San Francisco, May 2008: -7)");
   return [=] {
+    if (trips_path->empty() == routes->empty()) throw InputError("demand needs --trips or --from-routes (one of them)");
     const StreetGraph graph = load_street_graph(*net);
+    if (!routes->empty()) return demand_from_routes(graph, *routes, *out, *o);
     const std::vector<Trip> trips = read_trips_csv(*trips_path, graph.num_nodes());
     int a = 0, b = 23;
     char tail;

@@ -8,8 +8,10 @@
 #include <fstream>
 #include <iterator>
 #include <thread>
+#include <unordered_set>
 
 #include "config/sumocfg_scenario.h"
+#include "graph/sumo_net.h"
 #include "policy/rollout_options.h"
 #include "run/ride_edges.h"
 #include "run/sumo_launch.h"
@@ -50,6 +52,19 @@ SumoScenarioWorld::SumoScenarioWorld(const Scenario& scenario, const SumoScenari
     throw InputError("world sumo-scenario runs a SUMO user's configuration: give --sumocfg FILE.sumocfg");
   if (!std::filesystem::exists(cfg)) throw InputError(cfg, 0, "cannot open the SUMO configuration");
   files_ = sumocfg_taxi_files(cfg);
+  // SUMO refuses a taxi ride from or to a street no lane of which permits taxis (it stops the
+  // whole simulation): said before it starts, with the person and where it is written.
+  {
+    const SumoNet net = read_sumo_net(scenario.net_path, "taxi");
+    std::unordered_set<std::string> drivable;
+    for (const NetEdge& e : net.edges) drivable.insert(e.id);
+    for (const TaxiRide& ride : files_.rides)
+      for (const std::string* edge : {&ride.from_edge, &ride.to_edge})
+        if (!drivable.count(*edge))
+          throw InputError(ride.file, ride.line, "person " + ride.person + " rides a taxi from " + ride.from_edge +
+                                                     " to " + ride.to_edge + ", but no lane of " + *edge +
+                                                     " permits taxis: SUMO refuses the scenario");
+  }
   begin_s_ = sumocfg_seconds(cfg, "begin", 0);
   last_depart_s_ = files_.rides.empty() ? begin_s_ : files_.rides.back().depart_s;
   if (options.sumo.refresh_edge_times_s > 0) {

@@ -1,0 +1,258 @@
+// World sumo-scenario: SUMO users' own scenarios (their fleet, their persons) dispatched by
+// fleetplay, on SUMO's own taxi test scenarios of ../shared and on small scenarios written
+// here for one hazard each.
+#include <gtest/gtest.h>
+
+#include <pugixml.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include "app/registries.h"
+#include "config/sumocfg_scenario.h"
+#include "run/run_episode.h"
+#include "run/sumo_scenario_world.h"
+#include "sumo/sumo_bridge.h"
+#include "test_support.h"
+#include "util/input_error.h"
+#include "util/subprocess.h"
+
+namespace fleetplay {
+namespace {
+
+std::string taxi_tests() { return testing::shared_dir() + "/data/scenarios/sumo-taxi-tests"; }
+
+struct ScenarioRun {
+  EpisodeResult result;
+  std::string out;  // SUMO's outputs (tripinfo.xml)
+};
+
+// One episode of `policy` (or SUMO's own dispatcher) on the configuration, as `run --sumocfg`.
+ScenarioRun run_scenario(const std::string& sumocfg, const std::string& policy, const std::string& out,
+                         const std::string& bridge = "") {
+  ScenarioConfig base = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_vocabulary());
+  base.params.set("rollout.samples", 100);
+  base.params.set("rollout-ce.samples", 100);
+  base.params.set("tss.samples", 20);
+  const ScenarioConfig c = sumocfg_scenario_config(sumocfg, base, "");
+  const Scenario s = build_scenario(c);
+  WorldSettings settings;
+  settings.out_dir = out;
+  settings.bridge = bridge;
+  settings.seed_simulator = false;
+  const WorldInfo& world = fleetplay_worlds().get("sumo-scenario");
+  const DemandSchedule demand = parse_demand_schedule(s.demands.front().name, s);
+  Controller controller = make_controller(world, fleetplay_policies(), policy, s, c, settings,
+                                          [&](const World& w) { return policy_env(s, w, demand.first(), 1); });
+  EpisodeOptions options;
+  ScenarioRun r;
+  r.result = run_episode(*controller.world, *controller.policy, draw_for(world, s, demand, 1), options);
+  r.out = out;
+  return r;
+}
+
+// SUMO's tripinfo, read independently: each taxi person's (waitingTime, vehicle, boarded).
+struct Ride {
+  double wait_s = 0;
+  std::string vehicle;
+  bool boarded = false;
+};
+std::map<std::string, Ride> tripinfo_rides(const std::string& path) {
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_file(path.c_str())) << path;
+  std::map<std::string, Ride> rides;
+  for (const pugi::xml_node p : doc.child("tripinfos").children("personinfo"))
+    for (const pugi::xml_node ride : p.children("ride")) {
+      Ride r;
+      r.wait_s = ride.attribute("waitingTime").as_double();
+      r.vehicle = ride.attribute("vehicle").value();
+      r.boarded = ride.attribute("arrival").as_double(-1) >= 0 || ride.attribute("depart").as_double(-1) >= 0;
+      rides[p.attribute("id").value()] = r;
+    }
+  return rides;
+}
+
+class SumoTaxiTests : public ::testing::TestWithParam<std::string> {};
+
+// Every scenario of SUMO's own taxi tests, with every registered policy that fits a scenario
+// of its own (not the oracle, which needs the requests in advance; not a learned policy
+// without a model trained for the map): whoever arrives under greedyClosest arrives, and
+// fleetplay's totals are tripinfo's.
+TEST_P(SumoTaxiTests, EveryPolicyServesWhomSumosDispatcherServes) {
+  const std::string cfg = taxi_tests() + "/" + GetParam() + "/run.sumocfg";
+  if (!std::filesystem::exists(cfg)) GTEST_SKIP() << "SUMO's taxi tests are not at " << cfg;
+  const std::string dir = testing::temp_dir("sumo_scenario_" + GetParam());
+  const ScenarioRun sumo = run_scenario(cfg, "sumo:greedyClosest", dir + "/greedyClosest");
+  std::set<std::string> arrived;
+  for (const auto& [person, ride] : tripinfo_rides(sumo.out + "/tripinfo.xml"))
+    if (ride.boarded) arrived.insert(person);
+  ASSERT_FALSE(arrived.empty());
+  int ran = 0;
+  for (const PolicyInfo& info : fleetplay_policies().policies()) {
+    const std::string& policy = info.name;
+    if (info.clairvoyant) continue;
+    ScenarioRun r;
+    try {
+      r = run_scenario(cfg, policy, dir + "/" + policy);
+    } catch (const InputError& e) {
+      const std::string why = e.what();
+      ASSERT_TRUE(why.find("no trained model") != std::string::npos || why.find("no model library") != std::string::npos)
+          << policy << ": " << why;
+      continue;
+    }
+    ++ran;
+    const std::map<std::string, Ride> rides = tripinfo_rides(r.out + "/tripinfo.xml");
+    double total_s = 0;
+    for (const auto& [person, ride] : rides) total_s += ride.wait_s;
+    for (const std::string& person : arrived) {
+      ASSERT_TRUE(rides.count(person)) << policy << ": " << person;
+      EXPECT_TRUE(rides.at(person).boarded) << policy << " left " << person << " waiting";
+    }
+    EXPECT_EQ(r.result.requests, static_cast<int>(rides.size())) << policy;
+    EXPECT_EQ(r.result.served, static_cast<int>(arrived.size())) << policy;
+    EXPECT_NEAR(r.result.total_wait_min, total_s / 60.0, 1e-9) << policy << ": the wait is SUMO's own";
+    EXPECT_EQ(r.result.illegal_controls, 0) << policy;
+    EXPECT_EQ(r.result.state_drift, 0) << policy;
+  }
+  EXPECT_GE(ran, 6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, SumoTaxiTests,
+                         ::testing::Values("1persontrip", "2taxis_10persons", "late_taxi", "end_of_work",
+                                           "4taxis_120persons"));
+
+// A scenario written here on the taxi tests' grid: `taxis` and `persons` as route XML; the
+// road lanes of `closed_streets` are closed to taxis.
+std::string write_scenario(const std::string& name, const std::string& taxis, const std::string& persons,
+                           const std::string& time = "", const std::vector<std::string>& closed_streets = {}) {
+  const std::string dir = testing::temp_dir("sumo_scenario_" + name);
+  std::string net = testing::read_file(taxi_tests() + "/net.net.xml");
+  for (const std::string& street : closed_streets) {
+    const std::string lane = "<lane id=\"" + street + "_1\" index=\"1\" disallow=\"pedestrian\"";
+    const size_t at = net.find(lane);
+    EXPECT_NE(at, std::string::npos) << street;
+    if (at != std::string::npos) net.replace(at, lane.size(), "<lane id=\"" + street + "_1\" index=\"1\" disallow=\"pedestrian taxi\"");
+  }
+  testing::write_file(dir + "/net.net.xml", net);
+  testing::write_file(dir + "/routes.rou.xml", "<routes>\n" + taxis + persons + "</routes>\n");
+  testing::write_file(dir + "/run.sumocfg", "<configuration><input><net-file value=\"net.net.xml\"/><route-files "
+                                            "value=\"routes.rou.xml\"/></input>" + time + "</configuration>\n");
+  return dir + "/run.sumocfg";
+}
+
+const char kTaxiType[] =
+    "  <vType id=\"taxi\" vClass=\"taxi\"><param key=\"has.taxi.device\" value=\"true\"/></vType>\n";
+
+std::string taxi(const std::string& id, const std::string& edge, double depart, const std::string& extra = "") {
+  return "  <trip id=\"" + id + "\" type=\"taxi\" depart=\"" + std::to_string(depart) + "\" from=\"" + edge +
+         "\" to=\"" + edge + "\"><stop lane=\"" + edge + "_1\" triggered=\"person\"/>" + extra + "</trip>\n";
+}
+
+// A taxi that departs after the first requests joins the fleet and serves: the person asks
+// at 60 s next to where it departs at 100 s, far from the other taxi.
+TEST(SumoScenario, ATaxiThatDepartsLateIsUsed) {
+  if (!std::filesystem::exists(taxi_tests())) GTEST_SKIP();
+  const std::string cfg = write_scenario(
+      "late", std::string(kTaxiType) + taxi("early", "A0B0", 0) + taxi("late", "E2F2", 100),
+      "  <person id=\"p\" depart=\"60\"><ride from=\"F2F1\" to=\"A0A1\" lines=\"taxi\"/></person>\n");
+  const ScenarioRun r = run_scenario(cfg, "greedy", std::filesystem::path(cfg).parent_path().string() + "/out");
+  ASSERT_EQ(r.result.served, 1);
+  EXPECT_EQ(r.result.request_log[0].taxi, "late");
+}
+
+// A taxi whose shift has ended is no longer dispatched: the person asks next to it after its
+// end (device.taxi.end), and the other taxi serves.
+TEST(SumoScenario, ATaxiWhoseShiftEndedIsNotSent) {
+  if (!std::filesystem::exists(taxi_tests())) GTEST_SKIP();
+  const std::string cfg = write_scenario(
+      "shift",
+      std::string(kTaxiType) + taxi("ending", "E2F2", 0, "<param key=\"device.taxi.end\" value=\"60\"/>") +
+          taxi("working", "A0B0", 0),
+      "  <person id=\"p\" depart=\"100\"><ride from=\"F2F1\" to=\"A0A1\" lines=\"taxi\"/></person>\n");
+  const ScenarioRun r = run_scenario(cfg, "greedy", std::filesystem::path(cfg).parent_path().string() + "/out");
+  ASSERT_EQ(r.result.served, 1);
+  EXPECT_EQ(r.result.request_log[0].taxi, "working");
+}
+
+// Persons of one group share one reservation and ride in one taxi; a person whose ride
+// starts and ends on one street is served; a scenario without any taxi is refused with the
+// reason, and so is one whose containers ride taxis.
+TEST(SumoScenario, GroupsSameStreetRidesAndWhatIsRefused) {
+  if (!std::filesystem::exists(taxi_tests())) GTEST_SKIP();
+  const std::string cfg = write_scenario(
+      "group", std::string(kTaxiType) + taxi("t0", "A0B0", 0) + taxi("t1", "C2D2", 0),
+      "  <person id=\"a\" depart=\"0\"><ride from=\"B1C1\" to=\"E0F0\" lines=\"taxi\" group=\"g\"/></person>\n"
+      "  <person id=\"b\" depart=\"0\"><ride from=\"B1C1\" to=\"E0F0\" lines=\"taxi\" group=\"g\"/></person>\n"
+      "  <person id=\"c\" depart=\"20\"><ride from=\"D1D2\" to=\"D1D2\" lines=\"taxi\"/></person>\n");
+  const ScenarioRun r = run_scenario(cfg, "greedy", std::filesystem::path(cfg).parent_path().string() + "/out");
+  EXPECT_EQ(r.result.requests, 3);
+  EXPECT_EQ(r.result.served, 3);
+  const std::map<std::string, Ride> rides = tripinfo_rides(r.out + "/tripinfo.xml");
+  EXPECT_EQ(rides.at("a").vehicle, rides.at("b").vehicle);
+  const std::string none = write_scenario(
+      "no_taxi", "", "  <person id=\"p\" depart=\"0\"><ride from=\"B1C1\" to=\"E0F0\" lines=\"taxi\"/></person>\n");
+  try {
+    run_scenario(none, "greedy", "");
+    ADD_FAILURE() << "a scenario without taxis ran";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no taxi"), std::string::npos) << e.what();
+  }
+  const std::string containers = write_scenario(
+      "containers", std::string(kTaxiType) + taxi("t0", "A0B0", 0),
+      "  <container id=\"k\" depart=\"0\"><transport from=\"B1C1\" to=\"E0F0\" lines=\"taxi\"/></container>\n");
+  try {
+    run_scenario(containers, "greedy", "");
+    ADD_FAILURE() << "containers riding taxis were passed over";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dispatches persons only"), std::string::npos) << e.what();
+  }
+}
+
+// A person on a street taxis may drive into but not out of (the corner A0 with both streets
+// out of it closed) is counted as rejected and left to wait until the end; the run goes on
+// and serves the other. A person on a street closed to taxis SUMO refuses outright: said
+// before SUMO starts, with the file and line.
+TEST(SumoScenario, APersonNoTaxiCanReachIsCountedAndTheRunGoesOn) {
+  if (!std::filesystem::exists(taxi_tests())) GTEST_SKIP();
+  const std::string closed = write_scenario(
+      "closed", std::string(kTaxiType) + taxi("t0", "B1C1", 0),
+      "  <person id=\"p\" depart=\"0\"><ride from=\"C0B0\" to=\"E0F0\" lines=\"taxi\"/></person>\n", "", {"C0B0"});
+  try {
+    run_scenario(closed, "greedy", "");
+    ADD_FAILURE() << "a ride on a street closed to taxis was not refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("routes.rou.xml:4: person p"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("permits taxis"), std::string::npos) << e.what();
+  }
+  const std::string cfg = write_scenario(
+      "unreachable", std::string(kTaxiType) + taxi("t0", "B1C1", 0),
+      "  <person id=\"ok\" depart=\"0\"><ride from=\"B1C1\" to=\"E0F0\" lines=\"taxi\"/></person>\n"
+      "  <person id=\"stuck\" depart=\"0\"><ride from=\"B0A0\" to=\"E0F0\" lines=\"taxi\"/></person>\n",
+      "<time><end value=\"900\"/></time>", {"A0B0", "A0A1"});
+  const ScenarioRun r = run_scenario(cfg, "greedy", std::filesystem::path(cfg).parent_path().string() + "/out");
+  EXPECT_EQ(r.result.requests, 2);
+  EXPECT_EQ(r.result.served, 1);
+  EXPECT_EQ(r.result.rejected, 1);
+  int rejected = 0;
+  for (const RequestRecord& q : r.result.request_log) rejected += q.rejected;
+  EXPECT_EQ(rejected, 1);
+  EXPECT_EQ(r.result.illegal_controls, 0);
+}
+
+// The same scenario over libsumo and over TraCI (fleetplay starting sumo) gives the same waits.
+TEST(SumoScenario, BothBridgesGiveTheSameWaits) {
+  const std::string cfg = taxi_tests() + "/2taxis_10persons/run.sumocfg";
+  if (!std::filesystem::exists(cfg)) GTEST_SKIP();
+  const std::string dir = testing::temp_dir("sumo_scenario_bridges");
+  const ScenarioRun a = run_scenario(cfg, "greedy", dir + "/libsumo", "libsumo");
+  const ScenarioRun b = run_scenario(cfg, "greedy", dir + "/traci", "traci");
+  EXPECT_EQ(a.result.waits_min, b.result.waits_min);
+  EXPECT_GT(a.result.served, 0);
+}
+
+}  // namespace
+}  // namespace fleetplay
