@@ -42,6 +42,7 @@ Command add_check_routes_command(CLI::App& app) {
   auto no_turns = std::make_shared<bool>(false);
   auto no_signals = std::make_shared<bool>(false);
   opts->add_to(*cmd);
+  opts->add_sumocfg_to(*cmd);
   cmd->add_flag("--no-turns", *no_turns, "plan on the street graph alone, ignoring the net's lane connections (the old planning)");
   cmd->add_flag("--no-signal-delays", *no_signals,
                 "plan without the traffic lights' mean waits (SUMO's router leaves them out too)");

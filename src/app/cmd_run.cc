@@ -57,6 +57,10 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
   cmd.add_option("--connect", o.connect, "use a running SUMO server at host:port (TraCI; implies world sumo)");
   cmd.add_flag("--verbose", o.verbose, "log SUMO warnings and teleports");
   cmd.add_option("--out", o.out, "folder for results.csv (one row) and SUMO's outputs (tripinfo.xml)");
+  cmd.add_option("--compare", o.compare,
+                 "also run these policies or world dispatchers on the very same taxis and requests and print their "
+                 "waits beside the run's: none, or POLICY,...; default: the world's first own dispatcher (world "
+                 "sumo: sumo:greedyClosest), none elsewhere");
 }
 
 int run_command(RunOptions o) {
@@ -157,6 +161,15 @@ int run_command(RunOptions o) {
   const std::string bridge_name = o.gui || !o.connect.empty() ? "traci" : !o.bridge.empty() ? o.bridge : config.sumo.bridge;
   Controller controller = make_controller(world_info, registry, policy_name, scenario, config, settings,
                                           [&](const World& w) { return policy_env(scenario, w, d, threads); });
+  // What runs beside it on the same requests (checked before the run starts).
+  std::vector<std::string> compared;
+  if (o.compare == "default") {
+    if (!world_info.dispatchers.empty() && o.connect.empty() && !o.gui) compared = {world_info.dispatchers.front().name};
+  } else if (o.compare != "none") {
+    compared = split_nonempty(o.compare, ',');
+    check_controllers(compared, registry, worlds, world_info);
+    refuse_unless(o.connect.empty(), "--compare runs the same requests again: a SUMO of --connect runs once");
+  }
   if (check_only()) return 0;
   EpisodeOptions episode;
   episode.seed = seed;
@@ -226,6 +239,26 @@ int run_command(RunOptions o) {
   if (simulated)
     std::printf("timing     %.3f s wall for the episode, %.3f s inside SUMO, controller %.2f ms per simulated minute\n",
                 r.wall_s, r.simulator_s, 1000.0 * (r.wall_s - r.simulator_s) / (scenario.horizon * scenario.epoch_s / 60.0));
+  // The same taxis and requests under each compared controller (its own world, no --out).
+  for (const std::string& other : compared) {
+    WorldSettings quiet = settings;
+    quiet.out_dir.clear();
+    quiet.gui = false;
+    quiet.screenshot.clear();
+    Controller c = make_controller(world_info, registry, other, scenario, config, quiet,
+                                   [&](const World& w) { return policy_env(scenario, w, d, threads); });
+    EpisodeOptions plain;
+    plain.seed = seed;
+    const EpisodeResult cr = run_episode(*c.world, *c.policy, draw, plain);
+    const ResultRow crow = make_row(scenario.name, world_name, level, other, 0, seed, cr);
+    std::printf("compare    %s on the same requests: total %.1f min, mean %.2f min (%s waits %s)\n", other.c_str(),
+                crow.total_wait_min, crow.mean_wait_min, policy_name.c_str(),
+                crow.total_wait_min > 0 ? (std::to_string(static_cast<int>(std::lround(100.0 * row.total_wait_min /
+                                                                                            crow.total_wait_min))) +
+                                           "% of that")
+                                              .c_str()
+                                        : "the same");
+  }
   if (!o.out.empty()) {
     write_results_csv(o.out + "/results.csv", {row});
     write_requests_csv(o.out + "/requests.csv", *scenario.graph, level, policy_name, 0, r.request_log);

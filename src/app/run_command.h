@@ -29,6 +29,7 @@ struct RunOptions {
   double utc_offset = -7;
   double replay_hours = 0;
   std::string routes;
+  std::string compare = "default";  // controllers run on the same requests for comparison
   int order = 0;           // --connect to a SUMO of several clients: this one's place
   std::string tripinfo;    // --connect: where that SUMO writes its tripinfo
   CLI::Option* gui_delay_option = nullptr;   // whether --gui-delay / --utc-offset were given

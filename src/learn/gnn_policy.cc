@@ -199,10 +199,13 @@ const OptionTable<RolloutOptions>& online_play_table() {
     // Its 200 samples are noisier than rollout's 5000, and its base control is already
     // rollout's, approximated: a candidate must beat it by a standard error.
     preset.deviate_z = 1;
+    // The GNN decides the first 3 steps of each trajectory and greedy the rest: as little wait
+    // as the paper's GNN at every step, at a quarter of the time (docs/decisions.md).
+    preset.gnn_steps = 3;
     OptionTable<RolloutOptions> t = lookahead_options(preset);
     t.integer_or("gnn_steps", &RolloutOptions::gnn_steps, "all", -1, 0, 1000,
                  "lookahead steps the GNN decides; greedy decides the later ones (a GNN step costs hundreds of greedy "
-                 "ones). all: every step (the paper's); 3: as little wait at a quarter of the time (docs/decisions.md)");
+                 "ones). all: every step (the paper's tables)");
     return t;
   }();
   return t;
