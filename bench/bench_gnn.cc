@@ -39,7 +39,7 @@ void gnn_decisions(benchmark::State& bench, const Scenario& s) {
 }
 
 const Scenario& default_scenario() {
-  static const Scenario s = build_scenario(load_scenario_config(default_config_path(), {&core_policies(), {"model", "sumo"}, {}}));
+  static const Scenario s = bench_scenario(default_config_path());
   return s;
 }
 
@@ -52,7 +52,7 @@ void BM_GnnDecisionLargeMap(benchmark::State& bench) {
     bench.SkipWithError("build/sf/mission-large.net.xml missing: run tools/build_sf_scenarios.sh");
     return;
   }
-  static const Scenario s = build_scenario(load_scenario_config(config, {&core_policies(), {"model", "sumo"}, {}}));
+  static const Scenario s = bench_scenario(config);
   gnn_decisions(bench, s);
 }
 BENCHMARK(BM_GnnDecisionLargeMap)->Unit(benchmark::kMillisecond);

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "config/scenario_config.h"
+#include "decision_states.h"
 #include "policy/core_policies.h"
 #include "scenario/build_scenario.h"
 #include "model/arrivals.h"
@@ -12,7 +13,7 @@ namespace fleetplay {
 namespace {
 
 const Scenario& default_scenario() {
-  static const Scenario s = build_scenario(load_scenario_config(default_config_path(), {&core_policies(), {"model", "sumo"}, {}}));
+  static const Scenario s = bench_scenario(default_config_path());
   return s;
 }
 

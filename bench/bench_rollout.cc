@@ -37,7 +37,7 @@ void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel
 
 // Threads, demand level (0 low, 1 medium, 2 high).
 void BM_RolloutDefaultMap(benchmark::State& bench) {
-  static const Scenario s = build_scenario(load_scenario_config(default_config_path(), {&core_policies(), {"model", "sumo"}, {}}));
+  static const Scenario s = bench_scenario(default_config_path());
   RolloutOptions o;  // 5000 x 10, the paper's
   const std::string level = std::vector<std::string>{"low", "medium", "high"}.at(bench.range(1));
   run_decisions(bench, s, s.demand(level), o, BasePolicy(std::make_unique<GreedyPolicy>(*s.model), "greedy"));
@@ -57,7 +57,7 @@ void BM_RolloutCeLargeMap(benchmark::State& bench) {
     bench.SkipWithError("build/sf/mission-large.net.xml missing: run tools/build_sf_scenarios.sh");
     return;
   }
-  static const Scenario s = build_scenario(load_scenario_config(config, {&core_policies(), {"model", "sumo"}, {}}));
+  static const Scenario s = bench_scenario(config);
   RolloutOptions o;
   o.samples = 2000;
   o.futures = Futures::kCertaintyEquivalent;

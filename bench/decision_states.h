@@ -5,10 +5,20 @@
 
 #include <vector>
 
+#include "config/scenario_config.h"
+#include "policy/core_policies.h"
 #include "policy/greedy.h"
 #include "run/episode.h"
+#include "scenario/build_scenario.h"
 
 namespace fleetplay {
+
+// A scenario file as the benchmarks read it: the planning core's policies (the embedded
+// default also names learned ones, which are not checked here).
+inline Scenario bench_scenario(const std::string& path) {
+  return build_scenario(load_scenario_config(
+      path, {&core_policies(), {"model", "sumo", "sumo-scenario"}, {}, {"gnn", "online-play", "switching"}}));
+}
 
 inline std::vector<State> decision_states(const Scenario& s, const DemandModel& d, uint64_t seed) {
   const EpisodeDraw draw = draw_episode(s, d, seed);

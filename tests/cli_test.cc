@@ -400,7 +400,7 @@ TEST(CliSumo, GuiRunsInSumoGui) {
     GTEST_SKIP() << "xvfb-run or sumo-gui is not installed (tools/setup.sh installs them)";
   const std::string dir = testing::temp_dir("cli_gui");
   const auto r = testing::run_command("xvfb-run -a -s '-screen 0 1280x900x24' " + testing::fleetplay_bin() +
-                                      " run --gui --gui-quit --gui-delay 0 --demand high --horizon 10 --gui-screenshot " +
+                                      " run --gui --gui-quit --gui-delay 0 --policy greedy --demand high --horizon 10 --gui-screenshot " +
                                       dir + "/view.png --gui-screenshot-at 5 --out " + dir + "/run");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("through traci + sumo-gui"), std::string::npos) << r.output;
@@ -434,7 +434,7 @@ TEST(CliPolicies, TextParametersAndWorldsAreCheckedAndListed) {
   EXPECT_NE(bad.output.find("cannot serve as a base policy"), std::string::npos) << bad.output;
   const auto model = testing::run_command(bin + " run --world model --policy sumo:greedyClosest");
   EXPECT_EQ(model.exit_code, 2) << model.output;
-  EXPECT_NE(model.output.find("is a dispatcher of world sumo, not of world model"), std::string::npos) << model.output;
+  EXPECT_NE(model.output.find("is a dispatcher of world sumo, sumo-scenario, not of world model"), std::string::npos) << model.output;
 }
 
 }  // namespace
@@ -764,6 +764,8 @@ TEST_P(EveryOption, ActsOrIsRefused) {
         {"--gui-screenshot-at", "--gui-screenshot-at 1"},
         {"--connect", "--connect 127.0.0.1:1"},
         {"--verbose", "--verbose"},
+        {"--sumocfg", "--sumocfg " + src + "/sumo_scenarios/downtown.sumocfg"},
+        {"--compare", "--compare auction"},
         {"--out", "--out {tmp}/out"}}},
       {"eval",
        {{"--config", "--config " + src + "/configs/table2-downtown.toml"},
@@ -780,6 +782,7 @@ TEST_P(EveryOption, ActsOrIsRefused) {
         {"--bridge", "--bridge traci"},
         {"--out", "covered: every case writes its results there"},
         {"--progress", "--progress"},
+        {"--sumocfg", "--sumocfg " + src + "/sumo_scenarios/downtown.sumocfg"},
         {"--resume", "--resume"}}}};
   for (const auto& [sub, options] : cases) {
     const auto help = run_command(bin() + " " + sub + " --help");

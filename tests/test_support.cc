@@ -17,7 +17,10 @@
 namespace fleetplay::testing {
 namespace fs = std::filesystem;
 
-ConfigVocabulary core_vocabulary() { return {&core_policies(), {"model", "sumo"}, {}}; }
+ConfigVocabulary core_vocabulary() {
+  // The embedded default runs a learned policy, which the core tests do not link.
+  return {&core_policies(), {"model", "sumo", "sumo-scenario"}, {}, {"gnn", "online-play", "switching"}};
+}
 
 ScenarioConfig load_config(const std::string& path) { return load_scenario_config(path, core_vocabulary()); }
 

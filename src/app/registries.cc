@@ -52,7 +52,7 @@ const WorldRegistry& fleetplay_worlds() {
 }
 
 ConfigVocabulary fleetplay_vocabulary() {
-  return {&fleetplay_policies(), fleetplay_worlds().names(), fleetplay_worlds().dispatcher_names()};
+  return {&fleetplay_policies(), fleetplay_worlds().names(), fleetplay_worlds().dispatcher_names(), {}};
 }
 
 void refuse_unused_switching_params(const PolicyParams& params, const std::vector<std::string>& policies) {

@@ -30,7 +30,8 @@ std::string default_config_path() { return (fs::path(data_dir()) / "configs" / "
 ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabulary& names) {
   const PolicyRegistry& registry = *names.policies;
   auto is_controller = [&](const std::string& p) {
-    return registry.find(p) || std::find(names.dispatchers.begin(), names.dispatchers.end(), p) != names.dispatchers.end();
+    auto listed = [&](const std::vector<std::string>& v) { return std::find(v.begin(), v.end(), p) != v.end(); };
+    return registry.find(p) || listed(names.dispatchers) || listed(names.other_policies);
   };
   if (!fs::exists(path)) throw InputError(path, 0, "cannot open the scenario file");
   toml::table root;

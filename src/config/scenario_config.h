@@ -81,6 +81,9 @@ struct ConfigVocabulary {
   const PolicyRegistry* policies = nullptr;
   std::vector<std::string> worlds;
   std::vector<std::string> dispatchers;
+  // Policies a program without them (the planning core alone) still lets a file name, their
+  // parameters unchecked.
+  std::vector<std::string> other_policies;
 };
 
 // Parses and validates a scenario file against `names`; throws InputError.
