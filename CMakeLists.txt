@@ -198,6 +198,7 @@ add_library(fleetplay_app STATIC
   src/app/scenario_options.cc
   src/app/cmd_run.cc
   src/app/cmd_dispatch.cc
+  src/app/cmd_reference.cc
   src/app/cmd_eval.cc
   src/app/eval_workers.cc
   src/app/cmd_graph.cc

@@ -121,8 +121,9 @@ BENCHMARK(BM_OnlinePlayDefaultMap)
 
 // Rollout and online play as `fleetplay eval` builds them (the registry, every parameter at
 // its default, the model world's one-minute epochs, 2 threads) on the same states: the
-// decision times the defaults compare at. Policy (0 rollout, 1 online-play, 2 online-play
-// with the GNN for the first 3 lookahead steps only), demand level.
+// decision times the defaults compare at. Policy (0 rollout, 1 online-play at its default,
+// the GNN for the first 3 lookahead steps, 2 online-play with the GNN at every step, the
+// paper's), demand level.
 void BM_AtDefaultsDefaultMap(benchmark::State& bench) {
   static const PolicyRegistry registry = [] {
     PolicyRegistry r;
@@ -135,10 +136,10 @@ void BM_AtDefaultsDefaultMap(benchmark::State& bench) {
   const std::string name = bench.range(0) == 0 ? "rollout" : "online-play";
   const DemandModel& d = s.demand(level);
   PolicyEnv env = policy_env(s, *s.model, d, 2);
-  if (bench.range(0) == 2) env.params.set("online-play.gnn_steps", 3.0);
+  if (bench.range(0) == 2) env.params.set("online-play.gnn_steps", "all");
   const std::unique_ptr<Policy> policy = registry.make(name, env);
   time_decisions(bench, *policy, decision_states(s, d, 7));
-  bench.SetLabel(name + (bench.range(0) == 2 ? " gnn_steps=3 " : " ") + level);
+  bench.SetLabel(name + (bench.range(0) == 2 ? " gnn_steps=all " : " ") + level);
 }
 BENCHMARK(BM_AtDefaultsDefaultMap)
     ->ArgsProduct({{0, 1, 2}, {0, 1, 2}})

@@ -1006,3 +1006,81 @@ TEST(CliSumoScenario, DispatchOverTraciGivesTheInProcessResult) {
 
 }  // namespace
 }  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// docs/configuration.md cannot go stale: its reference part is `fleetplay reference` (the
+// registries' own declarations), and every key the scenario file's loader accepts (as its
+// "unknown key" message lists them) is documented.
+TEST(CliDocs, TheConfigurationPageIsTheRegistriesOwnAndHasEveryKey) {
+  const std::string page = testing::read_file(testing::source_dir() + "/docs/configuration.md");
+  const auto reference = run_command(bin() + " reference");
+  ASSERT_EQ(reference.exit_code, 0) << reference.output;
+  const size_t at = page.find("## Policies and their options");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(page.substr(at), reference.output)
+      << "docs/configuration.md is stale: regenerate its reference part with `build/fleetplay reference`";
+  const std::string dir = testing::temp_dir("cli_docs");
+  const std::string net = "net = \"" + testing::source_dir() + "/nets/downtown.net.xml\"\n";
+  for (const std::string table : {"scenario", "demand", "sumo", "run", "eval"}) {
+    std::string toml = "[scenario]\n" + net + "[demand.requests_per_hour]\nlow = 3\n[" + table + "]\nno_such_key = 1\n";
+    if (table == "scenario") toml = "[scenario]\n" + net + "no_such_key = 1\n[demand.requests_per_hour]\nlow = 3\n";
+    if (table == "demand") toml = "[scenario]\n" + net + "[demand]\nno_such_key = 1\n[demand.requests_per_hour]\nlow = 3\n";
+    testing::write_file(dir + "/c.toml", toml);
+    const auto r = run_command(bin() + " run --config " + dir + "/c.toml");
+    const size_t open = r.output.find("(expected "), close = r.output.find(')', open);
+    ASSERT_NE(open, std::string::npos) << r.output;
+    std::istringstream keys(r.output.substr(open + 10, close - open - 10));
+    for (std::string key; std::getline(keys, key, ',');) {
+      key.erase(0, key.find_first_not_of(' '));
+      if (key == "no_such_key") continue;
+      EXPECT_NE(page.find(table + "." + key), std::string::npos)
+          << "docs/configuration.md does not document " << table << "." << key;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// The README's tour runs as written (its outputs into a scratch folder, sumo-gui under
+// xvfb-run at full speed), so the guide cannot go stale. Commands on ../shared's data are
+// skipped where it is absent.
+TEST(CliTour, TheReadmesTourRuns) {
+  const std::string readme = testing::read_file(testing::source_dir() + "/README.md");
+  const size_t begin = readme.find("## A tour"), end = readme.find("\n## ", begin + 1);
+  ASSERT_NE(begin, std::string::npos);
+  const std::string tour = readme.substr(begin, end - begin);
+  const std::string dir = testing::temp_dir("cli_tour");
+  const bool shared = std::filesystem::exists(testing::shared_dir() + "/data");
+  const bool display = testing::run_command("command -v xvfb-run && command -v sumo-gui").exit_code == 0;
+  int ran = 0;
+  for (size_t at = tour.find("```sh\n"); at != std::string::npos; at = tour.find("```sh\n", at)) {
+    const size_t close = tour.find("```", at + 6);
+    std::istringstream lines(tour.substr(at + 6, close - at - 6));
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("build/fleetplay ", 0) != 0) continue;
+      if (line.find("../shared") != std::string::npos && !shared) continue;
+      std::string c = line;
+      for (size_t o; (o = c.find(" out/")) != std::string::npos;) c.replace(o, 5, " " + dir + "/");
+      for (size_t o; (o = c.find("=out/")) != std::string::npos;) c.replace(o, 5, "=" + dir + "/");
+      c.replace(0, 15, bin());
+      if (c.find(" --gui") != std::string::npos) {
+        if (!display) continue;
+        c = "xvfb-run -a -s '-screen 0 1280x900x24' " + c + " --gui-delay 0";
+      }
+      const auto r = run_command("cd " + testing::source_dir() + " && " + c);
+      EXPECT_EQ(r.exit_code, 0) << "README tour: " << line << "\n" << r.output;
+      ++ran;
+    }
+    at = close + 3;
+  }
+  EXPECT_GE(ran, shared ? 9 : 5);
+}
+
+}  // namespace
+}  // namespace fleetplay

@@ -31,6 +31,9 @@ Command add_models_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
 Command add_dispatch_command(CLI::App& app);
+Command add_reference_command(CLI::App& app);
+// The Markdown of `fleetplay reference`.
+std::string configuration_reference();
 
 // For the test that keeps the README's commands valid (FLEETPLAY_CHECK_ONLY set): run and
 // eval check their options, scenario and policies, then stop before the work.

@@ -24,7 +24,7 @@ int fleetplay_main(int argc, char** argv) {
       add_run_command,    add_eval_command,       add_graph_command,  add_import_map_command,
       add_import_trips_command, add_demand_command, add_check_routes_command, add_gen_data_command,
       add_train_command,  add_models_command,     add_report_command, add_sweep_command,
-      add_dispatch_command};
+      add_dispatch_command, add_reference_command};
   std::vector<std::pair<CLI::App*, Command>> subcommands;
   for (auto add : commands) {
     Command command = add(app);

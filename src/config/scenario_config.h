@@ -39,13 +39,13 @@ struct ScenarioConfig {
   std::vector<std::string> synthetic_order;
   int max_per_epoch = 6;
   // World "sumo": SUMO moves the taxis. Its epochs are shorter than the paper's minute (a
-  // 100 m street takes ~8 s in SUMO) and edges take their free-flow time: see README.
+  // 100 m street takes ~8 s in SUMO) and edges take their free-flow time: see docs/sumo.md.
   struct Sumo {
     std::string sumocfg;     // a SUMO configuration; when empty: -n net -a vtype_file
     std::string vtype_file;  // default: sumo_scenarios/taxi.vtype.xml of the data folder
     std::string vtype = "fleetplay_taxi";
     std::string bridge = "libsumo";
-    double epoch_s = 8;  // about one street of a downtown grid (README, time scales)
+    double epoch_s = 8;  // about one street of a downtown grid (docs/decisions.md)
     EdgeTime edge_time = EdgeTime::kFreeFlow;
     // 0 = free-flow times throughout; unset (< 0): kBackgroundRefresh_s when sumocfg loads
     // route files (background traffic), else 0

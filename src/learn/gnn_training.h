@@ -13,7 +13,7 @@ namespace fleetplay {
 
 struct GnnTrainOptions {
   // The paper: pickup 3 GCN + 3 linear, move 2 GCN + 4 linear; widths by our search
-  // (BENCHMARKS.md).
+  // (docs/decisions.md).
   std::vector<int> pickup_gcn{8, 8, 8}, pickup_mlp{32, 16};
   std::vector<int> move_gcn{32, 32}, move_mlp{128, 64, 64};
   int epochs = 40;

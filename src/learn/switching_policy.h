@@ -21,7 +21,7 @@ namespace fleetplay {
 
 struct SwitchingOptions {
   std::string policy = "online-play";  // what decides with the active model: gnn or online-play
-  // Window, confirmation and hold, in library epochs (BENCHMARKS.md, "Switching": why 30, 2
+  // Window, confirmation and hold, in library epochs (docs/decisions.md: why 30, 2
   // and 15); the radius is computed from q, X and the log base.
   SwitcherOptions rule{30, 2, 0, 15};
   double q = 0.54, data_points = 5000;  // the radius's q and X

@@ -16,8 +16,8 @@ SumoWorldOptions sumo_world_options(const ScenarioConfig& config) {
   o.sumocfg = config.sumo.sumocfg;
   o.vtype_file = config.sumo.vtype_file;
   o.vtype = config.sumo.vtype;
-  // Unset: street times follow SUMO's where there is traffic to follow (BENCHMARKS.md,
-  // "Edge times in congestion"), free flow on an otherwise empty net.
+  // Unset: street times follow SUMO's where there is traffic to follow (docs/decisions.md),
+  // free flow on an otherwise empty net.
   o.refresh_edge_times_s = config.sumo.refresh_edge_times_s >= 0 ? config.sumo.refresh_edge_times_s
                            : sumocfg_loads_routes(config.sumo.sumocfg) ? kBackgroundRefresh_s
                                                                         : 0.0;
