@@ -104,6 +104,7 @@ add_library(fleetplay_core STATIC
   src/run/results_writer.cc
   src/run/requests_writer.cc
   src/run/switches_writer.cc
+  src/run/fleet_writer.cc
   src/run/hourly_report.cc
   src/run/eval_failures.cc
   src/run/eval_store.cc
@@ -170,6 +171,7 @@ target_link_libraries(fleetplay_sumo PUBLIC fleetplay_core SUMO::libsumocpp SUMO
 # The co-simulation controller: the planning core driven by SUMO through the bridge.
 add_library(fleetplay_cosim STATIC
   src/run/sumo_taxis.cc
+  src/run/sumo_fleet_meter.cc
   src/run/sumo_session.cc
   src/run/sumo_world.cc
   src/run/sumo_scenario_world.cc

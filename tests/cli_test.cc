@@ -155,8 +155,10 @@ TEST(Cli, TheReadmesCommandsParse) {
     const std::string sub = c.substr(1, c.find(' ', 1) - 1);
     if (sub != "run" && sub != "eval") continue;
     r = run_command("cd " + testing::source_dir() + " && FLEETPLAY_CHECK_ONLY=1 " + bin() + c);
+    // ... or a model an earlier command of the tour trains into out/.
     if (r.exit_code == 2 && (r.output.find("cannot open the SUMO network file") != std::string::npos ||
-                             r.output.find("cannot open the scenario file") != std::string::npos))
+                             r.output.find("cannot open the scenario file") != std::string::npos ||
+                             r.output.find("out/tour-model/model.toml: no model here") != std::string::npos))
       continue;
     EXPECT_EQ(r.exit_code, 0) << "README: build/fleetplay" << c << "\n" << r.output;
   }

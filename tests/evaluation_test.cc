@@ -7,6 +7,10 @@
 #include "run/episode.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
+#include "run/fleet_writer.h"
+#include "run/model_world.h"
+#include "run/run_episode.h"
+#include "policy/core_policies.h"
 #include "test_support.h"
 
 namespace fleetplay {
@@ -136,6 +140,41 @@ TEST(WaitStats, MeanAndNearestRankP90) {
   EXPECT_DOUBLE_EQ(r.p90_wait_min, 9);
   fill_wait_stats({1.5}, r);
   EXPECT_DOUBLE_EQ(r.p90_wait_min, 1.5);
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// The model world's fleet measures on the 3 x 3 grid (100 m streets): one taxi at 0 drives
+// two streets to the request at 2 (empty), boards it and rides two streets to 8 (occupied),
+// then stands (idle).
+TEST(FleetMeasures, TheModelWorldCountsItsStreets) {
+  Scenario s;
+  s.name = "grid";
+  s.graph = std::make_shared<StreetGraph>(testing::grid_graph(3, 3));
+  s.model = std::make_shared<PlanningModel>(*s.graph);
+  s.taxis = 1;
+  s.horizon = 12;
+  s.demands.push_back(synthetic_demand(*s.graph, 1, 60, 6, "any"));
+  EpisodeDraw draw;
+  draw.taxi_nodes = {0};
+  draw.arrivals.resize(s.horizon);
+  draw.arrivals[0].push_back(Request{-1, 2, 8, 0});
+  ModelWorld world(s);
+  const std::unique_ptr<Policy> greedy = core_policies().make("greedy", policy_env(s, world, s.demands[0], 1));
+  EpisodeOptions options;
+  const EpisodeResult r = run_episode(world, *greedy, draw, options);
+  ASSERT_EQ(r.served, 1);
+  EXPECT_NEAR(r.fleet.empty_km, 0.2, 1e-9);
+  EXPECT_NEAR(r.fleet.occupied_km, 0.2, 1e-9);
+  EXPECT_EQ(r.fleet.pickup_km, -1);  // the planning model has no drive to a pickup
+  EXPECT_NEAR(r.fleet.idle_share + r.fleet.empty_share + r.fleet.occupied_share, 1, 1e-12);
+  EXPECT_GT(r.fleet.idle_share, 0.5);
+  const std::string row = format_fleet_row("any", "greedy", 0, "model", r);
+  EXPECT_EQ(row.rfind("any,greedy,0,graph,0.200,,0.200,", 0), 0u) << row;
 }
 
 }  // namespace

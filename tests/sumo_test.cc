@@ -2,6 +2,8 @@
 // sumo, both bridges agree, and SUMO's failures become clear errors.
 #include <gtest/gtest.h>
 
+#include <pugixml.hpp>
+
 #include <signal.h>
 #include <sys/wait.h>
 
@@ -404,6 +406,37 @@ TEST(SumoFaults, SumoDyingMidRunIsReportedWithTheResultsSoFar) {
   EXPECT_TRUE(failed);
   EXPECT_GT(partial.requests, 0);  // what was injected before SUMO went away is reported
   EXPECT_EQ(static_cast<int>(partial.waits_min.size()), partial.requests);
+}
+
+}  // namespace
+}  // namespace fleetplay
+
+namespace fleetplay {
+namespace {
+
+// The fleet's distances as fleetplay reports them are SUMO's own: the taxis' routeLength and
+// occupiedDistance in its tripinfo, for fleetplay's dispatcher and SUMO's alike.
+TEST(SumoFleet, DistancesAreTripinfosOwn) {
+  const ScenarioConfig c = default_sumo_config(30);
+  const Scenario s = build_scenario(c);
+  for (const std::string policy : {"greedy", "sumo:greedyClosest"}) {
+    SumoWorldOptions o = options_for(c);
+    o.out_dir = testing::temp_dir("sumo_fleet_" + std::string(policy == "greedy" ? "greedy" : "closest"));
+    const EpisodeResult r = sumo_episode(s, s.demand("high"), policy, 5, o);
+    pugi::xml_document doc;
+    ASSERT_TRUE(doc.load_file((o.out_dir + "/tripinfo.xml").c_str()));
+    double route_km = 0, occupied_km = 0;
+    for (const pugi::xml_node t : doc.child("tripinfos").children("tripinfo")) {
+      route_km += t.attribute("routeLength").as_double() / 1000.0;
+      occupied_km += t.child("taxi").attribute("occupiedDistance").as_double() / 1000.0;
+    }
+    ASSERT_GT(occupied_km, 0.5) << policy;
+    // Read every 8 s: what a taxi drove in its last few seconds may be missing.
+    EXPECT_NEAR(r.fleet.occupied_km, occupied_km, 0.05 * s.taxis) << policy;
+    EXPECT_NEAR(r.fleet.empty_km + r.fleet.pickup_km + r.fleet.occupied_km, route_km, 0.15 * s.taxis) << policy;
+    EXPECT_GE(r.fleet.pickup_km, 0) << policy;
+    EXPECT_NEAR(r.fleet.idle_share + r.fleet.empty_share + r.fleet.pickup_share + r.fleet.occupied_share, 1, 1e-9);
+  }
 }
 
 }  // namespace

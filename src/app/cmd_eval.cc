@@ -11,6 +11,7 @@
 #include "run/chart.h"
 #include "run/demand_schedule.h"
 #include "run/eval_store.h"
+#include "run/fleet_writer.h"
 #include "run/evaluation.h"
 #include "run/results_writer.h"
 #include "sumo/sumo_bridge.h"
@@ -175,7 +176,7 @@ Command add_eval_command(CLI::App& app) {
                               std::to_string(spec.seed);
     // The folder's whole evaluation: a run that added a policy to it tabulates all of them.
     const std::vector<ResultRow>& folder = store.folder_rows();
-    const std::string table = format_table_md(folder, title);
+    const std::string table = format_table_md(folder, title) + format_fleet_table_md(read_fleet_csv(*out + "/fleet.csv"), *world);
     std::ofstream(*out + "/table.md") << table;
     std::string chart_message;
     const bool chart = write_chart(folder, *out, scenario.name + ": normalised total wait (world " + *world + ")", &chart_message);

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "app/run_command.h"
@@ -10,6 +11,7 @@
 #include "demand/hourly_demand.h"
 #include "run/demand_schedule.h"
 #include "run/evaluation.h"
+#include "run/fleet_writer.h"
 #include "run/hourly_report.h"
 #include "run/replay.h"
 #include "run/requests_writer.h"
@@ -219,6 +221,7 @@ int run_command(RunOptions o) {
   std::printf("wait       total %.1f min, mean %.2f min, p90 %.2f min per request\n", row.total_wait_min,
               row.mean_wait_min, row.p90_wait_min);
   std::printf("decisions  %.3f ms mean, %.3f ms max\n", r.decision_ms_mean, r.decision_ms_max);
+  std::printf("fleet      %s\n", describe_fleet(r.fleet).c_str());
   for (const ModelSwitch& s : r.switches) std::printf("model      %s\n", describe_switch(s).c_str());
   if (r.policy_fallbacks)
     std::printf("fallbacks  %d decisions made by %s's fallback rule (see the warning above)\n", r.policy_fallbacks,
@@ -262,6 +265,7 @@ int run_command(RunOptions o) {
   if (!o.out.empty()) {
     write_results_csv(o.out + "/results.csv", {row});
     write_requests_csv(o.out + "/requests.csv", *scenario.graph, level, policy_name, 0, r.request_log);
+    std::ofstream(o.out + "/fleet.csv") << kFleetHeader << "\n" << format_fleet_row(level, policy_name, 0, world_name, r);
     // An adaptive run writes the file even when it never switched: no file would read as "not asked".
     const bool adaptive = !r.switches.empty() || policy_name == "switching" || config.params.has("switching.library");
     if (adaptive) write_switches_csv(o.out + "/switches.csv", level, policy_name, 0, r.switches);

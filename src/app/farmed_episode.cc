@@ -35,7 +35,7 @@ std::function<std::string(long)> farmed_episode(const Scenario& scenario, const 
     const TaskOutcome o = run_eval_task(scenario.name, world, seed, tasks.at(static_cast<size_t>(i)), runner, threads);
     if (!o.failed) {
       const EpisodeLines lines = episode_lines(scenario.graph.get(), o.row, &o.result);
-      return "R" + lines.row + kSeparator + lines.requests + kSeparator + lines.switches;
+      return "R" + lines.row + kSeparator + lines.requests + kSeparator + lines.switches + kSeparator + lines.fleet;
     }
     const EvalFailure& f = o.failure;
     std::string reason = f.reason;
@@ -49,8 +49,8 @@ FarmedEpisode decode_farmed_episode(const std::string& bytes) {
   FarmedEpisode e;
   if (bytes.empty()) throw std::runtime_error("an empty episode outcome from a rank");
   const std::vector<std::string> f = split_fields(bytes.substr(1));
-  if (bytes[0] == 'R' && f.size() == 3) {
-    e.lines = {f[0], f[1], f[2]};
+  if (bytes[0] == 'R' && f.size() == 4) {
+    e.lines = {f[0], f[1], f[2], f[3]};
     return e;
   }
   if (bytes[0] == 'F' && f.size() == 7) {

@@ -22,6 +22,24 @@ struct RequestRecord {
   bool rejected = false;            // the world could not accept it (SUMO: no route)
 };
 
+// What an operator measures of the fleet besides the wait: distance driven empty, to a pickup
+// and with a passenger, and each taxi's share of the time idle, driving empty, to a pickup
+// and occupied (averaged over the taxis). The model world counts the graph's street lengths
+// and has no drive "to a pickup" of its own (a taxi's moves towards a request are empty
+// driving: pickup_km = -1); the SUMO worlds count SUMO's odometers by the taxi device's state.
+struct FleetMeasures {
+  double empty_km = 0, pickup_km = 0, occupied_km = 0;
+  double idle_share = 0, empty_share = 0, pickup_share = 0, occupied_share = 0;
+  // Accumulated taxi-epochs per state, turned into shares by finish_shares().
+  double idle_epochs = 0, empty_epochs = 0, pickup_epochs = 0, occupied_epochs = 0;
+  void finish_shares() {
+    const double total = idle_epochs + empty_epochs + pickup_epochs + occupied_epochs;
+    if (total <= 0) return;
+    idle_share = idle_epochs / total, empty_share = empty_epochs / total;
+    pickup_share = pickup_epochs / total, occupied_share = occupied_epochs / total;
+  }
+};
+
 struct EpisodeResult {
   int requests = 0;                // requests the world accepted
   int served = 0;                  // picked up before the horizon
@@ -43,6 +61,7 @@ struct EpisodeResult {
   double wall_s = 0;               // the episode's wall time
   double simulator_s = 0;          // of which inside the simulator (SUMO: start, steps, close)
   std::vector<RequestRecord> request_log;  // every request in id order, rejected ones included
+  FleetMeasures fleet;
   std::vector<ModelSwitch> switches;       // an adaptive policy's network changes
   int policy_fallbacks = 0;                // decisions made by a policy's fallback rule
 };

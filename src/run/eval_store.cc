@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "run/fleet_writer.h"
 #include "run/requests_writer.h"
 #include "run/results_writer.h"
 #include "run/switches_writer.h"
@@ -23,8 +24,10 @@ EvalStore::EvalStore(std::string dir, std::string scenario, std::string world, E
   failures_ = dir_ + "/failures.csv";
   requests_ = dir_ + "/requests.csv";
   switches_ = dir_ + "/switches.csv";
+  fleet_ = dir_ + "/fleet.csv";
   if (!resume && !worker) {
     fs::remove(switches_);
+    fs::remove(fleet_);
     fs::remove(results_);
     fs::remove(failures_);
     fs::remove(requests_);
@@ -70,6 +73,7 @@ EpisodeLines episode_lines(const StreetGraph* graph, const ResultRow& row, const
   if (graph && result) lines.requests = format_request_rows(*graph, row.demand, row.policy, row.episode, result->request_log);
   if (result && !result->switches.empty())
     lines.switches = format_switch_rows(row.demand, row.policy, row.episode, result->switches);
+  if (result) lines.fleet = format_fleet_row(row.demand, row.policy, row.episode, row.world, *result);
   return lines;
 }
 
@@ -83,6 +87,7 @@ void EvalStore::add(const EpisodeLines& lines) {
   };
   if (graph_ && !lines.requests.empty()) append_with_header(requests_, kRequestsHeader, lines.requests);
   if (!lines.switches.empty()) append_with_header(switches_, kSwitchesHeader, lines.switches);
+  if (!lines.fleet.empty()) append_with_header(fleet_, kFleetHeader, lines.fleet);
   append_with_header(results_, kResultsHeader, lines.row);
   const ResultRow row = parse_results_row(lines.row.substr(0, lines.row.find('\n')), results_, 0);
   rows_.push_back(row);
@@ -122,6 +127,7 @@ EvalOutcome EvalStore::finish() {
       folder_rows_.push_back(r);
   if (graph_) finish_episode_rows(requests_, kRequestsHeader, by_task);
   finish_episode_rows(switches_, kSwitchesHeader, by_task);
+  finish_episode_rows(fleet_, kFleetHeader, by_task);
   std::set<long> reported;
   for (const EvalFailure& f : failed_) {
     const long i = index_of(f.demand, f.policy, f.episode);

@@ -20,7 +20,7 @@ namespace fleetplay {
 // its newline, requests.csv's and switches.csv's rows): what a process that ran the episode
 // hands to the one that writes.
 struct EpisodeLines {
-  std::string row, requests, switches;
+  std::string row, requests, switches, fleet;
 };
 // requests.csv's rows only with a graph to name the junctions.
 EpisodeLines episode_lines(const StreetGraph* graph, const ResultRow& row, const EpisodeResult* result);
@@ -62,7 +62,7 @@ class EvalStore {
     return task_index(spec_, demand, policy, episode);
   }
   void finish_episode_rows(const std::string& path, const char* header, const std::vector<const ResultRow*>& by_task);
-  std::string dir_, scenario_, world_, results_, failures_, requests_, switches_;
+  std::string dir_, scenario_, world_, results_, failures_, requests_, switches_, fleet_;
   const StreetGraph* graph_;
   EvalSpec spec_;
   std::vector<ResultRow> rows_;  // as read

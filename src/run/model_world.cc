@@ -26,6 +26,7 @@ void ModelWorld::reset(const EpisodeDraw& draw, uint64_t /*seed*/) {
   log_.clear();
   requests_ = 0;
   illegal_ = 0;
+  fleet_ = FleetMeasures();
   total_wait_epochs_ = 0;
 }
 
@@ -35,8 +36,42 @@ void ModelWorld::apply(const Controls& controls) {
   illegal_ += scenario_->model->illegal_controls(state_, controls_);
 }
 
+namespace {
+
+// Metres along the graph's shortest path from a to b.
+double path_m(const StreetGraph& g, int a, int b) {
+  double m = 0;
+  for (int v = a, guard = 0; v != b && guard < g.num_nodes(); ++guard) {
+    const int next = g.next_hop(v, b);
+    const int e = g.edge_between(v, next);
+    if (e < 0) break;
+    m += g.edge(e).length_m;
+    v = next;
+  }
+  return m;
+}
+
+}  // namespace
+
 const std::vector<Request>& ModelWorld::advance() {
   const std::vector<Request>& arrivals = draw_->arrivals[state_.time];
+  // The fleet this epoch: each taxi idle, driving empty (its move, or one under way) or
+  // occupied (boarding, or its trip until the dropoff's end); a move's street and a trip's
+  // shortest path in metres.
+  const StreetGraph& g = scenario_->model->graph();
+  for (size_t l = 0; l < state_.agents.size(); ++l) {
+    const Agent& a = state_.agents[l];
+    const Control& c = controls_[l];
+    if (a.tau > 0 || (a.available() && c.type == ControlType::kPickup)) {
+      fleet_.occupied_epochs += 1;
+    } else if (a.transit > 0 || (a.available() && c.type == ControlType::kMove)) {
+      fleet_.empty_epochs += 1;
+      const int e = a.available() ? g.edge_between(a.node, c.target) : -1;
+      if (e >= 0) fleet_.empty_km += g.edge(e).length_m / 1000.0;
+    } else {
+      fleet_.idle_epochs += 1;
+    }
+  }
   pickups_.clear();
   const int32_t first_id = state_.next_request_id;
   total_wait_epochs_ += scenario_->model->step(state_, controls_, arrivals, &pickups_);
@@ -44,6 +79,7 @@ const std::vector<Request>& ModelWorld::advance() {
   requests_ += static_cast<int>(arrivals.size());
   const double epoch_s = scenario_->epoch_s;
   for (const auto& p : pickups_) {
+    fleet_.occupied_km += path_m(g, p.request.pickup, p.request.dropoff) / 1000.0;
     const int wait = state_.time - 1 - p.request.arrival;
     waits_.push_back(wait);
     RequestRecord& rec = log_[p.request.id];
@@ -76,6 +112,9 @@ EpisodeResult ModelWorld::finish() {
   const double minutes = scenario_->epoch_s / 60.0;
   r.total_wait_min = total_wait_epochs_ * minutes;
   for (int w : waits) r.waits_min.push_back(w * minutes);
+  r.fleet = fleet_;
+  r.fleet.pickup_km = -1;  // the planning model has no drive to a pickup of its own
+  r.fleet.finish_shares();
   r.request_log = log_;
   for (RequestRecord& rec : r.request_log)
     if (rec.boarded_s < 0) rec.wait_min = (state_.time * scenario_->epoch_s - rec.arrival_s) / 60.0;

@@ -29,6 +29,7 @@ class ModelWorld : public World {
   std::vector<int> waits_;  // epochs, per request picked up
   std::vector<RequestRecord> log_;
   int requests_ = 0, illegal_ = 0;
+  FleetMeasures fleet_;
   int64_t total_wait_epochs_ = 0;
 };
 

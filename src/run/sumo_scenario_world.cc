@@ -85,6 +85,8 @@ void SumoScenarioWorld::reset(const EpisodeDraw& /*draw: the scenario brings its
                                       options_.seed_simulator ? &seed_value : nullptr, session_.out_dir()));
   if (live_graph_) *live_graph_ = *scenario_->graph;  // every episode from the scenario's times
   taxis_.begin(session_.sumo(), graph(), files_.taxi_vtypes.empty() ? "DEFAULT_VEHTYPE" : files_.taxi_vtypes.front());
+  meter_ = SumoFleetMeter();
+  taxis_.set_meter(&meter_);
   requests_ = SumoRequests();
   by_reservation_.clear();
   node_of_edge_.clear();
@@ -249,8 +251,10 @@ const std::vector<Request>& SumoScenarioWorld::advance() {
   entered_.clear();
   if (!delegated()) poll_reservations();
   else
-    for (const std::string& id : sumo.taxi_fleet())  // whose rides tripinfo's taxi rides are
+    for (const std::string& id : sumo.taxi_fleet()) {  // whose rides tripinfo's taxi rides are
       if (std::find(fleet_seen_.begin(), fleet_seen_.end(), id) == fleet_seen_.end()) fleet_seen_.push_back(id);
+      meter_.observe(id, sumo.taxi(id));  // and what they drove
+    }
   update_demand();
   // Over when every taxi person of the route files has departed, none is left in the
   // simulation (waiting persons SUMO's expected number leaves out), and SUMO expects nothing
@@ -282,6 +286,7 @@ EpisodeResult SumoScenarioWorld::finish() {
   }
   if (shift_ends_)
     std::fprintf(stderr, "fleetplay: note: %d taxi(s) ended their shift during the run (device.taxi.end)\n", shift_ends_);
+  r.fleet = meter_.measures();
   r.teleports = teleports_;
   r.unhonoured_controls = taxis_.counts().unhonoured;
   r.detoured_moves = taxis_.counts().detoured;

@@ -71,6 +71,7 @@ class SumoScenarioWorld : public World {
   std::unique_ptr<PlanningModel> live_model_;
   SumoSession session_;
   SumoTaxis taxis_;
+  SumoFleetMeter meter_;
   SumoRequests requests_;
   std::unordered_map<std::string, size_t> by_reservation_;
   std::unordered_map<std::string, int> edge_index_, node_of_edge_;

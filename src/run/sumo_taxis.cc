@@ -79,6 +79,7 @@ void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, doubl
   agents.assign(ids_.size(), Agent());
   for (size_t l = 0; l < ids_.size(); ++l) {
     const TaxiSnapshot s = sumo_->taxi(ids_[l]);
+    if (meter_) meter_->observe(ids_[l], s);
     Agent& a = agents[l];
     // The node at the end of its route: where a moving taxi arrives, and where an occupied
     // one becomes free again (the planning model lets it wait there for tau).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/planning_model.h"
+#include "run/sumo_fleet_meter.h"
 #include "run/sumo_request.h"
 
 namespace fleetplay {
@@ -58,6 +59,8 @@ class SumoTaxis {
              double now_s, bool verbose);
 
   const SumoTaxiCounts& counts() const { return counts_; }
+  // Where read() reports every taxi it looks at (the fleet measures), if anywhere.
+  void set_meter(SumoFleetMeter* meter) { meter_ = meter; }
 
  private:
   bool detoured(const StreetGraph& graph, const Agent& a, const std::vector<std::string>& before,
@@ -77,6 +80,7 @@ class SumoTaxis {
   std::vector<double> dropping_since_s_;    // when each taxi was first seen stopped at its dropoff, -1
   std::vector<int> shown_colour_;           // what sumo-gui draws (-1: not set yet)
   SumoTaxiCounts counts_;
+  SumoFleetMeter* meter_ = nullptr;
 };
 
 }  // namespace fleetplay

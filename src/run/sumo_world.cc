@@ -36,6 +36,8 @@ void SumoWorld::reset(const EpisodeDraw& draw, uint64_t seed) {
   SumoBridge& sumo = session_.sumo();
   const StreetGraph& g = graph();
   taxis_.begin(sumo, g, options_.vtype);
+  meter_ = SumoFleetMeter();
+  taxis_.set_meter(&meter_);
   // SUMO's taxis stop at each dropoff for device.taxi.dropOffDuration (SUMO's default 60 s:
   // "pay and collect bags"); the planning model plans with the scenario's, so SUMO is told it.
   {
@@ -191,6 +193,11 @@ void SumoWorld::inject(const std::vector<Request>& arrivals, double now) {
 
 const std::vector<Request>& SumoWorld::advance() {
   sync_epoch();
+  if (delegated()) {  // the fleet measures of SUMO's dispatcher's taxis (ours: read_taxis)
+    const std::vector<std::string> gone = session_.sumo().missing(taxis_.ids());
+    for (const std::string& id : taxis_.ids())
+      if (std::find(gone.begin(), gone.end(), id) == gone.end()) meter_.observe(id, session_.sumo().taxi(id));
+  }
   ++k_;
   if (!options_.screenshot.empty() && !screenshot_taken_ && now_s() >= options_.screenshot_s) {
     session_.sumo().screenshot(options_.screenshot);  // written at the end of the coming step
@@ -211,6 +218,7 @@ EpisodeResult SumoWorld::finish() {
   // Nothing to measure when SUMO never ran (it failed to start): no warning about its files.
   if (!session_.out_dir().empty() && !requests_.live.empty())
     measure_waits(requests_, session_.out_dir() + "/tripinfo.xml", scenario_->horizon * scenario_->epoch_s, r);
+  r.fleet = meter_.measures();
   r.teleports = teleports_;
   r.unhonoured_controls = taxis_.counts().unhonoured;
   r.detoured_moves = taxis_.counts().detoured;

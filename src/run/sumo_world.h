@@ -93,6 +93,7 @@ class SumoWorld : public World {
   double next_refresh_s_ = 0;
   bool dropoff_noted_ = false;  // said once that fleetplay overrides the vType's drop-off stop
   SumoTaxis taxis_;
+  SumoFleetMeter meter_;
   SumoRequests requests_;
   int k_ = 0, synced_epoch_ = -1, teleports_ = 0;
   bool screenshot_taken_ = false;

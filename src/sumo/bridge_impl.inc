@@ -168,6 +168,9 @@ class BRIDGE_CLASS : public SumoBridge {
       for (int k = std::max(index, 0); k < static_cast<int>(route.size()); ++k)
         remaining += API::Lane::getLength(route[k] + "_0");
       s.remaining_route_m = std::max(0.0, remaining - s.lane_position);
+      const double odometer = API::Vehicle::getDistance(id);  // INVALID_DOUBLE_VALUE while parked
+      s.odometer_m = odometer > -1e6 ? odometer : -1;
+      s.occupied_m = std::atof(API::Vehicle::getParameter(id, "device.taxi.occupiedDistance").c_str());
       return s;
     });
   }

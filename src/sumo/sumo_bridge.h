@@ -34,6 +34,8 @@ struct TaxiSnapshot {
   bool stopped = false;      // parked at a stop
   int taxi_state = 0;        // SUMO's device.taxi.state: 0 empty, 1 to pickup, 2 occupied, 3 both
   double remaining_route_m = 0;  // along its route from where it is to the route's end
+  double odometer_m = -1;        // driven since it departed; -1 while SUMO cannot say (parked)
+  double occupied_m = 0;         // of it, with a passenger (its taxi device's occupiedDistance)
 };
 
 struct ReservationInfo {
