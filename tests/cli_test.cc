@@ -684,12 +684,12 @@ TEST(CliReport, AnEvaluationBecomesOnePageWithPictures) {
   r = run_command(bin() + " report --results " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string page = testing::read_file(dir + "/report.md");
-  for (const char* section : {"## Total wait", "## Wait per request", "## Where requests waited longest", "## Decision time",
-                              "| high | rollout |"})
+  for (const char* section : {"## Total wait", "## Wait per request", "## Where requests waited longest", "## The fleet",
+                              "| Empty km |", "## Decision time", "| high | rollout |"})
     EXPECT_NE(page.find(section), std::string::npos) << section << "\n" << page;
   EXPECT_EQ(page.find("## Wait by hour"), std::string::npos) << "one-hour episodes have no hourly section";
   if (r.output.find("gnuplot not found") == std::string::npos)
-    for (const char* png : {"chart", "waits", "map", "decisions"}) {
+    for (const char* png : {"chart", "waits", "map", "fleet", "decisions"}) {
       EXPECT_TRUE(std::filesystem::exists(dir + "/report/" + png + ".png")) << png;
       EXPECT_NE(page.find(std::string("(report/") + png + ".png)"), std::string::npos) << png;
     }

@@ -37,13 +37,16 @@ std::vector<Case> every_policy_in_every_world() {
 }
 
 // The default grid for 30 minutes, requests only in the first 10: time enough to serve all.
+// (Or congested: see the constructor.)
 struct Uncongested {
   ScenarioConfig config;
   Scenario scenario;
   EpisodeDraw draw;
-  explicit Uncongested(const std::string& world) {
+  // max_wait_min > 0: requests through all 30 minutes, impatient ones.
+  explicit Uncongested(const std::string& world, double max_wait_min = 0) {
     config = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_vocabulary());
     config.horizon = 30;
+    config.max_wait_min = max_wait_min;
     config.params.set("rollout.samples", 200);
     config.params.set("rollout-ce.samples", 100);
     config.params.set("tss.samples", 30);
@@ -53,7 +56,7 @@ struct Uncongested {
     config = for_world(config, fleetplay_worlds().get(world), fleetplay_policies());
     scenario = build_scenario(config);
     draw = draw_episode(scenario, scenario.demand("high"), 77);
-    const int last = scenario.horizon / 3;
+    const int last = max_wait_min > 0 ? scenario.horizon : scenario.horizon / 3;
     for (int k = last; k < scenario.horizon; ++k) draw.arrivals[k].clear();
   }
   int requests() const {
@@ -139,6 +142,73 @@ TEST_P(EveryPolicy, ServesEveryRequestConsistentlyAndReproducibly) {
   EXPECT_NEAR(logged_wait, r.total_wait_min, 1e-6);
   EXPECT_EQ(runs[1].waits_min, r.waits_min) << "same seed, different result";
   EXPECT_EQ(runs[1].served, r.served);
+}
+
+// With a maximum wait (3 epochs in world model, a minute in SUMO, where taxis are quicker) and
+// requests all the time: some leave, each after just that wait (in SUMO: at the first decision
+// after it), served + left + waiting are all, the waits agree with the world's own account,
+// and the same seed gives the same result.
+TEST_P(EveryPolicy, LetsRequestsLeaveAfterTheMaximumWait) {
+  const Case c = GetParam();
+  const double max_wait_min = c.world == "model" ? 3 : 1;
+  const Uncongested u(c.world, max_wait_min);
+  std::string name = c.policy + "_" + c.world;
+  for (char& ch : name)
+    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  const std::string dir = testing::temp_dir("every_policy_impatient_" + name);
+  WorldSettings settings;
+  settings.out_dir = dir;
+  std::vector<EpisodeResult> runs;
+  int64_t model_epochs = 0;
+  for (int run = 0; run < 2; ++run) {
+    const DemandModel& d = u.scenario.demand("high");
+    const Controller controller =
+        make_controller(fleetplay_worlds().get(c.world), fleetplay_policies(), c.policy, u.scenario, u.config, settings,
+                        [&](const World& w) { return policy_env(u.scenario, w, d, 1); });
+    EpisodeOptions options;
+    options.seed = 77;
+    runs.push_back(run_episode(*controller.world, *controller.policy, u.draw, options));
+    if (auto* model = dynamic_cast<ModelWorld*>(controller.world.get())) model_epochs = model->total_wait_epochs();
+  }
+  const EpisodeResult& r = runs[0];
+  EXPECT_EQ(r.requests, u.requests());
+  EXPECT_GT(r.abandoned, 0) << c.policy << " in world " << c.world << ": every request was served in time";
+  EXPECT_GT(r.served, 0);
+  EXPECT_EQ(r.illegal_controls, 0);
+  EXPECT_EQ(r.state_drift, 0);
+  int left = 0, boarded = 0, waiting = 0;
+  double logged_wait = 0;
+  const double epoch_min = u.scenario.epoch_s / 60.0;
+  for (const RequestRecord& q : r.request_log) {
+    if (q.rejected) continue;
+    logged_wait += q.wait_min;
+    if (q.abandoned) {
+      ++left;
+      EXPECT_LT(q.boarded_s, 0);
+      EXPECT_GE(q.wait_min, max_wait_min - 1e-9);
+      EXPECT_LT(q.wait_min, max_wait_min + epoch_min + 1e-9);
+    } else if (q.boarded_s >= 0) {
+      ++boarded;
+      // fleetplay boards in time; SUMO's dispatcher keeps whom it has sent a taxi to.
+      if (c.world == "model") {
+        EXPECT_LE(q.wait_min, max_wait_min + 1e-9);
+      }
+    } else {
+      ++waiting;
+    }
+  }
+  EXPECT_EQ(left, r.abandoned);
+  EXPECT_EQ(boarded, r.served);
+  EXPECT_EQ(left + boarded + waiting, r.requests);
+  EXPECT_NEAR(logged_wait, r.total_wait_min, 1e-6);
+  if (c.world == "model") {
+    EXPECT_EQ(r.total_wait_min, model_epochs * u.scenario.epoch_s / 60.0);  // without the planning penalty
+  } else {
+    // Whoever left has no taxi ride in SUMO's tripinfo.
+    EXPECT_EQ(static_cast<int>(tripinfo_waits(dir + "/tripinfo.xml", u.scenario.epoch_s).size()), r.served);
+  }
+  EXPECT_EQ(runs[1].waits_min, r.waits_min) << "same seed, different result";
+  EXPECT_EQ(runs[1].abandoned, r.abandoned);
 }
 
 INSTANTIATE_TEST_SUITE_P(WholeRegistry, EveryPolicy, ::testing::ValuesIn(every_policy_in_every_world()),

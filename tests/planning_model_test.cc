@@ -187,5 +187,37 @@ TEST(ModelTransit, MultiEpochEdgesKeepTheTaxiInTransit) {
   EXPECT_EQ(s.agents[0].node, 0);
 }
 
+// A maximum wait of 3 epochs: the request waits (costing 1 a step) through the steps that end
+// at times 1..3, and leaves in the step that would make it 4, costing the penalty instead.
+TEST_F(ModelTest, ARequestNotBoardedWithinTheMaximumWaitLeavesAndCostsThePenalty) {
+  const PlanningModel impatient(g, 0, Abandonment{3, 10});
+  State s = initial_state({0});
+  std::vector<Request> left;
+  EXPECT_EQ(impatient.step(s, {Control::stay()}, {req(8, 0)}, nullptr, &left), 1);  // time 1
+  EXPECT_EQ(impatient.step(s, {Control::stay()}, {}, nullptr, &left), 1);           // 2
+  EXPECT_EQ(impatient.step(s, {Control::stay()}, {}, nullptr, &left), 1);           // 3
+  EXPECT_TRUE(left.empty());
+  EXPECT_EQ(impatient.step(s, {Control::stay()}, {}, nullptr, &left), 10);          // 4: gone
+  EXPECT_TRUE(s.outstanding.empty());
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0].pickup, 8);
+  EXPECT_EQ(impatient.step(s, {Control::stay()}, {}, nullptr, &left), 0);
+  // Without a maximum wait (the paper's model) it waits on.
+  State patient = initial_state({0});
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(model.step(patient, {Control::stay()}, k == 0 ? std::vector<Request>{req(8, 0)} : std::vector<Request>{}), 1);
+}
+
+// A taxi boarding in the last step of the maximum wait is in time.
+TEST_F(ModelTest, ABoardingInTheMaximumWaitsLastStepIsInTime) {
+  const PlanningModel impatient(g, 0, Abandonment{2, 10});
+  State s = initial_state({0});
+  impatient.step(s, {Control::move(1)}, {req(2, 8)});                    // at 1, time 1
+  EXPECT_EQ(impatient.step(s, {Control::move(2)}, {}), 1);              // at 2, time 2
+  std::vector<Request> left;
+  EXPECT_EQ(impatient.step(s, {Control::pickup()}, {}, nullptr, &left), 0);  // boarded at time 3
+  EXPECT_TRUE(left.empty());
+  EXPECT_FALSE(s.agents[0].available());
+}
+
 }  // namespace
 }  // namespace fleetplay

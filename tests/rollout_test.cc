@@ -275,7 +275,8 @@ struct LineWithoutArrivals {
   DemandModel demand;
   PolicyEnv env;
   LineWithoutArrivals(const LineWithoutArrivals&) = delete;  // model points at line
-  explicit LineWithoutArrivals(int dropoff_epochs) : model(line, dropoff_epochs) {
+  explicit LineWithoutArrivals(int dropoff_epochs, Abandonment abandonment = {})
+      : model(line, dropoff_epochs, abandonment) {
     demand.name = "none";
     demand.epoch_s = 60;
     demand.eta = Categorical({1.0, 0.0});
@@ -359,6 +360,36 @@ TEST(Rollout, TheQueueTruncationCostMakesLaterRequestsWaitForABusyTaxi) {
   // 3 to 8.
   EXPECT_EQ(move_and_stay_q(fixture, far, TerminalCost::kQueue),
             QPair(4 * (2 + 2 + 8 + 18), 4 * (2 + 2 + 9 + 19)));
+}
+
+// One taxi at node 4 of the line, two requests: a fresh one at 6 (nearest, a short trip to 5)
+// and an old one at 1 (a long trip to 9) that leaves unless boarded within the next 4 steps,
+// just time enough to reach it. Greedy heads for the nearest; rollout that knows the maximum
+// wait serves the one about to leave first, and without it would not.
+Control rollout_first_move(const LineWithoutArrivals& fixture) {
+  State x = initial_state({4});
+  x.time = 20;
+  x.outstanding = {Request{0, 1, 9, 7}, Request{1, 6, 5, 19}};
+  x.next_request_id = 2;
+  RolloutOptions o;
+  o.lookahead_s = 0;
+  o.samples = 2, o.lookahead = 20;  // every trajectory runs until both are served or gone
+  RolloutPolicy rollout(fixture.env, o, BasePolicy(std::make_unique<GreedyPolicy>(fixture.model), "greedy"));
+  Rng rng(1);
+  Controls out;
+  rollout.decide(x, rng, out);
+  EXPECT_EQ(rollout.last_candidates()[0], Control::move(5));  // the base: the nearest request
+  return out[0];
+}
+
+TEST(Rollout, ServesTheRequestAboutToLeaveFirstWhenItKnowsTheMaximumWait) {
+  // Waits 16 epochs at most (the old one is gone unless boarded by time 24), leaving costs 30:
+  // 2 + 2 + 1 + 30 going to 6 first against 3 + 15 going to 1 first.
+  const LineWithoutArrivals knows(0, Abandonment{16, 30});
+  EXPECT_EQ(rollout_first_move(knows), Control::move(3));
+  // Unaware: 2 + 8 going to 6 first against 3 + 15 going to 1 first.
+  const LineWithoutArrivals unaware(0);
+  EXPECT_EQ(rollout_first_move(unaware), Control::move(5));
 }
 
 // The SUMO worlds give rollout's options the short-epoch regime's defaults; what a scenario

@@ -33,8 +33,9 @@ struct ScenarioRun {
 
 // One episode of `policy` (or SUMO's own dispatcher) on the configuration, as `run --sumocfg`.
 ScenarioRun run_scenario(const std::string& sumocfg, const std::string& policy, const std::string& out,
-                         const std::string& bridge = "") {
+                         const std::string& bridge = "", double max_wait_min = 0) {
   ScenarioConfig base = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_vocabulary());
+  base.max_wait_min = max_wait_min;
   base.params.set("rollout.samples", 100);
   base.params.set("rollout-ce.samples", 100);
   base.params.set("tss.samples", 20);
@@ -241,6 +242,54 @@ TEST(SumoScenario, APersonNoTaxiCanReachIsCountedAndTheRunGoesOn) {
   for (const RequestRecord& q : r.result.request_log) rejected += q.rejected;
   EXPECT_EQ(rejected, 1);
   EXPECT_EQ(r.result.illegal_controls, 0);
+}
+
+// With a maximum wait, the persons no taxi boards in time leave SUMO (a group together) and
+// are counted, each after that wait; the others ride as they would. SUMO's own dispatcher
+// would keep a person it has sent a taxi to: refused, with the reason.
+TEST(SumoScenario, PersonsNotBoardedWithinTheMaximumWaitLeave) {
+  const std::string cfg = taxi_tests() + "/2taxis_10persons/run.sumocfg";
+  if (!std::filesystem::exists(cfg)) GTEST_SKIP();
+  const std::string dir = testing::temp_dir("sumo_scenario_max_wait");
+  const ScenarioRun patient = run_scenario(cfg, "greedy", dir + "/patient");
+  const ScenarioRun r = run_scenario(cfg, "greedy", dir + "/impatient", "", 1.0);
+  EXPECT_EQ(patient.result.abandoned, 0);
+  EXPECT_EQ(r.result.requests, patient.result.requests);
+  EXPECT_GT(r.result.abandoned, 0);
+  EXPECT_GT(r.result.served, 0);
+  const std::map<std::string, Ride> rides = tripinfo_rides(r.out + "/tripinfo.xml");
+  int left = 0, boarded = 0;
+  for (const RequestRecord& q : r.result.request_log) {
+    if (q.abandoned) {
+      ++left;
+      EXPECT_GE(q.wait_min, 1.0 - 1e-9);
+      EXPECT_LE(q.wait_min, 1.0 + 9.0 / 60);  // at the first decision after it (8-s epochs)
+      EXPECT_LT(q.boarded_s, 0);
+    }
+    boarded += q.boarded_s >= 0;
+  }
+  EXPECT_EQ(left, r.result.abandoned);
+  EXPECT_EQ(boarded, r.result.served);
+  // SUMO's tripinfo: those that left have a ride without a vehicle, ended as they left.
+  int rode = 0, gone = 0;
+  for (const auto& [person, ride] : rides) ride.vehicle == "NULL" ? ++gone : rode += ride.boarded;
+  EXPECT_EQ(rode, r.result.served);
+  EXPECT_EQ(gone, r.result.abandoned);
+  // A group too far for its taxi leaves together.
+  const std::string far = write_scenario(
+      "group_leaves", std::string(kTaxiType) + taxi("t0", "A0B0", 0),
+      "  <person id=\"a\" depart=\"0\"><ride from=\"E1E2\" to=\"A1A2\" lines=\"taxi\" group=\"g\"/></person>\n"
+      "  <person id=\"b\" depart=\"0\"><ride from=\"E1E2\" to=\"A1A2\" lines=\"taxi\" group=\"g\"/></person>\n");
+  const ScenarioRun g = run_scenario(far, "greedy", std::filesystem::path(far).parent_path().string() + "/out", "", 0.25);
+  EXPECT_EQ(g.result.requests, 2);
+  EXPECT_EQ(g.result.abandoned, 2);
+  EXPECT_EQ(g.result.served, 0);
+  try {
+    run_scenario(cfg, "sumo:greedyClosest", dir + "/sumo", "", 1.0);
+    ADD_FAILURE() << "a maximum wait under SUMO's dispatcher ran";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_wait_min works with fleetplay's dispatcher"), std::string::npos) << e.what();
+  }
 }
 
 // The same scenario over libsumo and over TraCI (fleetplay starting sumo) gives the same waits.

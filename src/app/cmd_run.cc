@@ -25,6 +25,16 @@
 #include "util/progress.h"
 
 namespace fleetplay {
+namespace {
+
+// A number of minutes as a person writes it: 5, 2.5.
+std::string minutes_text(double min) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", min);
+  return buf;
+}
+
+}  // namespace
 
 void add_run_options(CLI::App& cmd, RunOptions& o) {
   o.scenario.add_to(cmd);
@@ -215,8 +225,11 @@ int run_command(RunOptions o) {
   }
   std::printf("policy     %s, seed %llu (episode seed %llu)\n", policy_name.c_str(),
               static_cast<unsigned long long>(config.seed), static_cast<unsigned long long>(seed));
-  std::printf("requests   %d, served %d (%.0f%%)%s\n", r.requests, r.served,
+  std::printf("requests   %d, served %d (%.0f%%)%s%s\n", r.requests, r.served,
               r.requests ? 100.0 * r.served / r.requests : 100.0,
+              scenario.max_wait_min > 0
+                  ? (", " + std::to_string(r.abandoned) + " left after waiting " + minutes_text(scenario.max_wait_min) + " min" + (scenario.plan_max_wait ? "" : " (not planned for)")).c_str()
+                  : "",
               r.rejected ? (", " + std::to_string(r.rejected) + " rejected (SUMO cannot serve them: see the warnings)").c_str() : "");
   std::printf("wait       total %.1f min, mean %.2f min, p90 %.2f min per request\n", row.total_wait_min,
               row.mean_wait_min, row.p90_wait_min);

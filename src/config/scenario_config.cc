@@ -72,6 +72,9 @@ ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabul
     c.demand_file = resolve(base, c.demand_file);
     r.strings("levels", c.demand_levels);
     r.integer("max_per_epoch", c.max_per_epoch, 1, 1000);
+    r.number("max_wait_min", c.max_wait_min, 0, 1e6);
+    r.number("abandon_cost_min", c.abandon_cost_min, 0, 1e6);
+    r.boolean("plan_max_wait", c.plan_max_wait);
     if (const toml::table* s = r.table("requests_per_hour")) {
       for (const auto& [key, node] : *s) {
         const std::string level(key.str());

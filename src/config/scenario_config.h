@@ -38,6 +38,11 @@ struct ScenarioConfig {
   std::map<std::string, double> synthetic_requests_per_hour;
   std::vector<std::string> synthetic_order;
   int max_per_epoch = 6;
+  // A request not boarded within this many minutes leaves (0: never; the paper's model), and
+  // costs the planning model abandon_cost_min once instead (< 0: the max wait).
+  double max_wait_min = 0;
+  double abandon_cost_min = -1;
+  bool plan_max_wait = true;  // false: the requests leave, but the planning model is not told
   // World "sumo": SUMO moves the taxis. Its epochs are shorter than the paper's minute (a
   // 100 m street takes ~8 s in SUMO) and edges take their free-flow time: see docs/sumo.md.
   struct Sumo {

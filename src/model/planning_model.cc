@@ -12,7 +12,7 @@ int PlanningModel::pickup_index(const State& state, int node, int32_t request_id
 }
 
 int PlanningModel::step(State& state, const Control* controls, const Request* arrivals,
-                        int num_arrivals, std::vector<PickupEvent>* pickups) const {
+                        int num_arrivals, std::vector<PickupEvent>* pickups, std::vector<Request>* abandoned) const {
   const StreetGraph& g = *graph_;
   const int m = static_cast<int>(state.agents.size());
   // Without turns the hops bring a passenger's taxi to its dropoff in tau epochs; with turns
@@ -81,7 +81,21 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
     state.outstanding.push_back(r);
   }
   ++state.time;
-  return static_cast<int>(state.outstanding.size());
+  int penalty = 0;
+  if (abandonment_.on()) {
+    size_t kept = 0;
+    for (size_t i = 0; i < state.outstanding.size(); ++i) {
+      const Request& r = state.outstanding[i];
+      if (state.time - r.arrival > abandonment_.max_wait) {
+        if (abandoned) abandoned->push_back(r);
+        penalty += abandonment_.cost;
+      } else {
+        state.outstanding[kept++] = r;
+      }
+    }
+    state.outstanding.resize(kept);
+  }
+  return static_cast<int>(state.outstanding.size()) + penalty;
 }
 
 bool PlanningModel::is_legal(const State& state, int l, const Control& c) const {

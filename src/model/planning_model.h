@@ -29,24 +29,36 @@ struct PickupEvent {
   Request request;
 };
 
+// A maximum wait: a request not boarded within `max_wait` epochs leaves, and instead of the
+// epochs it would have waited on costs `cost` epochs once. 0: requests wait until boarded
+// (the paper's model).
+struct Abandonment {
+  int max_wait = 0;
+  int cost = 0;
+  bool on() const { return max_wait > 0; }
+};
+
 class PlanningModel {
  public:
   // dropoff_epochs: the dwell at each dropoff (0 in the paper's model).
-  explicit PlanningModel(const StreetGraph& graph, int dropoff_epochs = 0)
-      : graph_(&graph), dropoff_epochs_(dropoff_epochs) {}
+  explicit PlanningModel(const StreetGraph& graph, int dropoff_epochs = 0, Abandonment abandonment = {})
+      : graph_(&graph), dropoff_epochs_(dropoff_epochs), abandonment_(abandonment) {}
 
   const StreetGraph& graph() const { return *graph_; }
   int dropoff_epochs() const { return dropoff_epochs_; }
+  const Abandonment& abandonment() const { return abandonment_; }
   // Epochs a passenger boarded at `pickup` keeps the taxi busy: the drive and the dwell (tau).
   int trip_epochs(int pickup, int dropoff) const { return graph_->distance(pickup, dropoff) + dropoff_epochs_; }
 
   // Applies `controls` (one per agent) and the arrivals (their ids are assigned here from
-  // state.next_request_id), advances state.time, and returns the stage cost |r_k|.
+  // state.next_request_id), advances state.time, and returns the stage cost |r_k|; with a
+  // maximum wait, the requests that have waited it leave first (into `abandoned` if given),
+  // each costing the abandonment's cost.
   int step(State& state, const Control* controls, const Request* arrivals, int num_arrivals,
-           std::vector<PickupEvent>* pickups = nullptr) const;
+           std::vector<PickupEvent>* pickups = nullptr, std::vector<Request>* abandoned = nullptr) const;
   int step(State& state, const Controls& controls, const std::vector<Request>& arrivals,
-           std::vector<PickupEvent>* pickups = nullptr) const {
-    return step(state, controls.data(), arrivals.data(), static_cast<int>(arrivals.size()), pickups);
+           std::vector<PickupEvent>* pickups = nullptr, std::vector<Request>* abandoned = nullptr) const {
+    return step(state, controls.data(), arrivals.data(), static_cast<int>(arrivals.size()), pickups, abandoned);
   }
 
   // Whether `c` is a legal control for agent `l` in `state` (Sec. II-C).
@@ -77,6 +89,7 @@ class PlanningModel {
  private:
   const StreetGraph* graph_;
   int dropoff_epochs_;
+  Abandonment abandonment_;
 };
 
 // A fresh state at time 0 with agents at `nodes`, no requests.

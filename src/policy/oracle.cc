@@ -10,16 +10,22 @@ namespace fleetplay {
 
 OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
                        const std::vector<std::vector<Request>>& arrivals, int horizon, double time_limit_s,
-                       int dropoff_epochs) {
+                       int dropoff_epochs, const Abandonment& leave) {
   const int m = static_cast<int>(starts.size()), N = horizon;
   std::vector<Request> req;
   for (const auto& step : arrivals)
     for (const Request& r : step)
       if (r.arrival + 1 < N) req.push_back(r);  // one arriving in the last epoch cannot be served
   const int R = static_cast<int>(req.size());
+  // The last epoch request j can be boarded in (it leaves after max_wait epochs), and what it
+  // costs never boarded: its wait until the horizon, or until it leaves and leaving.
+  auto last = [&](int j) { return leave.on() ? std::min(N - 1, req[j].arrival + leave.max_wait) : N - 1; };
+  auto unserved = [&](const Request& r) {
+    return leave.on() && r.arrival + leave.max_wait < N ? leave.max_wait + leave.cost : N - r.arrival;
+  };
   // Chain node of request j at epoch t: first_node[j] + (t - (a_j + 1)).
   std::vector<int> first_node(R + 1, 0);
-  for (int j = 0; j < R; ++j) first_node[j + 1] = first_node[j] + (N - 1 - req[j].arrival);
+  for (int j = 0; j < R; ++j) first_node[j + 1] = first_node[j] + (last(j) - req[j].arrival);
   const int chain_nodes = first_node[R];
   auto chain = [&](int j, int t) { return first_node[j] + t - (req[j].arrival + 1); };
   const int source0 = chain_nodes, nodes = chain_nodes + m;  // then one source per taxi
@@ -43,20 +49,21 @@ OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
   auto fan_out = [&](int from, int32_t node, int ready) {
     for (int k = 0; k < R; ++k) {
       const int t = std::max(req[k].arrival + 1, ready + g.distance(node, req[k].pickup));
-      if (t <= N - 1) arc(from, chain(k, t), 0, 0, k, t);
+      if (t <= last(k)) arc(from, chain(k, t), 0, 0, k, t);
     }
     arc(from, -1, 0, 0, -1, -1);  // idle to the end
   };
   for (int l = 0; l < m; ++l) fan_out(source0 + l, starts[l], 0);
   for (int j = 0; j < R; ++j)
-    for (int t = req[j].arrival + 1; t <= N - 1; ++t) {
+    for (int t = req[j].arrival + 1; t <= last(j); ++t) {
       const int at = chain(j, t);
-      arc(at, t + 1 <= N - 1 ? chain(j, t + 1) : -1, 0, 0, -1, -1);  // wait at the pickup
-      // Serving: a column into an "after serving j at t" node, which fans out.
+      arc(at, t + 1 <= last(j) ? chain(j, t + 1) : -1, 0, 0, -1, -1);  // wait at the pickup
+      // Serving: a column into an "after serving j at t" node, which fans out. Boarded at t
+      // instead of never, it costs its wait t - a_j instead of its unserved cost.
       const int after = static_cast<int>(out.size());
       out.emplace_back();
       in.emplace_back();
-      serve_cols[j].push_back(arc(at, after, -static_cast<double>(N - t), 1, j, t));
+      serve_cols[j].push_back(arc(at, after, -static_cast<double>(unserved(req[j]) - (t - req[j].arrival)), 1, j, t));
       fan_out(after, req[j].dropoff, t + 1 + g.distance(req[j].pickup, req[j].dropoff) + dropoff_epochs);
     }
   for (int v = 0; v < static_cast<int>(out.size()); ++v) {
@@ -72,7 +79,7 @@ OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
 
   double unserved_total = 0;
   for (const auto& step : arrivals)
-    for (const Request& r : step) unserved_total += N - r.arrival;
+    for (const Request& r : step) unserved_total += unserved(r);
   OraclePlan plan;
   plan.services.assign(m, {});
   const Milp::Result result = milp.minimize(time_limit_s);
@@ -114,7 +121,8 @@ void OraclePolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
   if (!planned_) {
     std::vector<int32_t> starts;
     for (const Agent& a : initial_.agents) starts.push_back(a.node);
-    plan_ = plan_oracle(model_->graph(), starts, future_.arrivals, horizon_, time_limit_s_, model_->dropoff_epochs());
+    plan_ = plan_oracle(model_->graph(), starts, future_.arrivals, horizon_, time_limit_s_, model_->dropoff_epochs(),
+                        model_->abandonment());
     next_service_.assign(starts.size(), 0);
     planned_ = true;
     if (!plan_.optimal)

@@ -10,7 +10,8 @@
 // Going to a pickup without serving it is never needed (the triangle inequality makes the
 // direct way at least as early), so the network is exact. Minimising
 //   sum_j (N - a_j) - sum_{j served in t} (N - t)
-// is the total wait (served: t - a_j; never served: N - a_j). The LP relaxation is solved
+// is the total wait (served: t - a_j; never served: N - a_j). With a maximum wait W a request
+// can be boarded only until a_j + W, and never served costs W and leaving's cost instead. The LP relaxation is solved
 // first and is usually integral; otherwise CBC branches within the time limit, and if it
 // stops there the best plan is executed and the bound and gap are reported.
 #include <string>
@@ -36,7 +37,7 @@ struct OraclePlan {
 // again dropoff_epochs after reaching each dropoff (PlanningModel::dropoff_epochs).
 OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
                        const std::vector<std::vector<Request>>& arrivals, int horizon, double time_limit_s,
-                       int dropoff_epochs = 0);
+                       int dropoff_epochs = 0, const Abandonment& leave = {});
 
 class OraclePolicy : public Policy {
  public:

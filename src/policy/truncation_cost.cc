@@ -1,5 +1,7 @@
 #include "policy/truncation_cost.h"
 
+#include <algorithm>
+
 namespace fleetplay {
 
 int64_t TruncationCost::operator()(const State& st) {
@@ -15,12 +17,21 @@ int64_t TruncationCost::operator()(const State& st) {
     free_node_[j] = a.tau > 0 ? a.dropoff : a.node;
   }
   int64_t total = waiting;
+  const Abandonment& leave = model_->abandonment();
   for (const Request& r : st.outstanding) {  // oldest first
     int64_t best = StreetGraph::kUnreachable;
     size_t by = 0;
     for (size_t j = 0; j < m; ++j) {
       const int64_t reach = free_at_[j] + static_cast<int64_t>(g.distance(free_node_[j], r.pickup));
       if (reach < best) best = reach, by = j;
+    }
+    // A request that would leave before a taxi comes costs its wait until then and leaving.
+    if (leave.on()) {
+      const int64_t left = std::max<int64_t>(0, leave.max_wait - (st.time - r.arrival));
+      if (best > left) {
+        total += left + leave.cost;
+        continue;
+      }
     }
     total += best;
     if (best < StreetGraph::kUnreachable) {

@@ -6,6 +6,8 @@
 //    then busy with the boarding and the trip. |r| is blind to a request no taxi reaches
 //    within the lookahead; the queue sees it, and when requests outnumber the free taxis the
 //    later ones wait for a trip to end instead of all counting on the same nearest taxi.
+// With a maximum wait, a request no taxi reaches before it leaves costs the rest of its
+// wait and the cost of leaving, and takes no taxi.
 #include <cstdint>
 #include <vector>
 

@@ -20,6 +20,7 @@ struct RequestRecord {
   double wait_min = 0;              // until boarding, or until the horizon
   std::string taxi;                 // who boarded it ("taxi3"), "" if nobody
   bool rejected = false;            // the world could not accept it (SUMO: no route)
+  bool abandoned = false;           // it left, not boarded within the maximum wait (its wait: until then)
 };
 
 // What an operator measures of the fleet besides the wait: distance driven empty, to a pickup
@@ -43,6 +44,7 @@ struct FleetMeasures {
 struct EpisodeResult {
   int requests = 0;                // requests the world accepted
   int served = 0;                  // picked up before the horizon
+  int abandoned = 0;               // left, not boarded within the maximum wait
   int rejected = 0;                // requests the world could not accept (SUMO: no route)
   int teleports = 0;               // taxis the world moved on its own (SUMO's teleports)
   int unhonoured_controls = 0;     // controls the world could not carry out as given (SUMO:

@@ -19,10 +19,10 @@ std::string format_fleet_row(const std::string& demand, const std::string& polic
   char buf[512];
   char pickup[32] = "";
   if (f.pickup_km >= 0) std::snprintf(pickup, sizeof pickup, "%.3f", f.pickup_km);
-  std::snprintf(buf, sizeof buf, ",%s,%.3f,%s,%.3f,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%.4f,%.4f,%.4f,%.4f\n",
+  std::snprintf(buf, sizeof buf, ",%s,%.3f,%s,%.3f,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f\n",
                 world == "model" ? "graph" : "sumo", f.empty_km, pickup, f.occupied_km, f.idle_share, f.empty_share,
-                f.pickup_share, f.occupied_share, r.requests, r.served, r.requests - r.served, q(0.5), q(0.9), q(0.95),
-                w.empty() ? 0.0 : w.back());
+                f.pickup_share, f.occupied_share, r.requests, r.served, r.abandoned, r.requests - r.served - r.abandoned,
+                q(0.5), q(0.9), q(0.95), w.empty() ? 0.0 : w.back());
   return demand + "," + policy + "," + std::to_string(episode) + buf;
 }
 
@@ -42,7 +42,7 @@ std::vector<FleetRow> read_fleet_csv(const std::string& path) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
-    if (f.size() != 18) throw InputError(path, number, "expected 18 fields, got " + std::to_string(f.size()));
+    if (f.size() != 19) throw InputError(path, number, "expected 19 fields, got " + std::to_string(f.size()));
     try {
       FleetRow r;
       r.demand = f[0], r.policy = f[1], r.episode = std::stoi(f[2]);
@@ -51,11 +51,13 @@ std::vector<FleetRow> read_fleet_csv(const std::string& path) {
       r.occupied_km = std::stod(f[6]);
       r.idle_share = std::stod(f[7]);
       r.occupied_share = std::stod(f[10]);
-      r.p90_wait_min = std::stod(f[15]);
-      r.max_wait_min = std::stod(f[17]);
+      r.requests = std::stoi(f[11]);
+      r.abandoned = std::stoi(f[13]);
+      r.p90_wait_min = std::stod(f[16]);
+      r.max_wait_min = std::stod(f[18]);
       rows.push_back(r);
     } catch (const std::exception&) {
-      throw InputError(path, number, "expected numbers in fields 3 and 5-18");
+      throw InputError(path, number, "expected numbers in fields 3 and 5-19");
     }
   }
   return rows;
@@ -71,23 +73,25 @@ std::string format_fleet_table_md(const std::vector<FleetRow>& rows, const std::
                     std::string(world == "model" ? "the graph's street lengths: the planning model has no drive to a "
                                                    "pickup of its own, moves to a request count as empty"
                                                  : "SUMO's odometers, by the taxi device's state") +
-                    "):\n\n| Demand | Policy | Empty km | To pickups km | Occupied km | Idle share | Occupied share | p90 "
-                    "wait (min) | Max wait (min) |\n|---|---|---|---|---|---|---|---|---|\n";
+                    "):\n\n| Demand | Policy | Empty km | To pickups km | Occupied km | Idle share | Occupied share | "
+                    "Abandoned | p90 wait (min) | Max wait (min) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [demand, policy] : keys) {
-    double n = 0, empty = 0, pickup = 0, occupied = 0, idle = 0, occ = 0, p90 = 0, max = 0;
+    double n = 0, empty = 0, pickup = 0, occupied = 0, idle = 0, occ = 0, p90 = 0, max = 0, requests = 0, left = 0;
     bool pickup_known = true;
     for (const FleetRow& r : rows) {
       if (r.demand != demand || r.policy != policy) continue;
       ++n, empty += r.empty_km, occupied += r.occupied_km, idle += r.idle_share, occ += r.occupied_share;
       p90 += r.p90_wait_min, max = std::max(max, r.max_wait_min);
+      requests += r.requests, left += r.abandoned;
       if (r.pickup_km < 0) pickup_known = false;
       else pickup += r.pickup_km;
     }
     char line[320];
     char pk[32] = "n/a";
     if (pickup_known) std::snprintf(pk, sizeof pk, "%.2f", pickup / n);
-    std::snprintf(line, sizeof line, "| %s | %s | %.2f | %s | %.2f | %.1f%% | %.1f%% | %.2f | %.2f |\n", demand.c_str(),
-                  policy.c_str(), empty / n, pk, occupied / n, 100 * idle / n, 100 * occ / n, p90 / n, max);
+    std::snprintf(line, sizeof line, "| %s | %s | %.2f | %s | %.2f | %.1f%% | %.1f%% | %.1f%% | %.2f | %.2f |\n",
+                  demand.c_str(), policy.c_str(), empty / n, pk, occupied / n, 100 * idle / n, 100 * occ / n,
+                  requests > 0 ? 100 * left / requests : 0.0, p90 / n, max);
     out += line;
   }
   return out;

@@ -23,9 +23,11 @@ void ModelWorld::reset(const EpisodeDraw& draw, uint64_t /*seed*/) {
   state_ = initial_state(draw.taxi_nodes);
   controls_.assign(draw.taxi_nodes.size(), Control::stay());
   waits_.clear();
+  waits_left_.clear();
   log_.clear();
   requests_ = 0;
   illegal_ = 0;
+  left_ = 0;
   fleet_ = FleetMeasures();
   total_wait_epochs_ = 0;
 }
@@ -73,8 +75,19 @@ const std::vector<Request>& ModelWorld::advance() {
     }
   }
   pickups_.clear();
+  abandoned_.clear();
   const int32_t first_id = state_.next_request_id;
-  total_wait_epochs_ += scenario_->model->step(state_, controls_, arrivals, &pickups_);
+  // The stage cost is the waits, and what leaving costs the plan: the measure counts the waits.
+  total_wait_epochs_ += truth_.step(state_, controls_, arrivals, &pickups_, &abandoned_) -
+                        static_cast<int>(abandoned_.size()) * truth_.abandonment().cost;
+  for (const Request& q : abandoned_) {
+    const int wait = truth_.abandonment().max_wait;
+    waits_left_.push_back(wait);
+    RequestRecord& rec = log_[q.id];
+    rec.abandoned = true;
+    rec.wait_min = wait * scenario_->epoch_s / 60.0;
+    ++left_;
+  }
   controls_.assign(controls_.size(), Control::stay());
   requests_ += static_cast<int>(arrivals.size());
   const double epoch_s = scenario_->epoch_s;
@@ -106,8 +119,10 @@ EpisodeResult ModelWorld::finish() {
   EpisodeResult r;
   r.requests = requests_;
   r.served = static_cast<int>(waits_.size());
+  r.abandoned = left_;
   r.illegal_controls = illegal_;
   std::vector<int> waits = waits_;
+  waits.insert(waits.end(), waits_left_.begin(), waits_left_.end());
   for (const auto& q : state_.outstanding) waits.push_back(state_.time - q.arrival);
   const double minutes = scenario_->epoch_s / 60.0;
   r.total_wait_min = total_wait_epochs_ * minutes;
@@ -117,7 +132,7 @@ EpisodeResult ModelWorld::finish() {
   r.fleet.finish_shares();
   r.request_log = log_;
   for (RequestRecord& rec : r.request_log)
-    if (rec.boarded_s < 0) rec.wait_min = (state_.time * scenario_->epoch_s - rec.arrival_s) / 60.0;
+    if (rec.boarded_s < 0 && !rec.abandoned) rec.wait_min = (state_.time * scenario_->epoch_s - rec.arrival_s) / 60.0;
   return r;
 }
 

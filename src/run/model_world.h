@@ -8,7 +8,8 @@ namespace fleetplay {
 
 class ModelWorld : public World {
  public:
-  explicit ModelWorld(const Scenario& scenario) : scenario_(&scenario) {}
+  explicit ModelWorld(const Scenario& scenario)
+      : scenario_(&scenario), truth_(*scenario.graph, scenario.model->dropoff_epochs(), abandonment(scenario)) {}
   std::string name() const override { return "model"; }
   const PlanningModel& planning_model() const override { return *scenario_->model; }
   void reset(const EpisodeDraw& draw, uint64_t seed) override;
@@ -21,14 +22,19 @@ class ModelWorld : public World {
 
  private:
   const Scenario* scenario_;
+  // The world's own DP: the planning model's, and the maximum wait even where the planning
+  // model is not told it (demand.plan_max_wait = false).
+  PlanningModel truth_;
   const EpisodeDraw* draw_ = nullptr;
   State state_;
   Controls controls_;
   std::vector<PickupEvent> pickups_;
+  std::vector<Request> abandoned_;
   std::vector<Request> entered_;
   std::vector<int> waits_;  // epochs, per request picked up
+  std::vector<int> waits_left_;  // epochs, per request that left
   std::vector<RequestRecord> log_;
-  int requests_ = 0, illegal_ = 0;
+  int requests_ = 0, illegal_ = 0, left_ = 0;
   FleetMeasures fleet_;
   int64_t total_wait_epochs_ = 0;
 };

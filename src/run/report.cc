@@ -11,6 +11,7 @@
 
 #include "graph/street_graph.h"
 #include "run/chart.h"
+#include "run/fleet_writer.h"
 #include "run/gnuplot.h"
 #include "run/requests_writer.h"
 #include "run/results_writer.h"
@@ -252,6 +253,48 @@ void decisions_section(Page& page, const std::vector<ResultRow>& rows) {
             "box plot of the decision time per policy");
 }
 
+// The fleet's distances beside the wait: a policy buys a shorter wait with empty kilometres.
+void fleet_section(Page& page, const std::vector<ResultRow>& rows, const std::vector<FleetRow>& fleet) {
+  page.md << "## The fleet\n\nFrom fleet.csv (each episode's row is there).\n" << format_fleet_table_md(fleet, rows.front().world)
+          << "\n";
+  // Per demand and policy: driven without a passenger (empty and to pickups) against the mean wait.
+  std::vector<std::string> demands;
+  std::vector<std::pair<std::string, std::string>> keys;
+  std::map<std::pair<std::string, std::string>, std::pair<double, int>> km, wait;
+  for (const FleetRow& f : fleet) {
+    const auto key = std::make_pair(f.demand, f.policy);
+    if (!km.count(key)) keys.push_back(key);
+    if (std::find(demands.begin(), demands.end(), f.demand) == demands.end()) demands.push_back(f.demand);
+    auto& k = km[key];
+    k.first += f.empty_km + std::max(0.0, f.pickup_km), ++k.second;
+  }
+  for (const ResultRow& r : rows) {
+    auto& w = wait[{r.demand, r.policy}];
+    w.first += r.mean_wait_min, ++w.second;
+  }
+  std::ofstream dat(page.pictures() + "/fleet.dat");
+  for (const std::string& d : demands) {
+    dat << "# demand " << d << "\n";
+    for (const auto& key : keys) {
+      if (key.first != d || !wait.count(key)) continue;
+      const auto& k = km[key];
+      const auto& w = wait[key];
+      dat << k.first / k.second << ' ' << w.first / w.second << ' ' << gp_double(key.second) << '\n';
+    }
+    dat << "\n\n";
+  }
+  dat.close();
+  std::string script = "set title 'Mean wait against the distance driven without a passenger' noenhanced\nset grid\n"
+                       "set xlabel 'km per episode, empty and to pickups'\nset ylabel 'mean wait per request (min)'\n"
+                       "set key outside right noenhanced\nset offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1\nplot ";
+  for (size_t d = 0; d < demands.size(); ++d)
+    script += std::string(d ? ", " : "") + gp_single(page.pictures() + "/fleet.dat") + " index " + std::to_string(d) +
+              " using 1:2:3 with labels point pt 7 ps 1.5 lc " + std::to_string(d + 1) + " textcolor lt " +
+              std::to_string(d + 1) + " offset char 1,0.6 left noenhanced title " +
+              gp_double("demand " + demands[d]);
+  page.draw("fleet", script + "\n", "mean wait against empty kilometres per policy, one colour per demand level");
+}
+
 void switches_section(Page& page, const std::string& path) {
   if (!std::filesystem::exists(path)) return;
   std::ifstream in(path);
@@ -306,6 +349,9 @@ ReportOutcome write_report(const std::string& dir, const StreetGraph* graph) {
     hourly_section(page, series, requests);
     if (graph) map_section(page, *graph, requests, outcome);
   }
+  const std::vector<FleetRow> fleet = read_fleet_csv(dir + "/fleet.csv");
+  if (fleet.empty()) outcome.notes.push_back("no fleet.csv in " + dir + ": no distances");
+  else fleet_section(page, rows, fleet);
   decisions_section(page, rows);
   switches_section(page, dir + "/switches.csv");
   outcome.page = dir + "/report.md";

@@ -38,7 +38,7 @@ std::string format_request_rows(const StreetGraph& g, const std::string& demand,
     std::snprintf(number, sizeof number, "%.4f", r.wait_min);
     // A rejected request has no wait, but in a user's scenario (SUMO's measure) it waited too.
     out += std::string(",") + (r.rejected && r.wait_min == 0 ? "" : number) + "," + r.taxi + "," +
-           (r.rejected ? "rejected" : r.boarded_s >= 0 ? "served" : "unserved") + "\n";
+           (r.rejected ? "rejected" : r.abandoned ? "abandoned" : r.boarded_s >= 0 ? "served" : "unserved") + "\n";
   }
   return out;
 }
@@ -82,8 +82,8 @@ std::vector<RequestRow> read_requests_csv(const std::string& path) {
     const bool wait_ok = f[10].empty() ? r.status == "rejected" : *end == '\0' && std::isfinite(r.wait_min) && r.wait_min >= 0;
     if (!episode_ok || !request_ok || !arrival_ok || !wait_ok)
       throw InputError(path, line_no, "expected numbers for episode, request, arrival_s and wait_min");
-    if (r.status != "served" && r.status != "unserved" && r.status != "rejected")
-      throw InputError(path, line_no, "status must be served, unserved or rejected, got '" + r.status + "'");
+    if (r.status != "served" && r.status != "unserved" && r.status != "rejected" && r.status != "abandoned")
+      throw InputError(path, line_no, "status must be served, unserved, abandoned or rejected, got '" + r.status + "'");
     rows.push_back(r);
   }
   return rows;

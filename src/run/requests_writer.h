@@ -4,7 +4,8 @@
 //   boarded_s,wait_min,taxi,status
 // Nodes are SUMO junction ids; the edges are where the person waits and rides to (as world
 // sumo places them, ride_edges); boarded_s is empty and taxi empty when nobody boarded it;
-// status is served, unserved (not boarded by the horizon) or rejected (the world could
+// status is served, unserved (not boarded by the horizon), abandoned (left after the maximum
+// wait) or rejected (the world could
 // not accept it).
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@ struct RequestRow {
   double arrival_s = 0;
   std::string pickup_node;
   double wait_min = 0;  // NaN for a rejected request
-  std::string status;   // served, unserved, rejected
+  std::string status;   // served, unserved, abandoned, rejected
 };
 // Throws InputError naming the file and line for a damaged file.
 std::vector<RequestRow> read_requests_csv(const std::string& path);

@@ -1,5 +1,6 @@
 #include "run/sumo_request.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <unordered_set>
 
@@ -35,11 +36,35 @@ void read_boardings(const std::string& path, std::unordered_map<std::string, Boa
 
 }  // namespace
 
+int SumoRequests::abandon(SumoBridge& sumo, double max_wait_s, double now_s,
+                          const std::unordered_set<std::string>& sumo_dispatched) {
+  std::vector<std::string> waiting;
+  for (const LiveRequest& q : live)
+    if (!q.rejected && q.abandoned_s < 0 && !(q.state & (4 | 8)) && !sumo_dispatched.count(q.person) &&
+        now_s - q.injected_s >= max_wait_s)
+      waiting.push_back(q.person);
+  if (waiting.empty()) return 0;
+  // Those SUMO shows riding (or delivered) already stay: a boarding the controller has not
+  // seen yet.
+  const std::vector<std::string> aboard = sumo.boarded(waiting);
+  std::unordered_set<size_t> leaving;
+  for (const std::string& p : waiting)
+    if (std::find(aboard.begin(), aboard.end(), p) == aboard.end()) leaving.insert(by_person.at(p));
+  // A group's persons leave together (in a fixed order: the same seed, the same run).
+  std::vector<std::string> persons;
+  for (const auto& [person, i] : by_person)
+    if (leaving.count(i)) persons.push_back(person);
+  std::sort(persons.begin(), persons.end());
+  for (const std::string& p : persons) sumo.remove_person(p);
+  for (const size_t i : leaving) live[i].abandoned_s = now_s;
+  return static_cast<int>(leaving.size());
+}
+
 void measure_waits(const SumoRequests& requests, const std::string& tripinfo_path, double horizon_s,
                    EpisodeResult& r) {
   std::unordered_map<std::string, Boarding> boarded;
   read_boardings(tripinfo_path, boarded);
-  r.requests = 0, r.served = 0, r.total_wait_min = 0;
+  r.requests = 0, r.served = 0, r.abandoned = 0, r.total_wait_min = 0;
   r.rejected = requests.rejected;
   r.waits_min.clear();
   r.request_log.clear();
@@ -50,7 +75,14 @@ void measure_waits(const SumoRequests& requests, const std::string& tripinfo_pat
     rec.pickup = q.request.pickup;
     rec.dropoff = q.request.dropoff;
     rec.rejected = q.rejected;
-    if (!q.rejected) {
+    if (!q.rejected && q.abandoned_s >= 0) {  // it left: its wait until then
+      ++r.requests;
+      ++r.abandoned;
+      rec.abandoned = true;
+      rec.wait_min = (q.abandoned_s - q.injected_s) / 60.0;
+      r.waits_min.push_back(rec.wait_min);
+      r.total_wait_min += rec.wait_min;
+    } else if (!q.rejected) {
       ++r.requests;
       Boarding b{q.boarded_s, q.taxi};
       const auto it = boarded.find(q.person);
@@ -70,11 +102,12 @@ void measure_waits(const SumoRequests& requests, const std::string& tripinfo_pat
 bool measure_scenario_waits(const std::unordered_map<std::string, ScenarioPerson>& persons,
                             const std::vector<std::string>& taxis, const SumoRequests& requests,
                             const std::string& tripinfo_path, double end_s, EpisodeResult& r) {
-  r.requests = 0, r.served = 0, r.total_wait_min = 0;
+  r.requests = 0, r.served = 0, r.abandoned = 0, r.total_wait_min = 0;
   r.rejected = requests.rejected;
   r.waits_min.clear();
   r.request_log.clear();
-  auto record = [&](const std::string& person, double waited_s, double boarded_s, const std::string& taxi) {
+  auto record = [&](const std::string& person, double waited_s, double boarded_s, const std::string& taxi,
+                    bool left = false) {
     RequestRecord rec;
     rec.id = static_cast<int32_t>(r.request_log.size());
     const auto it = persons.find(person);
@@ -84,18 +117,30 @@ bool measure_scenario_waits(const std::unordered_map<std::string, ScenarioPerson
       rec.pickup_edge = p.from_edge, rec.dropoff_edge = p.to_edge;
     }
     const bool served = boarded_s >= 0;
-    rec.arrival_s = (served ? boarded_s : end_s) - waited_s;
+    rec.arrival_s = (served ? boarded_s : left ? requests.live[requests.by_person.at(person)].abandoned_s : end_s) - waited_s;
     rec.wait_min = waited_s / 60.0;
     if (served) rec.boarded_s = boarded_s, rec.taxi = taxi;
     ++r.requests;
+    if (left) rec.abandoned = true, ++r.abandoned;
     r.served += served;
     r.waits_min.push_back(rec.wait_min);
     r.total_wait_min += rec.wait_min;
     r.request_log.push_back(rec);
   };
+  // Those that left, as the controller saw them go (SUMO's tripinfo has no ride for them).
+  std::unordered_set<std::string> gone;
+  for (const auto& [person, i] : requests.by_person)
+    if (requests.live[i].abandoned_s >= 0) gone.insert(person);
+  std::vector<std::string> gone_in_order(gone.begin(), gone.end());
+  std::sort(gone_in_order.begin(), gone_in_order.end());
+  for (const std::string& p : gone_in_order) {
+    const LiveRequest& q = requests.live[requests.by_person.at(p)];
+    record(p, q.abandoned_s - q.injected_s, -1, "", true);
+  }
   pugi::xml_document doc;
   if (tripinfo_path.empty() || !doc.load_file(tripinfo_path.c_str())) {
     for (const LiveRequest& q : requests.live) {
+      if (q.abandoned_s >= 0) continue;
       const double boarded = q.boarded_s >= 0 && q.boarded_s <= end_s ? q.boarded_s : -1;
       record(q.person, (boarded >= 0 ? boarded : end_s) - q.injected_s, boarded, q.taxi);
     }
@@ -104,7 +149,7 @@ bool measure_scenario_waits(const std::unordered_map<std::string, ScenarioPerson
   const std::unordered_set<std::string> fleet(taxis.begin(), taxis.end());
   for (const pugi::xml_node p : doc.child("tripinfos").children("personinfo")) {
     const std::string id = p.attribute("id").value();
-    if (!persons.count(id)) continue;
+    if (!persons.count(id) || gone.count(id)) continue;
     pugi::xml_node ride;
     for (const pugi::xml_node stage : p.children("ride"))
       if (fleet.count(stage.attribute("vehicle").value())) {

@@ -3,10 +3,12 @@
 // tripinfo output.
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "model/state.h"
 #include "run/episode.h"
+#include "sumo/sumo_bridge.h"
 
 namespace fleetplay {
 
@@ -21,12 +23,18 @@ struct LiveRequest {
   int state = 0;            // last reservation state seen (bits: 1 new, 2 retrieved, 4 assigned, 8 picked up)
   double boarded_s = -1;    // from polling (epoch resolution) or tripinfo (exact)
   std::string taxi;         // the taxi dispatched to it (tripinfo's ride@vehicle wins)
+  double abandoned_s = -1;  // when it left, not boarded within the maximum wait
 };
 
 struct SumoRequests {
   std::vector<LiveRequest> live;  // index = request id
   std::unordered_map<std::string, size_t> by_person;
   int rejected = 0;
+  // With a maximum wait: the persons neither dispatched (by fleetplay: their reservation's
+  // state; by SUMO's dispatcher: in `sumo_dispatched`) nor boarded that have waited max_wait_s
+  // leave SUMO at now_s; returns how many requests left.
+  int abandon(SumoBridge& sumo, double max_wait_s, double now_s,
+              const std::unordered_set<std::string>& sumo_dispatched = {});
 };
 
 // Fills the result's request counts and waits: boarding times from SUMO's tripinfo at

@@ -51,6 +51,10 @@ SumoScenarioWorld::SumoScenarioWorld(const Scenario& scenario, const SumoScenari
   if (cfg.empty())
     throw InputError("world sumo-scenario runs a SUMO user's configuration: give --sumocfg FILE.sumocfg");
   if (!std::filesystem::exists(cfg)) throw InputError(cfg, 0, "cannot open the SUMO configuration");
+  if (delegated() && scenario.max_wait_min > 0)
+    throw InputError("demand.max_wait_min works with fleetplay's dispatcher in world sumo-scenario: SUMO's dispatcher "
+                     "(" + options_.sumo.dispatcher + ") keeps the scenario's persons, and the controller cannot see "
+                     "which of them it has dispatched");
   files_ = sumocfg_taxi_files(cfg);
   // SUMO refuses a taxi ride from or to a street no lane of which permits taxis (it stops the
   // whole simulation): said before it starts, with the person and where it is written.
@@ -69,7 +73,7 @@ SumoScenarioWorld::SumoScenarioWorld(const Scenario& scenario, const SumoScenari
   last_depart_s_ = files_.rides.empty() ? begin_s_ : files_.rides.back().depart_s;
   if (options.sumo.refresh_edge_times_s > 0) {
     live_graph_ = std::make_unique<StreetGraph>(*scenario.graph);
-    live_model_ = std::make_unique<PlanningModel>(*live_graph_, scenario.model->dropoff_epochs());
+    live_model_ = std::make_unique<PlanningModel>(*live_graph_, scenario.model->dropoff_epochs(), scenario.model->abandonment());
   }
   const StreetGraph& g = *scenario.graph;
   for (int e = 0; e < g.num_edges(); ++e) edge_index_.emplace(g.edge(e).id, e);
@@ -227,11 +231,12 @@ const State& SumoScenarioWorld::observe() {
       q.state |= 8;
       q.boarded_s = now;
     }
+  if (scenario_->max_wait_min > 0) requests_.abandon(sumo, scenario_->max_wait_min * 60, now);
   taxis_.read(graph(), scenario_->epoch_s, scenario_->dropoff_s, now, requests_,
               options_.sumo.gui || !options_.sumo.connect.empty(), state_.agents);
   state_.outstanding.clear();
   for (const LiveRequest& q : requests_.live)
-    if (!q.rejected && !(q.state & (4 | 8))) state_.outstanding.push_back(q.request);
+    if (!q.rejected && q.abandoned_s < 0 && !(q.state & (4 | 8))) state_.outstanding.push_back(q.request);
   state_.next_request_id = static_cast<int32_t>(requests_.live.size());
   return state_;
 }

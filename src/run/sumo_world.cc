@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
+#include <unordered_set>
 
 #include "run/ride_edges.h"
 #include "run/sumo_launch.h"
@@ -23,7 +25,7 @@ SumoWorld::SumoWorld(const Scenario& scenario, const SumoWorldOptions& options)
   // times follow SUMO's current travel times.
   if (options.refresh_edge_times_s > 0) {
     live_graph_ = std::make_unique<StreetGraph>(*scenario.graph);
-    live_model_ = std::make_unique<PlanningModel>(*live_graph_, scenario.model->dropoff_epochs());
+    live_model_ = std::make_unique<PlanningModel>(*live_graph_, scenario.model->dropoff_epochs(), scenario.model->abandonment());
   }
 }
 
@@ -114,6 +116,20 @@ void SumoWorld::sync_epoch() {
         q.boarded_s = now;
       }
   }
+  // A person SUMO's dispatcher has sent a taxi to stays: SUMO 1.15's taxi would wait for it
+  // for ever.
+  if (scenario_->max_wait_min > 0) {
+    std::unordered_set<std::string> sumo_dispatched;
+    if (delegated()) {
+      const std::vector<std::string> gone = session_.sumo().missing(taxis_.ids());
+      for (const std::string& id : taxis_.ids())
+        if (std::find(gone.begin(), gone.end(), id) == gone.end()) {
+          std::istringstream customers(session_.sumo().vehicle_parameter(id, "device.taxi.currentCustomers"));
+          for (std::string p; customers >> p;) sumo_dispatched.insert(p);
+        }
+    }
+    requests_.abandon(session_.sumo(), scenario_->max_wait_min * 60, now, sumo_dispatched);
+  }
   for (const std::string& v : session_.sumo().teleporting()) {
     ++teleports_;
     if (options_.verbose) std::fprintf(stderr, "sumo: %s teleported at %.0f s\n", v.c_str(), now);
@@ -130,7 +146,7 @@ const State& SumoWorld::observe() {
   read_taxis();
   state_.outstanding.clear();
   for (const LiveRequest& q : requests_.live)
-    if (!q.rejected && !(q.state & (4 | 8))) state_.outstanding.push_back(q.request);
+    if (!q.rejected && q.abandoned_s < 0 && !(q.state & (4 | 8))) state_.outstanding.push_back(q.request);
   state_.next_request_id = static_cast<int32_t>(requests_.live.size());
   return state_;
 }

@@ -47,7 +47,11 @@ Scenario build_scenario(const ScenarioConfig& c) {
   auto graph = std::make_shared<StreetGraph>(named_by(c, "scenario.net", [&] { return load_street_graph(c.net, options); }));
   s.graph = graph;
   s.dropoff_s = c.dropoff_s;
-  s.model = std::make_shared<PlanningModel>(*graph, dropoff_epochs(c.dropoff_s, c.epoch_s));
+  s.max_wait_min = c.max_wait_min;
+  s.abandon_cost_min = c.abandon_cost_min >= 0 ? c.abandon_cost_min : c.max_wait_min;
+  s.plan_max_wait = c.plan_max_wait;
+  s.model = std::make_shared<PlanningModel>(*graph, dropoff_epochs(c.dropoff_s, c.epoch_s),
+                                            s.plan_max_wait ? abandonment(s) : Abandonment{});
   if (!c.demand_file.empty()) {
     std::vector<DemandModel> all = named_by(c, "demand.file", [&] { return read_demand_file(c.demand_file, *graph); });
     // Every model of the file can be asked for by name (--demand h07); the levels are the

@@ -2,6 +2,7 @@
 // A scenario: street graph + fleet + demand levels + horizon + policy parameters
 // (docs/design.md). Built from a ScenarioConfig (src/config/) after command-line
 // overrides are applied.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -23,6 +24,9 @@ struct Scenario {
   int horizon = 60;  // N, decision epochs per episode
   double epoch_s = 60;
   double dropoff_s = 0;  // each dropoff's stop; the planning model's dwell is it in whole epochs
+  double max_wait_min = 0;      // a request not boarded within it leaves (0: never)
+  double abandon_cost_min = 0;  // what the planning model charges for one that leaves
+  bool plan_max_wait = true;    // whether the planning model knows the maximum wait
   std::vector<DemandModel> demands;  // every model of the demand file (or the synthetic levels)
   std::vector<std::string> levels;   // demand.levels: the default ones (empty: all)
   PolicyParams params;
@@ -36,6 +40,15 @@ struct Scenario {
 // Epochs a stop of `dropoff_s` keeps a taxi: it is free at the first decision after it.
 inline int dropoff_epochs(double dropoff_s, double epoch_s) {
   return dropoff_s <= 0 ? 0 : static_cast<int>(std::ceil(dropoff_s / epoch_s - 1e-9));
+}
+
+// The scenario's maximum wait in its epochs: whole epochs a request may wait (at least one),
+// and what leaving costs the planning model.
+inline Abandonment abandonment(const Scenario& s) {
+  if (s.max_wait_min <= 0) return {};
+  const double epoch_min = s.epoch_s / 60.0;
+  return {std::max(1, static_cast<int>(std::floor(s.max_wait_min / epoch_min + 1e-9))),
+          static_cast<int>(std::lround(s.abandon_cost_min / epoch_min))};
 }
 
 }  // namespace fleetplay

@@ -100,6 +100,9 @@ class BRIDGE_CLASS : public SumoBridge {
       return out;
     });
   }
+  void remove_person(const std::string& person) override {
+    guarded(("removing person " + person).c_str(), [&] { API::Person::remove(person); });
+  }
   int person_count() override {
     return guarded("counting persons", [] { return API::Person::getIDCount(); });
   }

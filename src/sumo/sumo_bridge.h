@@ -82,6 +82,8 @@ class SumoBridge {
   virtual int expected_number() = 0;
   // Persons in the simulation (walking, waiting, riding).
   virtual int person_count() = 0;
+  // Takes a waiting person out of the simulation (it gave up on its taxi).
+  virtual void remove_person(const std::string& person) = 0;
   // Of `persons` (dispatched ones), those now riding or already delivered.
   virtual std::vector<std::string> boarded(const std::vector<std::string>& persons) = 0;
   virtual TaxiSnapshot taxi(const std::string& id) = 0;
