@@ -115,6 +115,7 @@ add_library(fleetplay_core STATIC
   src/run/replay.cc
   src/config/toml_table_reader.cc
   src/config/scenario_config.cc
+  src/config/toml_overrides.cc
   src/config/sumocfg_scenario.cc
   src/util/progress.cc
   src/util/subprocess.cc

@@ -748,6 +748,9 @@ TEST_P(EveryOption, ActsOrIsRefused) {
         {"--seed", "--seed 7"},
         {"--taxis", "--taxis 2"},
         {"--horizon", "--horizon 7"},
+        {"--max-wait", "--max-wait 0.5"},
+        {"--unplanned-max-wait", "--unplanned-max-wait"},
+        {"--set", "--set scenario.taxis=2"},
         {"--param", "--param rollout.samples=50"},
         {"--replay", "--replay {tmp}/trips.csv"},
         {"--replay-start", "--replay-start \"2008-05-23 04:00\""},
@@ -774,6 +777,9 @@ TEST_P(EveryOption, ActsOrIsRefused) {
         {"--seed", "--seed 7"},
         {"--taxis", "--taxis 2"},
         {"--horizon", "--horizon 7"},
+        {"--max-wait", "--max-wait 0.5"},
+        {"--unplanned-max-wait", "--unplanned-max-wait"},
+        {"--set", "--set scenario.taxis=2"},
         {"--param", "--param rollout.samples=50"},
         {"--policies", "--policies auction"},
         {"--demands", "--demands high"},
@@ -963,6 +969,32 @@ TEST(CliSweep, EveryPointIsItsEvalAndTheSummaryComparesThem) {
   for (const std::string bad : {"rollout.samples", "samples=1,2", "rollout.samples=1;rollout.samples=2", ""}) {
     r = run_command(bin() + " sweep" + common + " --grid '" + bad + "' --out " + dir + "/bad");
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
+  }
+}
+
+// A scenario-file key as an axis (the fleet-size question): each point is eval --set KEY=V,
+// and along one numeric axis sweep.md shows the curve of waits against it.
+TEST(CliSweep, AScenarioKeyIsAnAxisWithItsCurve) {
+  const std::string dir = testing::temp_dir("cli_sweep_taxis");
+  const std::string common = " --world model --policies greedy,auction --demands high --episodes 2";
+  auto r = run_command(bin() + " sweep" + common + " --grid scenario.taxis=2,5 --out " + dir + "/s");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(bin() + " eval" + common + " --set scenario.taxis=5 --out " + dir + "/direct");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(results_without_timings(dir + "/s/scenario.taxis=5"), results_without_timings(dir + "/direct"));
+  r = run_command(bin() + " eval" + common + " --taxis 5 --out " + dir + "/flag");
+  EXPECT_EQ(results_without_timings(dir + "/flag"), results_without_timings(dir + "/direct"));
+  const std::string summary = testing::read_file(dir + "/s/sweep.md");
+  EXPECT_NE(summary.find("| p90 wait (min) | served |"), std::string::npos) << summary;
+  if (summary.find("gnuplot") == std::string::npos) {
+    EXPECT_NE(summary.find("(sweep.png)"), std::string::npos) << summary;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/s/sweep.png"));
+  }
+  // --set's value is checked as the file's own would be, and named.
+  for (const std::string bad : {"scenario.taxis=0", "scenario.taxi=3", "taxis=3", "scenario.taxis"}) {
+    r = run_command(bin() + " run --world model --set " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
+    EXPECT_NE(r.output.find("taxi"), std::string::npos) << bad << "\n" << r.output;
   }
 }
 

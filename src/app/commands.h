@@ -55,7 +55,10 @@ struct ScenarioOptions {
   std::string demand_file;   // with sumocfg: the demand it plans with ("" = learnt online)
   long seed = -1;
   int taxis = 0, horizon = 0;
+  double max_wait_min = -1;
+  bool unplanned_max_wait = false;
   std::vector<std::string> params;
+  std::vector<std::string> sets;  // scenario-file keys, TABLE.KEY=VALUE
   void add_to(CLI::App& cmd);
   // --sumocfg, for the commands that can run a user's scenario.
   void add_sumocfg_to(CLI::App& cmd);

@@ -1,8 +1,10 @@
 #include <sstream>
 
 #include "app/commands.h"
+
 #include "app/registries.h"
 #include "config/sumocfg_scenario.h"
+#include "util/input_error.h"
 
 namespace fleetplay {
 namespace {
@@ -54,6 +56,14 @@ void ScenarioOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--taxis", taxis, "fleet size (overrides scenario.taxis)")->check(CLI::Range(1, 1000));
   cmd.add_option("--horizon", horizon, "decision epochs per episode (overrides scenario.horizon)")
       ->check(CLI::Range(1, 100000));
+  cmd.add_option("--max-wait", max_wait_min,
+                 "minutes a request waits at most before it leaves (overrides demand.max_wait_min; 0: never)")
+      ->check(CLI::Range(0.0, 1e6));
+  cmd.add_flag("--unplanned-max-wait", unplanned_max_wait,
+               "requests leave after the maximum wait, but the planning model is not told (demand.plan_max_wait = false)");
+  cmd.add_option("--set", sets,
+                 "a scenario-file key TABLE.KEY=VALUE, e.g. scenario.taxis=250 or demand.max_wait_min=10 (repeatable; "
+                 "docs/configuration.md lists them)");
   cmd.add_option("--param", params, "policy parameter POLICY.KEY=VALUE, e.g. rollout.samples=500 or rollout.base=auction "
                  "(repeatable; each policy's keys are listed with --policy)");
 }
@@ -66,11 +76,17 @@ void ScenarioOptions::add_sumocfg_to(CLI::App& cmd) {
 }
 
 ScenarioConfig ScenarioOptions::load() const {
-  ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config, fleetplay_vocabulary());
+  ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config, fleetplay_vocabulary(), sets);
   if (!sumocfg.empty()) c = sumocfg_scenario_config(sumocfg, c, demand_file);
   if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
   if (taxis > 0) c.taxis = taxis;
   if (horizon > 0) c.horizon = horizon;
+  if (max_wait_min >= 0) c.max_wait_min = max_wait_min;
+  if (unplanned_max_wait) {
+    if (c.max_wait_min <= 0)
+      throw InputError("--unplanned-max-wait needs a maximum wait (--max-wait MIN or demand.max_wait_min)");
+    c.plan_max_wait = false;
+  }
   for (const auto& p : params) apply_param_override(c, p, fleetplay_policies());
   return c;
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "config/toml_overrides.h"
 #include "config/toml_table_reader.h"
 #include "policy/registry.h"
 #include "util/data_dir.h"
@@ -27,20 +28,14 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
 
 std::string default_config_path() { return (fs::path(data_dir()) / "configs" / "default.toml").string(); }
 
-ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabulary& names) {
+namespace {
+
+ScenarioConfig read_scenario_config(const toml::table& root, const std::string& path, const ConfigVocabulary& names) {
   const PolicyRegistry& registry = *names.policies;
   auto is_controller = [&](const std::string& p) {
     auto listed = [&](const std::vector<std::string>& v) { return std::find(v.begin(), v.end(), p) != v.end(); };
     return registry.find(p) || listed(names.dispatchers) || listed(names.other_policies);
   };
-  if (!fs::exists(path)) throw InputError(path, 0, "cannot open the scenario file");
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw InputError(path, static_cast<long>(e.source().begin.line),
-                     "not a valid TOML file: " + std::string(e.description()));
-  }
   ScenarioConfig c;
   c.path = path;
   const std::string base = fs::path(path).parent_path().string();
@@ -170,6 +165,31 @@ ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabul
   }
   top.finish();
   return c;
+}
+
+}  // namespace
+
+ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabulary& names,
+                                    const std::vector<std::string>& sets) {
+  if (!fs::exists(path)) throw InputError(path, 0, "cannot open the scenario file");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path, static_cast<long>(e.source().begin.line),
+                     "not a valid TOML file: " + std::string(e.description()));
+  }
+  apply_toml_overrides(root, sets);
+  try {
+    return read_scenario_config(root, path, names);
+  } catch (const InputError& e) {
+    // A value the command line set is named as given there.
+    const std::string what = e.what();
+    for (const std::string& set : sets)
+      if (what.find("key '" + set.substr(0, set.find('=')) + "'") != std::string::npos)
+        throw InputError("--set " + set + ": " + what);
+    throw;
+  }
 }
 
 ScenarioConfig apply_sumo_table(const ScenarioConfig& config) {

@@ -91,8 +91,10 @@ struct ConfigVocabulary {
   std::vector<std::string> other_policies;
 };
 
-// Parses and validates a scenario file against `names`; throws InputError.
-ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabulary& names);
+// Parses and validates a scenario file against `names`, with `sets` ("scenario.taxis=250",
+// toml_overrides.h) applied first; throws InputError.
+ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabulary& names,
+                                    const std::vector<std::string>& sets = {});
 // The scenario as a SUMO world runs it: the [sumo] table's epoch length, the horizon of the
 // same duration, its edge times, turns, signal delays and dropoff stop.
 ScenarioConfig apply_sumo_table(const ScenarioConfig& config);
