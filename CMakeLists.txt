@@ -80,6 +80,7 @@ add_library(fleetplay_core STATIC
   src/policy/core_policies.cc
   src/policy/greedy.cc
   src/policy/auction.cc
+  src/policy/cover_assignment.cc
   src/policy/cover_targets.cc
   src/policy/lookahead_scenarios.cc
   src/policy/rollout.cc

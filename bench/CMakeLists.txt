@@ -10,3 +10,6 @@ target_compile_definitions(bench_gnn PRIVATE FLEETPLAY_SOURCE_DIR="${CMAKE_SOURC
 # Not a timing benchmark: the switching rule's delays and false switches (BENCHMARKS.md).
 add_executable(switching_study switching_study.cc)
 target_link_libraries(switching_study PRIVATE fleetplay_core)
+add_executable(bench_cover bench_cover.cc)
+target_link_libraries(bench_cover PRIVATE fleetplay_core benchmark::benchmark)
+target_compile_definitions(bench_cover PRIVATE FLEETPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,8 +1,10 @@
 // Rollout decision latency, the paper's hot path: one-agent-at-a-time rollout on the
 // default 42-node map (m = 3, 5000 trajectories x t = 10, greedy base) and the
 // certainty-equivalent rollout on the ~800-node SF cut (m = 15, 2000 trajectories, auction
-// base; built by tools/build_sf_scenarios.sh, skipped when absent). The decisions are taken
-// at states of a greedy episode at high demand, where taxis are free and requests wait.
+// base; built by tools/build_sf_scenarios.sh, skipped when absent), and on the whole SF
+// extract (1652 nodes, m = 100, 500 trajectories, over auction and over auction-cover: the
+// operator's scale of issue 39). The decisions are taken at states of a greedy episode where
+// taxis are free and requests wait.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -12,6 +14,7 @@
 #include "policy/core_policies.h"
 #include "scenario/build_scenario.h"
 #include "policy/auction.h"
+#include "policy/cover_targets.h"
 #include "policy/greedy.h"
 #include "policy/rollout.h"
 #include "decision_states.h"
@@ -21,8 +24,9 @@ namespace fleetplay {
 namespace {
 
 void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel& d, RolloutOptions o,
-                   const BasePolicy& base) {
-  const std::vector<State> states = decision_states(s, d, 7);
+                   const BasePolicy& base, size_t max_states = 0) {
+  std::vector<State> states = decision_states(s, d, 7);
+  if (max_states > 0 && states.size() > max_states) states.resize(max_states);
   PolicyEnv env;
   env.model = s.model.get();
   env.demand = &d;
@@ -64,6 +68,26 @@ void BM_RolloutCeLargeMap(benchmark::State& bench) {
   run_decisions(bench, s, s.demand("high"), o, BasePolicy(std::make_unique<AuctionPolicy>(*s.graph), "auction"));
 }
 BENCHMARK(BM_RolloutCeLargeMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Threads, base (0 auction, 1 auction-cover); medium demand, the first 10 decision states.
+void BM_RolloutCeWholeMap(benchmark::State& bench) {
+  const std::string config = std::string(FLEETPLAY_SOURCE_DIR) + "/configs/sf-whole.toml";
+  if (!std::filesystem::exists(std::string(FLEETPLAY_SOURCE_DIR) + "/build/sf/whole.net.xml")) {
+    bench.SkipWithError("build/sf/whole.net.xml missing: run tools/build_sf_scenarios.sh");
+    return;
+  }
+  static const Scenario s = bench_scenario(config);
+  const DemandModel& d = s.demand("medium");
+  RolloutOptions o;
+  o.samples = 500;
+  o.futures = Futures::kCertaintyEquivalent;
+  BasePolicy base = bench.range(1) == 0
+                        ? BasePolicy(std::make_unique<AuctionPolicy>(*s.graph), "auction")
+                        : BasePolicy(std::make_unique<AuctionPolicy>(*s.graph, cover_targets(*s.graph, d.pickup, s.taxis)),
+                                     "auction-cover");
+  run_decisions(bench, s, d, o, base, 10);
+}
+BENCHMARK(BM_RolloutCeWholeMap)->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace fleetplay

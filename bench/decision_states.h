@@ -13,11 +13,14 @@
 
 namespace fleetplay {
 
-// A scenario file as the benchmarks read it: the planning core's policies (the embedded
-// default also names learned ones, which are not checked here).
+// A scenario file as the benchmarks read it: the planning core's policies (files also name
+// learned ones and SUMO's dispatchers, which are not checked here).
 inline Scenario bench_scenario(const std::string& path) {
   return build_scenario(load_scenario_config(
-      path, {&core_policies(), {"model", "sumo", "sumo-scenario"}, {}, {"gnn", "online-play", "switching"}}));
+      path, {&core_policies(),
+             {"model", "sumo", "sumo-scenario"},
+             {"sumo:greedyClosest", "sumo:greedy", "sumo:greedyShared", "sumo:routeExtension"},
+             {"gnn", "online-play", "switching"}}));
 }
 
 inline std::vector<State> decision_states(const Scenario& s, const DemandModel& d, uint64_t seed) {

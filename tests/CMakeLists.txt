@@ -39,6 +39,7 @@ add_executable(core_tests
   config_test.cc
   rollout_test.cc
   baselines_test.cc
+  cover_assignment_test.cc
   registry_test.cc
   eval_store_test.cc
   import_test.cc

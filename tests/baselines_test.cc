@@ -49,6 +49,31 @@ TEST(Auction, EqualsBruteForceOptimalMatching) {
   }
 }
 
+// Many objects, few persons (100 free taxis, a dozen requests): bidding among each person's
+// best objects first gives the very assignment of scanning all of them in every bid, ties
+// (integer distances) included, and a small brute-forced case is still optimal.
+TEST(Auction, CandidateBidsGiveTheFullScansAssignment) {
+  Rng rng(23);
+  AuctionSolver with_candidates(1), full_scan(INT32_MAX);
+  int checked = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int persons = 1 + rng.below(trial < 100 ? 3 : 20);
+    const int objects = persons + AuctionSolver::kExtraCandidates + 1 + rng.below(trial < 100 ? 3 : 100);
+    std::vector<int64_t> b(static_cast<size_t>(persons) * objects);
+    const uint32_t range = trial % 3 == 0 ? 3 : trial % 3 == 1 ? 30 : 3000;
+    for (auto& x : b) x = -static_cast<int64_t>(rng.below(range));
+    std::vector<int32_t> a(persons), expected(persons);
+    const int64_t total = with_candidates.solve(persons, objects, b.data(), a.data());
+    EXPECT_EQ(total, full_scan.solve(persons, objects, b.data(), expected.data())) << "trial " << trial;
+    ASSERT_EQ(a, expected) << "trial " << trial;
+    if (objects <= 8) {
+      EXPECT_EQ(total, brute_force(persons, objects, b)) << "trial " << trial;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 10);
+}
+
 // Taxis at `taxis`, then one epoch in which the requests (pickup, dropoff) arrive.
 State with_requests(const PlanningModel& model, const std::vector<int32_t>& taxis,
                     const std::vector<std::pair<int32_t, int32_t>>& requests) {

@@ -2,8 +2,18 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 
 namespace fleetplay {
+
+void AuctionSolver::pick_candidates(int i, int objects, const int64_t* a, int k, int64_t scale) {
+  order_.resize(objects);
+  std::iota(order_.begin(), order_.end(), 0);
+  std::nth_element(order_.begin(), order_.begin() + k, order_.end(), [a](int32_t x, int32_t y) { return a[x] > a[y]; });
+  outside_[i] = a[order_[k]] * scale;  // the best of the rest
+  std::sort(order_.begin(), order_.begin() + k);
+  std::copy(order_.begin(), order_.begin() + k, candidates_.begin() + static_cast<size_t>(i) * k);
+}
 
 int64_t AuctionSolver::solve(int persons, int objects, const int64_t* benefit, int32_t* assignment) {
   const int64_t scale = persons + 1;
@@ -14,6 +24,13 @@ int64_t AuctionSolver::solve(int persons, int objects, const int64_t* benefit, i
     queue_.push_back(i);
     assignment[i] = -1;
   }
+  const int k = persons + kExtraCandidates;
+  const bool candidates = objects >= candidates_from_ && objects > k;
+  if (candidates) {
+    candidates_.resize(static_cast<size_t>(persons) * k);
+    outside_.resize(persons);
+    bids_.assign(persons, 0);
+  }
   constexpr int64_t kNone = std::numeric_limits<int64_t>::min() / 4;
   while (!queue_.empty()) {
     const int i = queue_.back();  // lowest unassigned person first
@@ -21,7 +38,7 @@ int64_t AuctionSolver::solve(int persons, int objects, const int64_t* benefit, i
     const int64_t* a = benefit + static_cast<size_t>(i) * objects;
     int best = -1;
     int64_t v1 = kNone, v2 = kNone;
-    for (int j = 0; j < objects; ++j) {
+    auto consider = [&](int j) {
       const int64_t v = a[j] * scale - price_[j];
       if (v > v1) {
         v2 = v1;
@@ -30,7 +47,21 @@ int64_t AuctionSolver::solve(int persons, int objects, const int64_t* benefit, i
       } else if (v > v2) {
         v2 = v;
       }
+    };
+    bool decided = false;
+    // A person's first bids scan every object; one that keeps bidding (a price war over
+    // equally near taxis) picks its candidates once.
+    if (candidates && ++bids_[i] == kFullScanBids) pick_candidates(i, objects, a, k, scale);
+    if (candidates && bids_[i] >= kFullScanBids) {
+      const int32_t* c = candidates_.data() + static_cast<size_t>(i) * k;
+      for (int t = 0; t < k; ++t) consider(c[t]);
+      // No object outside is worth more than outside_[i]: strictly below v2, neither the
+      // best (nor a tie with it at a lower index) nor the second best can be outside.
+      decided = v2 > outside_[i];
+      if (!decided) best = -1, v1 = v2 = kNone;
     }
+    if (!decided)
+      for (int j = 0; j < objects; ++j) consider(j);
     // With a single object there is no competitor: raise by eps alone.
     price_[best] += (v2 == kNone ? 0 : v1 - v2) + 1;
     if (owner_[best] >= 0) {
@@ -45,12 +76,7 @@ int64_t AuctionSolver::solve(int persons, int objects, const int64_t* benefit, i
   return total;
 }
 
-AuctionPolicy::AuctionPolicy(const StreetGraph& g, std::vector<int32_t> cover) : g_(&g), cover_(std::move(cover)) {
-  const size_t k = cover_.size();
-  to_cover_.resize(static_cast<size_t>(g.num_nodes()) * k);
-  for (int v = 0; v < g.num_nodes(); ++v)
-    for (size_t c = 0; c < k; ++c) to_cover_[v * k + c] = g.distance(v, cover_[c]);
-}
+AuctionPolicy::AuctionPolicy(const StreetGraph& g, std::vector<int32_t> cover) : g_(&g), cover_(g, std::move(cover)) {}
 
 void AuctionPolicy::controls(const State& state, Control* out) {
   const int m = static_cast<int>(state.agents.size());
@@ -94,26 +120,14 @@ void AuctionPolicy::controls(const State& state, Control* out) {
 void AuctionPolicy::send_idle_to_cover(const State& state, Control* out) {
   if (cover_.empty()) return;
   idle_.clear();
+  idle_nodes_.clear();
   for (int l : taxis_)
-    if (matched_[l] < 0) idle_.push_back(l);
-  const int f = static_cast<int>(idle_.size());
-  const int k = std::min(f, static_cast<int>(cover_.size()));
-  if (k == 0) return;
-  // Spot by spot in greedy order (the most useful first), each the nearest idle taxi not yet
-  // sent: O(k f). The auction for this square assignment cost 4x the plain auction's decision
-  // as a rollout base (its price wars over taxis at equal distances).
-  sent_.assign(f, 0);
-  for (int c = 0; c < k; ++c) {
-    int best = -1;
-    int32_t best_d = 0;
-    for (int t = 0; t < f; ++t) {
-      if (sent_[t]) continue;
-      const int32_t d = to_cover_[static_cast<size_t>(state.agents[idle_[t]].node) * cover_.size() + c];
-      if (best < 0 || d < best_d) best = t, best_d = d;
-    }
-    sent_[best] = 1;
-    const int l = idle_[best];
-    if (state.agents[l].node != cover_[c]) out[l] = move_toward(*g_, state.agents[l], cover_[c]);
+    if (matched_[l] < 0) idle_.push_back(l), idle_nodes_.push_back(state.agents[l].node);
+  cover_.assign(idle_nodes_.data(), static_cast<int>(idle_.size()), taken_);
+  const std::vector<int32_t>& spots = cover_.spots();
+  for (size_t c = 0; c < taken_.size(); ++c) {
+    const int l = idle_[taken_[c]];
+    if (state.agents[l].node != spots[c]) out[l] = move_toward(*g_, state.agents[l], spots[c]);
   }
 }
 

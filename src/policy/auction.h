@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "policy/cover_assignment.h"
 #include "policy/policy.h"
 
 namespace fleetplay {
@@ -19,14 +20,32 @@ namespace fleetplay {
 // (persons + 1) and bids raise prices by at least 1, which makes the result exactly
 // optimal (Bertsekas 1988, eps < 1/persons). Unassigned objects keep price 0, which keeps
 // the asymmetric case optimal too. Reuses its buffers between calls.
+//
+// With many more objects than persons (100 free taxis, 14 requests bidding) a bid that scans
+// every object is the cost: each person first bids among its `persons + 4` best objects,
+// and scans them all only when that bid could differ: when its second-best value there is
+// not above the best benefit outside them (prices only rise, so no outside object is
+// worth more). Every bid, so the result, is the one of the full scan (tests:
+// Auction.CandidateBidsGiveTheFullScansAssignment).
 class AuctionSolver {
  public:
+  // Problems with fewer objects than `candidates_from` scan every object in every bid.
+  explicit AuctionSolver(int candidates_from = kCandidatesFrom) : candidates_from_(candidates_from) {}
   // benefit[i * objects + j]; assignment[i] = object of person i. Returns the total benefit.
   int64_t solve(int persons, int objects, const int64_t* benefit, int32_t* assignment);
 
+  static constexpr int kCandidatesFrom = 32;
+  static constexpr int kExtraCandidates = 4;
+
  private:
-  std::vector<int64_t> price_;
-  std::vector<int32_t> owner_, queue_;
+  // Person i's best `k` objects in index order (candidates_), and the best benefit outside
+  // them times `scale` (outside_), from its benefits `a`.
+  void pick_candidates(int i, int objects, const int64_t* a, int k, int64_t scale);
+  static constexpr int kFullScanBids = 3;
+
+  int candidates_from_;
+  std::vector<int64_t> price_, outside_;
+  std::vector<int32_t> owner_, queue_, candidates_, order_, bids_;
 };
 
 // The assignment of available taxis to outstanding requests, as a policy (and as a rollout
@@ -50,13 +69,9 @@ class AuctionPolicy : public Policy {
   void send_idle_to_cover(const State& state, Control* out);
 
   const StreetGraph* g_;
-  std::vector<int32_t> cover_;
-  // to_cover_[v * cover_.size() + c] = distance(v, cover_[c]): a row per node, so a taxi's
-  // ways to every spot are one cache line, not one miss each in the all-pairs table.
-  std::vector<int32_t> to_cover_;
+  CoverAssignment cover_;
   AuctionSolver solver_;
-  std::vector<int32_t> taxis_, assignment_, matched_, idle_;
-  std::vector<uint8_t> sent_;
+  std::vector<int32_t> taxis_, assignment_, matched_, idle_, idle_nodes_, taken_;
   std::vector<int64_t> benefit_;
 };
 

@@ -1,0 +1,97 @@
+// Sending the auction's idle taxis to the cover spots (auction-cover's second half, which a
+// rollout over it runs at every step of every trajectory): the whole SF extract, 100 spots,
+// 95 idle taxis at random nodes, one of them moved to another node before each call (so
+// that CoverAssignment's memo does not answer: this is its cost when it has to solve),
+// against the plain scan (spots x taxis) it replaced.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "policy/cover_assignment.h"
+#include "policy/cover_targets.h"
+#include "scenario/build_scenario.h"
+#include "decision_states.h"
+#include "util/rng.h"
+
+namespace fleetplay {
+namespace {
+
+struct CoverCase {
+  const Scenario* scenario = nullptr;
+  std::vector<int32_t> spots;
+  std::vector<int32_t> taxi_nodes;
+};
+
+// The next call's idle taxis: one of them elsewhere.
+void move_one(const CoverCase& c, std::vector<int32_t>& nodes, Rng& rng) {
+  nodes[rng.below(static_cast<uint32_t>(nodes.size()))] = static_cast<int32_t>(rng.below(c.scenario->graph->num_nodes()));
+}
+
+const CoverCase* whole_map_case() {
+  if (!std::filesystem::exists(std::string(FLEETPLAY_SOURCE_DIR) + "/build/sf/whole.net.xml")) return nullptr;
+  static const Scenario s = bench_scenario(std::string(FLEETPLAY_SOURCE_DIR) + "/configs/sf-whole.toml");
+  static const CoverCase c = [] {
+    CoverCase out;
+    out.scenario = &s;
+    out.spots = cover_targets(*s.graph, s.demand("medium").pickup, s.taxis);
+    Rng rng(3);
+    out.taxi_nodes.resize(95);
+    for (int32_t& v : out.taxi_nodes) v = static_cast<int32_t>(rng.below(s.graph->num_nodes()));
+    return out;
+  }();
+  return &c;
+}
+
+void BM_CoverAssignment(benchmark::State& bench) {
+  const CoverCase* c = whole_map_case();
+  if (!c) return bench.SkipWithError("build/sf/whole.net.xml missing: run tools/build_sf_scenarios.sh");
+  CoverAssignment cover(*c->scenario->graph, c->spots);
+  std::vector<int32_t> taken, nodes = c->taxi_nodes;
+  Rng rng(4);
+  for (auto _ : bench) {
+    move_one(*c, nodes, rng);
+    cover.assign(nodes.data(), static_cast<int>(nodes.size()), taken);
+    benchmark::DoNotOptimize(taken.data());
+  }
+}
+BENCHMARK(BM_CoverAssignment);
+
+// The plain scan: spot by spot over every taxi, distances from the spots' table.
+void BM_CoverPlainScan(benchmark::State& bench) {
+  const CoverCase* c = whole_map_case();
+  if (!c) return bench.SkipWithError("build/sf/whole.net.xml missing: run tools/build_sf_scenarios.sh");
+  const StreetGraph& g = *c->scenario->graph;
+  const size_t k = c->spots.size();
+  std::vector<int32_t> to_spot(static_cast<size_t>(g.num_nodes()) * k);
+  for (int v = 0; v < g.num_nodes(); ++v)
+    for (size_t s = 0; s < k; ++s) to_spot[v * k + s] = g.distance(v, c->spots[s]);
+  std::vector<int32_t> taken;
+  std::vector<uint8_t> sent;
+  std::vector<int32_t> nodes = c->taxi_nodes;
+  Rng rng(4);
+  for (auto _ : bench) {
+    move_one(*c, nodes, rng);
+    const int f = static_cast<int>(nodes.size());
+    sent.assign(f, 0);
+    taken.clear();
+    for (size_t s = 0; s < k && static_cast<int>(s) < f; ++s) {
+      int best = -1;
+      int32_t best_d = 0;
+      for (int t = 0; t < f; ++t) {
+        if (sent[t]) continue;
+        const int32_t d = to_spot[static_cast<size_t>(nodes[t]) * k + s];
+        if (best < 0 || d < best_d) best = t, best_d = d;
+      }
+      sent[best] = 1;
+      taken.push_back(best);
+    }
+    benchmark::DoNotOptimize(taken.data());
+  }
+}
+BENCHMARK(BM_CoverPlainScan);
+
+}  // namespace
+}  // namespace fleetplay
+
+BENCHMARK_MAIN();

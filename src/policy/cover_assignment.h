@@ -1,0 +1,60 @@
+#pragma once
+// The taxis the auction leaves without a request, sent to the cover spots (cover_targets(),
+// greedy order): spot by spot, the most useful first, each taking the nearest idle taxi not
+// yet sent (the lowest index on ties).
+//
+// As a rollout base this runs at every step of every trajectory, where solving it each time
+// (spots x taxis) made rollout over auction-cover 8x slower than over auction with 100 taxis
+// on the whole SF extract. The answer depends only on the idle taxis' nodes, and the
+// lookahead's trajectories meet the same ones again and again (70-80% of its calls there):
+// a fleet of more than a few taxis remembers its last answers, keyed by those nodes, and
+// gives the same answer as solving (tests/cover_assignment_test.cc). Solving itself is
+// a pass over a spot-major copy of the taxis' distances per spot; walking each spot's
+// nodes nearest first, or skipping the taxis already sent, saved no more than 10% there
+// (bench/bench_cover.cc).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace fleetplay {
+
+class StreetGraph;
+
+class CoverAssignment {
+ public:
+  CoverAssignment() = default;
+  CoverAssignment(const StreetGraph& g, std::vector<int32_t> spots);
+
+  bool empty() const { return !tables_ || tables_->spots.empty(); }
+  const std::vector<int32_t>& spots() const;
+  // Idle taxis at nodes[0..f): taken[c] is the index (into nodes) of the taxi spot c
+  // takes, for the first min(f, spots) spots.
+  void assign(const int32_t* nodes, int f, std::vector<int32_t>& taken);
+
+ private:
+  struct Tables {  // immutable after construction: clones share them
+    std::vector<int32_t> spots;
+    std::vector<int32_t> to_spot;  // [v * spots + c] = distance(v, spots[c])
+  };
+  void solve(const int32_t* nodes, int f, std::vector<int32_t>& taken);
+
+  // The remembered answers: a slot per hash of the nodes, the nodes themselves to compare.
+  // A cache: a copy starts empty.
+  struct Memo {
+    struct Slot {
+      std::vector<int32_t> nodes, taken;
+    };
+    std::vector<Slot> slots;
+    Memo() = default;
+    Memo(const Memo&) {}
+    Memo& operator=(const Memo&) { slots.clear(); return *this; }
+  };
+  static constexpr int kMemoSlots = 4096;
+  static constexpr int kMemoFromTaxis = 16;  // below, solving costs less than remembering
+
+  std::shared_ptr<const Tables> tables_;
+  std::vector<int32_t> by_spot_, taken_mask_;  // per call
+  Memo memo_;
+};
+
+}  // namespace fleetplay

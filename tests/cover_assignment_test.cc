@@ -1,0 +1,67 @@
+#include "policy/cover_assignment.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "graph/street_graph.h"
+#include "test_support.h"
+#include "util/rng.h"
+
+namespace fleetplay {
+namespace {
+
+// The definition: spot by spot, the nearest taxi not yet sent, the lowest index on ties.
+std::vector<int32_t> plain_scan(const StreetGraph& g, const std::vector<int32_t>& spots, const std::vector<int32_t>& nodes) {
+  std::vector<int32_t> taken;
+  std::vector<bool> sent(nodes.size(), false);
+  for (size_t c = 0; c < spots.size() && c < nodes.size(); ++c) {
+    int best = -1;
+    for (size_t i = 0; i < nodes.size(); ++i)
+      if (!sent[i] && (best < 0 || g.distance(nodes[i], spots[c]) < g.distance(nodes[best], spots[c])))
+        best = static_cast<int>(i);
+    sent[best] = true;
+    taken.push_back(best);
+  }
+  return taken;
+}
+
+// On the 3x3 grid (0 1 2 / 3 4 5 / 6 7 8): spot 8 takes the taxi at 5 (one away), spot 0
+// the first of the two at 1 (a tie broken by index), spot 4 the other one at 1.
+TEST(CoverAssignment, NearestTaxiPerSpotInOrder) {
+  const StreetGraph g = testing::grid_graph(3, 3);
+  CoverAssignment cover(g, {8, 0, 4});
+  std::vector<int32_t> taken;
+  const std::vector<int32_t> nodes = {1, 5, 1, 6};
+  cover.assign(nodes.data(), 4, taken);
+  EXPECT_EQ(taken, (std::vector<int32_t>{1, 0, 2}));
+  // Fewer taxis than spots: only the first spots are served.
+  cover.assign(nodes.data(), 1, taken);
+  EXPECT_EQ(taken, (std::vector<int32_t>{0}));
+}
+
+// The walk over each spot's nearest nodes and its fallback scan give the plain scan's
+// answer: taxis piled on a node, parked on spots, spread out, more and fewer than spots.
+TEST(CoverAssignment, AgreesWithThePlainScan) {
+  const StreetGraph g = testing::grid_graph(6, 7);
+  Rng rng(5);
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<int32_t> spots;
+    const int k = 1 + rng.below(20);
+    while (static_cast<int>(spots.size()) < k) {
+      const int32_t v = rng.below(g.num_nodes());
+      if (std::find(spots.begin(), spots.end(), v) == spots.end()) spots.push_back(v);
+    }
+    CoverAssignment cover(g, spots);
+    std::vector<int32_t> nodes(1 + rng.below(30)), taken;
+    for (int32_t& v : nodes)
+      v = rng.below(3) == 0 ? spots[rng.below(k)] : (rng.below(4) == 0 ? 0 : rng.below(g.num_nodes()));
+    for (int repeat = 0; repeat < 2; ++repeat) {  // scratch left from a call changes nothing
+      cover.assign(nodes.data(), static_cast<int>(nodes.size()), taken);
+      ASSERT_EQ(taken, plain_scan(g, spots, nodes)) << "trial " << trial;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fleetplay
