@@ -90,7 +90,8 @@ bool numeric(const Axis& a) {
   return true;
 }
 
-void write_summary(const std::string& out, const std::vector<Axis>& axes, const std::vector<std::string>& names) {
+// Returns whether it drew sweep.png.
+bool write_summary(const std::string& out, const std::vector<Axis>& axes, const std::vector<std::string>& names) {
   std::ofstream csv(out + "/sweep.csv");
   csv << "point,demand,policy,episodes,mean_total_wait_min,stderr_total_wait_min,mean_wait_min,p90_wait_min,"
          "served_share,decision_ms_mean\n";
@@ -128,6 +129,7 @@ void write_summary(const std::string& out, const std::vector<Axis>& axes, const 
   }
   csv.flush();
   if (!csv) throw InputError(out + "/sweep.csv", 0, "cannot write the sweep's summary");
+  bool drawn = false;
   if (curve && !order.empty()) {
     std::ofstream dat(out + "/sweep.dat");
     for (const std::string& label : order) {
@@ -149,10 +151,12 @@ void write_summary(const std::string& out, const std::vector<Axis>& axes, const 
                                      << gp_double(axes[0].key) << " noenhanced\nset ylabel 'wait per request (min)'\n"
                                      << "set key outside right noenhanced font ',9'\nplot " << plot << "\n";
     std::string message;
-    if (run_gnuplot(out + "/sweep.gp", &message)) md << "\n![wait against " << axes[0].key << "](sweep.png)\n";
+    drawn = run_gnuplot(out + "/sweep.gp", &message);
+    if (drawn) md << "\n![wait against " << axes[0].key << "](sweep.png)\n";
     else md << "\n*(the chart of wait against " << axes[0].key << ": not drawn, " << message << ")*\n";
   }
   std::ofstream(out + "/sweep.md") << md.str();
+  return drawn;
 }
 
 }  // namespace
@@ -195,8 +199,9 @@ Command add_sweep_command(CLI::App& app) {
       else if (code != 0) return code;   // bad input (the same at every point) or an interrupt
     }
     if (writes) {
-      write_summary(*out, axes, names);
-      std::printf("sweep: %zu points; wrote %s/sweep.md and %s/sweep.csv\n", points.size(), out->c_str(), out->c_str());
+      const bool drawn = write_summary(*out, axes, names);
+      std::printf("sweep: %zu points; wrote %s/sweep.md, %s/sweep.csv%s\n", points.size(), out->c_str(), out->c_str(),
+                  drawn ? (" and " + *out + "/sweep.png").c_str() : "");
     }
     if (failed) std::fprintf(stderr, "fleetplay: sweep: %d point(s) had failed episodes (each point's failures.csv)\n", failed);
     return failed ? 1 : 0;
