@@ -13,3 +13,6 @@ target_link_libraries(switching_study PRIVATE fleetplay_core)
 add_executable(bench_cover bench_cover.cc)
 target_link_libraries(bench_cover PRIVATE fleetplay_core benchmark::benchmark)
 target_compile_definitions(bench_cover PRIVATE FLEETPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Not a timing benchmark: instructions per trajectory step under callgrind (tools/instructions_per_step.sh).
+add_executable(instructions_per_step instructions_per_step.cc)
+target_link_libraries(instructions_per_step PRIVATE fleetplay_core benchmark::benchmark)
