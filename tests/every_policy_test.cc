@@ -79,20 +79,21 @@ std::map<std::string, double> tripinfo_waits(const std::string& path, double epo
   return waits;
 }
 
-class EveryPolicy : public ::testing::TestWithParam<Case> {};
-
-TEST_P(EveryPolicy, ServesEveryRequestConsistentlyAndReproducibly) {
-  const Case c = GetParam();
-  const Uncongested u(c.world);
-  ASSERT_GT(u.requests(), 1);
+// The case's episode twice with the same seed, SUMO's files in a fresh folder `dir`;
+// model_epochs: world model's own count of the waits, in epochs.
+struct TwoRuns {
+  std::string dir;
+  std::vector<EpisodeResult> runs;
+  int64_t model_epochs = 0;
+};
+TwoRuns run_twice(const Case& c, const Uncongested& u, const std::string& folder) {
+  TwoRuns out;
   std::string name = c.policy + "_" + c.world;
   for (char& ch : name)
     if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  const std::string dir = testing::temp_dir("every_policy_" + name);
+  out.dir = testing::temp_dir(folder + "_" + name);
   WorldSettings settings;
-  settings.out_dir = dir;
-  std::vector<EpisodeResult> runs;
-  int64_t model_epochs = 0;
+  settings.out_dir = out.dir;
   for (int run = 0; run < 2; ++run) {
     const DemandModel& d = u.scenario.demand("high");
     const Controller controller =
@@ -100,9 +101,19 @@ TEST_P(EveryPolicy, ServesEveryRequestConsistentlyAndReproducibly) {
                         [&](const World& w) { return policy_env(u.scenario, w, d, 1); });
     EpisodeOptions options;
     options.seed = 77;
-    runs.push_back(run_episode(*controller.world, *controller.policy, u.draw, options));
-    if (auto* model = dynamic_cast<ModelWorld*>(controller.world.get())) model_epochs = model->total_wait_epochs();
+    out.runs.push_back(run_episode(*controller.world, *controller.policy, u.draw, options));
+    if (auto* model = dynamic_cast<ModelWorld*>(controller.world.get())) out.model_epochs = model->total_wait_epochs();
   }
+  return out;
+}
+
+class EveryPolicy : public ::testing::TestWithParam<Case> {};
+
+TEST_P(EveryPolicy, ServesEveryRequestConsistentlyAndReproducibly) {
+  const Case c = GetParam();
+  const Uncongested u(c.world);
+  ASSERT_GT(u.requests(), 1);
+  const auto [dir, runs, model_epochs] = run_twice(c, u, "every_policy");
   const EpisodeResult& r = runs[0];
   EXPECT_EQ(r.requests, u.requests());
   EXPECT_EQ(r.served, r.requests) << c.policy << " in world " << c.world;
@@ -152,24 +163,7 @@ TEST_P(EveryPolicy, LetsRequestsLeaveAfterTheMaximumWait) {
   const Case c = GetParam();
   const double max_wait_min = c.world == "model" ? 3 : 1;
   const Uncongested u(c.world, max_wait_min);
-  std::string name = c.policy + "_" + c.world;
-  for (char& ch : name)
-    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  const std::string dir = testing::temp_dir("every_policy_impatient_" + name);
-  WorldSettings settings;
-  settings.out_dir = dir;
-  std::vector<EpisodeResult> runs;
-  int64_t model_epochs = 0;
-  for (int run = 0; run < 2; ++run) {
-    const DemandModel& d = u.scenario.demand("high");
-    const Controller controller =
-        make_controller(fleetplay_worlds().get(c.world), fleetplay_policies(), c.policy, u.scenario, u.config, settings,
-                        [&](const World& w) { return policy_env(u.scenario, w, d, 1); });
-    EpisodeOptions options;
-    options.seed = 77;
-    runs.push_back(run_episode(*controller.world, *controller.policy, u.draw, options));
-    if (auto* model = dynamic_cast<ModelWorld*>(controller.world.get())) model_epochs = model->total_wait_epochs();
-  }
+  const auto [dir, runs, model_epochs] = run_twice(c, u, "every_policy_impatient");
   const EpisodeResult& r = runs[0];
   EXPECT_EQ(r.requests, u.requests());
   EXPECT_GT(r.abandoned, 0) << c.policy << " in world " << c.world << ": every request was served in time";
