@@ -7,7 +7,8 @@ For each map and maximum wait: per policy the mean total wait per episode (an ab
 request counts the maximum wait), the wait per request, p90 wait, empty km, the shares of
 requests abandoned and served; then rollout-ce's gain over its base (auction) when its
 planning model knows the maximum wait and when it does not (--unplanned-max-wait), on the
-same episodes (the seeds are checked), with the standard error of the paired differences.
+same episodes (the seeds are checked), and the aware rollout's gain over the unaware one,
+each with the standard error of the paired differences.
 """
 import csv
 import math
@@ -91,14 +92,15 @@ def main():
             line = "| %s | %d | %d | %.1f%% ± %.1f%% |" % (mapname, w, n, 100 * g, 100 * se)
             if unplanned:
                 g2, se2, n2 = paired_gain(base, unplanned)
-                line += " %.1f%% ± %.1f%% (%d) |" % (100 * g2, 100 * se2, n2)
+                g3, se3, _ = paired_gain(unplanned, aware)
+                line += " %.1f%% ± %.1f%% (%d) | %.1f%% ± %.1f%% |" % (100 * g2, 100 * se2, n2, 100 * g3, 100 * se3)
             else:
-                line += " not run |"
+                line += " not run | |"
             gains.append(line)
     if gains:
         print("### rollout-ce's gain over auction (1 - its total wait / auction's, same episodes)\n")
-        print("| Map | Max wait (min) | Episodes | Model knows the max wait | Model does not (episodes) |")
-        print("|---|---|---|---|---|")
+        print("| Map | Max wait (min) | Episodes | Model knows the max wait | Model does not (episodes) | Knowing it, over not |")
+        print("|---|---|---|---|---|---|")
         print("\n".join(gains))
 
 
