@@ -1024,7 +1024,9 @@ TEST(CliSumoScenario, DispatchOverTraciGivesTheInProcessResult) {
     if (d.output.find("no SUMO answers") == std::string::npos) break;
   }
   ASSERT_EQ(d.exit_code, 0) << d.output;
-  const auto run = testing::run_command(bin() + " run --sumocfg " + cfg + " --policy greedy --out " + dir + "/run");
+  // No --policy: a user's scenario runs greedy unless told otherwise (the embedded default's
+  // switching has no networks for this map).
+  const auto run = testing::run_command(bin() + " run --sumocfg " + cfg + " --out " + dir + "/run");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   auto rows = [](const std::string& path) {
     std::istringstream in(testing::read_file(path));

@@ -48,7 +48,7 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
   cmd.add_option("--write-routes", o.routes,
                   "also write the episode's taxis and requests as a SUMO route file, for SUMO alone to serve");
   cmd.add_option("--policy", o.policy,
-                  "dispatch policy (default: the scenario's run.policy), or a world's own dispatcher:" + policy_help());
+                  "dispatch policy (default: the scenario's run.policy; greedy for a --sumocfg without --config), or a world's own dispatcher:" + policy_help());
   cmd.add_option("--demand", o.demand,
                   "demand level (default: medium if the scenario has it, else its first); with --sumocfg, what the "
                   "lookahead plans with: online (learnt from the reservations so far, the default) or a demand file "

@@ -77,7 +77,13 @@ void ScenarioOptions::add_sumocfg_to(CLI::App& cmd) {
 
 ScenarioConfig ScenarioOptions::load() const {
   ScenarioConfig c = load_scenario_config(config.empty() ? default_config_path() : config, fleetplay_vocabulary(), sets);
-  if (!sumocfg.empty()) c = sumocfg_scenario_config(sumocfg, c, demand_file);
+  if (!sumocfg.empty()) {
+    c = sumocfg_scenario_config(sumocfg, c, demand_file);
+    // The embedded default runs switching over networks trained for its own grid, which a
+    // user's map does not have: without a scenario file of theirs a user's scenario runs the
+    // paper's base policy (as good as any measured there, docs/results/sumo-native).
+    if (config.empty()) c.policy = "greedy";
+  }
   if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
   if (taxis > 0) c.taxis = taxis;
   if (horizon > 0) c.horizon = horizon;
