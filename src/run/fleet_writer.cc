@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "run/evaluation.h"
+#include "util/csv_fields.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -39,9 +40,7 @@ std::vector<FleetRow> read_fleet_csv(const std::string& path) {
       continue;
     }
     if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string item; std::getline(ss, item, ',');) f.push_back(item);
+    const std::vector<std::string> f = csv_fields(line);
     if (f.size() != 19) throw InputError(path, number, "expected 19 fields, got " + std::to_string(f.size()));
     try {
       FleetRow r;

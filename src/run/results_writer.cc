@@ -14,6 +14,7 @@
 #include <map>
 #include <sstream>
 
+#include "util/csv_fields.h"
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -81,9 +82,7 @@ void append_results_row(const std::string& path, const ResultRow& row) {
 }
 
 ResultRow parse_results_row(const std::string& line, const std::string& path, long line_no) {
-  std::vector<std::string> f;
-  std::stringstream ss(line);
-  for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+  const std::vector<std::string> f = csv_fields(line);
   if (f.size() != 13) throw InputError(path, line_no, "expected 13 fields, got " + std::to_string(f.size()));
   try {
     ResultRow r;
