@@ -40,8 +40,7 @@ int SumoRequests::abandon(SumoBridge& sumo, double max_wait_s, double now_s,
                           const std::unordered_set<std::string>& sumo_dispatched) {
   std::vector<std::string> waiting;
   for (const LiveRequest& q : live)
-    if (!q.rejected && q.abandoned_s < 0 && !(q.state & (4 | 8)) && !sumo_dispatched.count(q.person) &&
-        now_s - q.injected_s >= max_wait_s)
+    if (q.waiting() && !sumo_dispatched.count(q.person) && now_s - q.injected_s >= max_wait_s)
       waiting.push_back(q.person);
   if (waiting.empty()) return 0;
   // Those SUMO shows riding (or delivered) already stay: a boarding the controller has not

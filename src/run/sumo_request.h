@@ -20,10 +20,16 @@ struct LiveRequest {
   double injected_s = 0;
   bool rejected = false;
   std::string reservation;  // SUMO's reservation id once seen
-  int state = 0;            // last reservation state seen (bits: 1 new, 2 retrieved, 4 assigned, 8 picked up)
+  int state = 0;            // last reservation state seen (SUMO's bits: 1 new, 2 retrieved, 4 assigned, 8 picked up)
   double boarded_s = -1;    // from polling (epoch resolution) or tripinfo (exact)
   std::string taxi;         // the taxi dispatched to it (tripinfo's ride@vehicle wins)
   double abandoned_s = -1;  // when it left, not boarded within the maximum wait
+
+  static constexpr int kAssigned = 4, kPickedUp = 8;
+  // In SUMO, not left, and no taxi sent to it yet: a request the controller decides on.
+  bool waiting() const { return !rejected && abandoned_s < 0 && !(state & (kAssigned | kPickedUp)); }
+  // SUMO has sent it a taxi, which has not picked it up yet.
+  bool assigned() const { return (state & kAssigned) && !(state & kPickedUp); }
 };
 
 struct SumoRequests {

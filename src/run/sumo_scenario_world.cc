@@ -224,7 +224,7 @@ const State& SumoScenarioWorld::observe() {
   // Boardings at epoch resolution, for when SUMO's tripinfo is not there to read.
   std::vector<std::string> dispatched;
   for (const LiveRequest& q : requests_.live)
-    if ((q.state & 4) && !(q.state & 8)) dispatched.push_back(q.person);
+    if (q.assigned()) dispatched.push_back(q.person);
   if (!dispatched.empty())
     for (const std::string& p : sumo.boarded(dispatched)) {
       LiveRequest& q = requests_.live[requests_.by_person.at(p)];
@@ -236,7 +236,7 @@ const State& SumoScenarioWorld::observe() {
               options_.sumo.gui || !options_.sumo.connect.empty(), state_.agents);
   state_.outstanding.clear();
   for (const LiveRequest& q : requests_.live)
-    if (!q.rejected && q.abandoned_s < 0 && !(q.state & (4 | 8))) state_.outstanding.push_back(q.request);
+    if (q.waiting()) state_.outstanding.push_back(q.request);
   state_.next_request_id = static_cast<int32_t>(requests_.live.size());
   return state_;
 }

@@ -108,7 +108,7 @@ void SumoWorld::sync_epoch() {
     // server of the user's writes it only when it ends).
     std::vector<std::string> dispatched;
     for (const LiveRequest& q : requests_.live)
-      if ((q.state & 4) && !(q.state & 8)) dispatched.push_back(q.person);
+      if (q.assigned()) dispatched.push_back(q.person);
     if (!dispatched.empty())
       for (const std::string& p : session_.sumo().boarded(dispatched)) {
         LiveRequest& q = requests_.live[requests_.by_person.at(p)];
@@ -121,12 +121,10 @@ void SumoWorld::sync_epoch() {
   if (scenario_->max_wait_min > 0) {
     std::unordered_set<std::string> sumo_dispatched;
     if (delegated()) {
-      const std::vector<std::string> gone = session_.sumo().missing(taxis_.ids());
-      for (const std::string& id : taxis_.ids())
-        if (std::find(gone.begin(), gone.end(), id) == gone.end()) {
-          std::istringstream customers(session_.sumo().vehicle_parameter(id, "device.taxi.currentCustomers"));
-          for (std::string p; customers >> p;) sumo_dispatched.insert(p);
-        }
+      for (const std::string& id : taxis_in_sumo()) {
+        std::istringstream customers(session_.sumo().vehicle_parameter(id, "device.taxi.currentCustomers"));
+        for (std::string p; customers >> p;) sumo_dispatched.insert(p);
+      }
     }
     requests_.abandon(session_.sumo(), scenario_->max_wait_min * 60, now, sumo_dispatched);
   }
@@ -146,7 +144,7 @@ const State& SumoWorld::observe() {
   read_taxis();
   state_.outstanding.clear();
   for (const LiveRequest& q : requests_.live)
-    if (!q.rejected && q.abandoned_s < 0 && !(q.state & (4 | 8))) state_.outstanding.push_back(q.request);
+    if (q.waiting()) state_.outstanding.push_back(q.request);
   state_.next_request_id = static_cast<int32_t>(requests_.live.size());
   return state_;
 }
@@ -209,11 +207,8 @@ void SumoWorld::inject(const std::vector<Request>& arrivals, double now) {
 
 const std::vector<Request>& SumoWorld::advance() {
   sync_epoch();
-  if (delegated()) {  // the fleet measures of SUMO's dispatcher's taxis (ours: read_taxis)
-    const std::vector<std::string> gone = session_.sumo().missing(taxis_.ids());
-    for (const std::string& id : taxis_.ids())
-      if (std::find(gone.begin(), gone.end(), id) == gone.end()) meter_.observe(id, session_.sumo().taxi(id));
-  }
+  if (delegated())  // the fleet measures of SUMO's dispatcher's taxis (ours: read_taxis)
+    for (const std::string& id : taxis_in_sumo()) meter_.observe(id, session_.sumo().taxi(id));
   ++k_;
   if (!options_.screenshot.empty() && !screenshot_taken_ && now_s() >= options_.screenshot_s) {
     session_.sumo().screenshot(options_.screenshot);  // written at the end of the coming step
@@ -243,6 +238,14 @@ EpisodeResult SumoWorld::finish() {
   r.simulator_s = session_.simulator_s();
   session_.discard_out();
   return r;
+}
+
+std::vector<std::string> SumoWorld::taxis_in_sumo() {
+  const std::vector<std::string> gone = session_.sumo().missing(taxis_.ids());
+  std::vector<std::string> in;
+  for (const std::string& id : taxis_.ids())
+    if (std::find(gone.begin(), gone.end(), id) == gone.end()) in.push_back(id);
+  return in;
 }
 
 }  // namespace fleetplay

@@ -78,6 +78,8 @@ class SumoWorld : public World {
  private:
   const StreetGraph& graph() const { return planning_model().graph(); }
   bool delegated() const { return options_.dispatcher != "traci"; }
+  // The fleet's taxis SUMO still has (SUMO's dispatcher's taxis may have left it).
+  std::vector<std::string> taxis_in_sumo();
   double now_s() const;    // SUMO's time at this epoch's decision (decision_time_s)
   void sync_epoch();       // edge times, reservations and teleports, once per epoch
   void read_taxis();       // (a)
