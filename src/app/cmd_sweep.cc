@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "app/job_farm.h"
+#include "config/scenario_config.h"
 #include "run/gnuplot.h"
 #include "run/results_writer.h"
 #include "util/input_error.h"
@@ -32,7 +33,7 @@ struct Axis {
 // A scenario-file key (eval's --set) rather than a policy parameter (--param).
 bool is_scenario_key(const std::string& key) {
   const std::string table = key.substr(0, key.find('.'));
-  for (const char* t : {"scenario", "demand", "sumo", "run", "eval", "policies"})
+  for (const char* t : kScenarioFileTables)
     if (table == t) return true;
   return false;
 }

@@ -91,6 +91,9 @@ struct ConfigVocabulary {
   std::vector<std::string> other_policies;
 };
 
+// The tables of a scenario file (each key of theirs a TABLE.KEY for --set).
+inline constexpr const char* kScenarioFileTables[] = {"scenario", "demand", "sumo", "run", "eval", "policies"};
+
 // Parses and validates a scenario file against `names`, with `sets` ("scenario.taxis=250",
 // toml_overrides.h) applied first; throws InputError.
 ScenarioConfig load_scenario_config(const std::string& path, const ConfigVocabulary& names,
