@@ -132,6 +132,9 @@ target_link_libraries(fleetplay_core PUBLIC pugixml::pugixml tomlplusplus::tomlp
 # No torch: the lookahead calls the networks from here.
 add_library(fleetplay_learn_core STATIC
   src/learn/gnn_features.cc
+  src/learn/city_features.cc
+  src/learn/city_network.cc
+  src/learn/city_samples.cc
   src/learn/gcn_adjacency.cc
   src/learn/gnn_network.cc
   src/learn/gnn_network_io.cc
@@ -185,7 +188,7 @@ target_include_directories(fleetplay_cosim PUBLIC src)
 target_link_libraries(fleetplay_cosim PUBLIC fleetplay_core fleetplay_sumo)
 
 # The only code that includes libtorch headers: training.
-add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc src/learn/gnn_training.cc)
+add_library(fleetplay_learn STATIC src/learn/torch_runtime.cc src/learn/gnn_training.cc src/learn/city_training.cc)
 target_include_directories(fleetplay_learn PUBLIC src)
 target_link_libraries(fleetplay_learn PUBLIC fleetplay_learn_core torch)
 

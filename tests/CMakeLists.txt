@@ -80,7 +80,7 @@ target_compile_definitions(sumo_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 gtest_discover_tests(sumo_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
 # The learned policies: libtorch-linked (training, the libtorch/Eigen agreement).
-add_executable(learn_tests test_support.cc learn_test.cc)
+add_executable(learn_tests test_support.cc learn_test.cc city_gnn_test.cc)
 target_link_libraries(learn_tests PRIVATE fleetplay_learn GTest::gtest_main)
 target_compile_definitions(learn_tests PRIVATE ${FLEETPLAY_TEST_DEFINITIONS})
 gtest_discover_tests(learn_tests PROPERTIES ENVIRONMENT "${FLEETPLAY_TEST_ENV}" DISCOVERY_TIMEOUT 60)

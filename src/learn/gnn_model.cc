@@ -30,15 +30,19 @@ void write_network(const std::string& path, const GnnNetwork& net) {
   if (!out) throw InputError(path + ": cannot write");
 }
 
-// The network of `path`; its bytes are hashed into `h` (the model's weights_hash).
-GnnNetwork read_network(const std::string& path, uint64_t& h) {
+// The bytes of a network file; they are hashed into `h` (the model's weights_hash).
+std::string read_network_bytes(const std::string& path, uint64_t& h) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path + ": cannot open the network file");
   std::ostringstream read;
   read << file.rdbuf();
-  const std::string bytes = read.str();
+  std::string bytes = read.str();
   h = fnv1a(h, bytes);
-  std::istringstream in(bytes);
+  return bytes;
+}
+
+GnnNetwork read_network(const std::string& path, uint64_t& h) {
+  std::istringstream in(read_network_bytes(path, h));
   return GnnNetwork::read(in, path);
 }
 
@@ -75,6 +79,7 @@ void save_gnn_model(const std::string& dir, const GnnModel& model) {
   t << std::setprecision(17);
   t << "# A fleetplay GNN policy model: networks pickup.net and move.net beside this file.\n";
   t << "format = 1\n";
+  if (model.is_city()) t << "family = \"city\"\ntrained_on = " << quoted(i.trained_on) << "\n";
   t << "map_name = " << quoted(i.map_name) << "\nmap_hash = " << quoted(i.map_hash) << "\n";
   t << "nodes = " << i.nodes << "\nagents = " << i.agents << "\nfeature_layout = " << i.feature_layout << "\n";
   t << "demand_name = " << quoted(i.demand_name) << "\nepoch_s = " << i.epoch_s
@@ -84,12 +89,23 @@ void save_gnn_model(const std::string& dir, const GnnModel& model) {
   t << "\ndata = " << quoted(i.data) << "\nsamples = " << i.samples << "\ntraining = " << quoted(i.training) << "\n";
   t << std::setprecision(6) << "pickup_accuracy = " << i.pickup_accuracy << "\nmove_accuracy = " << i.move_accuracy << "\n";
   t << "created = " << quoted(i.created) << "\n";
-  t << "pickup_architecture = " << quoted(model.pickup.architecture().describe()) << "\n";
-  t << "move_architecture = " << quoted(model.move.architecture().describe()) << "\n";
+  if (model.is_city()) {
+    t << "architecture = " << quoted(model.city.architecture().describe()) << "\n";
+    t << "weights = " << model.city.parameter_count() << "\n";
+  } else {
+    t << "pickup_architecture = " << quoted(model.pickup.architecture().describe()) << "\n";
+    t << "move_architecture = " << quoted(model.move.architecture().describe()) << "\n";
+  }
   const std::string meta = dir + "/model.toml";
   std::ofstream out(meta);
   out << t.str();
   if (!out) throw InputError(meta + ": cannot write");
+  if (model.is_city()) {
+    std::ofstream net(dir + "/city.net", std::ios::binary);
+    model.city.write(net);
+    if (!net) throw InputError(dir + "/city.net: cannot write");
+    return;
+  }
   write_network(dir + "/pickup.net", model.pickup);
   write_network(dir + "/move.net", model.move);
 }
@@ -137,9 +153,14 @@ GnnModel load_gnn_model(const std::string& dir) {
   i.nodes = static_cast<int>(integer("nodes", 1, 10000000));
   i.agents = static_cast<int>(integer("agents", 1, 1000000));
   i.feature_layout = static_cast<int>(integer("feature_layout", 0, 1000000));
-  if (i.feature_layout != kFeatureLayoutVersion)
+  if (t.contains("family")) i.family = text("family");
+  if (i.family != "paper" && i.family != "city")
+    throw InputError(meta + ": family '" + i.family + "' is neither 'paper' nor 'city'");
+  const int layout = i.family == "city" ? kCityFeatureLayoutVersion : kFeatureLayoutVersion;
+  if (i.family == "city") i.trained_on = text("trained_on");
+  if (i.feature_layout != layout)
     throw InputError(meta + ": feature layout " + std::to_string(i.feature_layout) + ", this fleetplay computes layout " +
-                     std::to_string(kFeatureLayoutVersion) + ": retrain the model");
+                     std::to_string(layout) + ": retrain the model");
   i.demand_name = text("demand_name");
   i.epoch_s = number("epoch_s");
   i.requests_per_hour = number("requests_per_hour");
@@ -161,9 +182,17 @@ GnnModel load_gnn_model(const std::string& dir) {
   i.created = text("created");
   i.dir = dir;
   uint64_t h = 0xcbf29ce484222325ull;
+  char hash[17];
+  if (m.is_city()) {
+    const std::string path = dir + "/city.net";
+    std::istringstream in(read_network_bytes(path, h));
+    m.city = CityNetwork::read(in, path);
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(h));
+    i.weights_hash = hash;
+    return m;
+  }
   m.pickup = read_network(dir + "/pickup.net", h);
   m.move = read_network(dir + "/move.net", h);
-  char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(h));
   i.weights_hash = hash;
   const FeatureShape shape{i.nodes, i.agents};
@@ -180,7 +209,14 @@ GnnModel load_gnn_model(const std::string& dir) {
   return m;
 }
 
+bool trained_on_map(const GnnModel& model, const StreetGraph& graph) {
+  const std::string hash = map_hash(graph);
+  if (!model.is_city()) return model.info.map_hash == hash;
+  return model.info.trained_on.find(":" + hash) != std::string::npos;
+}
+
 void check_model_fits(const GnnModel& model, const StreetGraph& graph, int agents, const std::string& dir) {
+  if (model.is_city()) return;
   const GnnModelInfo& i = model.info;
   const std::string here = map_name(graph) + " (" + std::to_string(graph.num_nodes()) + " junctions, hash " + map_hash(graph) + ")";
   if (i.map_hash != map_hash(graph) || i.nodes != graph.num_nodes())

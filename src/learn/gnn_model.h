@@ -3,12 +3,17 @@
 //   DIR/model.toml   metadata (map, fleet size, feature layout, p_eta, data, training, accuracy)
 //   DIR/pickup.net   P(pickup | F(x, l)), one logit
 //   DIR/move.net     one score per node; the agent's own node means "stay"
-// A model fits one street graph (its junction ids and streets, hashed) and one fleet size
-// (the features have one presence channel per taxi).
+// A model of the paper's family fits one street graph (its junction ids and streets, hashed)
+// and one fleet size (the features have one presence channel per taxi). A model of the
+// size-independent family (family = "city") holds one network instead,
+//   DIR/city.net     city_network.h: move scores and the pickup logit
+// that runs on any map and fleet; it says which maps it was trained on (running elsewhere is
+// allowed and reported).
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "learn/city_network.h"
 #include "learn/gnn_network.h"
 
 namespace fleetplay {
@@ -16,6 +21,8 @@ namespace fleetplay {
 class StreetGraph;
 
 struct GnnModelInfo {
+  std::string family = "paper";  // "paper" (pickup.net, move.net) or "city" (city.net)
+  std::string trained_on;        // city: the maps of its training data, "name:hash" comma-separated
   std::string map_name;  // the net's file stem, for messages
   std::string map_hash;  // topology hash (map_hash()), what is checked
   int nodes = 0, agents = 0;
@@ -41,7 +48,9 @@ struct GnnModelInfo {
 
 struct GnnModel {
   GnnModelInfo info;
-  GnnNetwork pickup, move;
+  GnnNetwork pickup, move;  // family "paper"
+  CityNetwork city;         // family "city"
+  bool is_city() const { return info.family == "city"; }
 };
 
 // Stable over runs and machines: FNV-1a over the junction ids and the streets (from, to, id).
@@ -52,7 +61,10 @@ std::string map_name(const StreetGraph& graph);
 void save_gnn_model(const std::string& dir, const GnnModel& model);
 // Throws InputError naming the file for a missing, damaged or inconsistent model.
 GnnModel load_gnn_model(const std::string& dir);
-// Throws InputError naming both maps (or both fleet sizes) when the model does not fit.
+// Throws InputError naming both maps (or both fleet sizes) when a paper-family model does not
+// fit; a city model fits every map and fleet.
 void check_model_fits(const GnnModel& model, const StreetGraph& graph, int agents, const std::string& dir);
+// Whether a city model's training data included this map.
+bool trained_on_map(const GnnModel& model, const StreetGraph& graph);
 
 }  // namespace fleetplay

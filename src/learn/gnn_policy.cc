@@ -19,14 +19,10 @@
 
 namespace fleetplay {
 
-GnnPolicy::GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel> gnn, int agents, int batch)
-    : model_(&model), features_(model.graph(), agents), batch_(std::max(1, batch)) {
-  adjacency_ = std::make_shared<const GcnAdjacency>(gcn_adjacency(model.graph()));
+GnnPolicy::GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel> gnn, int agents, int batch,
+                     const DemandModel* demand, double epoch_s)
+    : model_(&model), features_(model.graph(), agents), batch_(std::max(1, batch)), demand_(demand), epoch_s_(epoch_s) {
   set_model(std::move(gnn));
-  const FeatureShape& s = features_.shape();
-  node_.resize(static_cast<size_t>(batch_) * s.node_values());
-  global_.resize(static_cast<size_t>(batch_) * s.global());
-  logits_.resize(static_cast<size_t>(batch_) * s.nodes);
   rows_.reserve(batch_);
   others_.reserve(batch_);
 }
@@ -35,6 +31,19 @@ void GnnPolicy::set_model(std::shared_ptr<const GnnModel> gnn) {
   check_model_fits(*gnn, model_->graph(), features_.shape().agents,
                    gnn->info.dir.empty() ? "model of " + gnn->info.map_name : gnn->info.dir);
   gnn_ = std::move(gnn);
+  if (gnn_->is_city()) {
+    const int hops = gnn_->city.architecture().hops();
+    if (!demand_) throw std::invalid_argument("a city GNN model needs the planning demand");
+    if (!city_features_ || city_features_->hops() != hops) city_features_.emplace(model_->graph(), *demand_, epoch_s_, hops);
+    return;
+  }
+  if (!adjacency_) {
+    adjacency_ = std::make_shared<const GcnAdjacency>(gcn_adjacency(model_->graph()));
+    const FeatureShape& s = features_.shape();
+    node_.resize(static_cast<size_t>(batch_) * s.node_values());
+    global_.resize(static_cast<size_t>(batch_) * s.global());
+    logits_.resize(static_cast<size_t>(batch_) * s.nodes);
+  }
   pickup_shared_ = std::make_shared<const GcnSharedRows>(gnn_->pickup.shared_rows(*adjacency_));
   move_shared_ = std::make_shared<const GcnSharedRows>(gnn_->move.shared_rows(*adjacency_));
 }
@@ -53,6 +62,26 @@ void GnnPolicy::decide_batch(const State* const* states, int n, Rng& /*rng*/, Co
   }
 }
 
+void GnnPolicy::decide_city(const State& x, Control* out) {
+  const StreetGraph& g = model_->graph();
+  const int m = static_cast<int>(x.agents.size());
+  GreedyPolicy::decide_all(g, x, out);  // mu^(l+1..m)
+  for (int l = 0; l < m; ++l) {
+    const Agent& a = x.agents[l];
+    if (!a.available()) continue;
+    city_features_->compute(x, l, out, city_input_);
+    const float logit = gnn_->city.forward(city_input_, city_input_.can_board, city_scores_, city_ws_);
+    if (city_input_.can_board && logit > 0.0f) {
+      out[l] = Control::pickup();
+      continue;
+    }
+    int best = 0;  // stay first: ties keep it
+    for (int c = 1; c < city_input_.candidates(); ++c)
+      if (city_scores_[c] > city_scores_[best]) best = c;
+    out[l] = best == 0 ? Control::stay() : Control::move(city_input_.junction[city_input_.candidate[best]]);
+  }
+}
+
 void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
   const StreetGraph& g = model_->graph();
   const FeatureShape& s = features_.shape();
@@ -61,8 +90,13 @@ void GnnPolicy::decide_chunk(const State* const* states, int n, Control* out) {
     if (static_cast<int>(states[i]->agents.size()) != m)
       throw std::invalid_argument("the GNN model is for " + std::to_string(m) + " taxis, the state has " +
                                   std::to_string(states[i]->agents.size()));
+    if (gnn_->is_city()) {
+      decide_city(*states[i], out + static_cast<size_t>(i) * m);
+      continue;
+    }
     GreedyPolicy::decide_all(g, *states[i], out + static_cast<size_t>(i) * m);  // mu^(l+1..m)
   }
+  if (gnn_->is_city()) return;
   for (int l = 0; l < m; ++l) {
     // Rows: the states where agent l is free, those where it may board first (one pass: the
     // others are collected behind and appended).
@@ -146,16 +180,18 @@ std::unique_ptr<Policy> make_gnn(const PolicyEnv& env, const std::string& model_
   if (env.agents <= 0) throw InputError("the gnn policy needs the fleet size when it is built");
   const std::string dir = resolve_gnn_model_dir(model_value, env.model->graph(), env.agents, env.demand->name);
   std::shared_ptr<const GnnModel> gnn = shared_gnn_model(dir);
-  auto policy = std::make_unique<GnnPolicy>(*env.model, gnn, env.agents, batch);  // checks the fit
-  // Another epoch length changes what a move and a request rate mean: usable, but said (once).
-  if (std::abs(gnn->info.epoch_s - env.epoch_s) > 1e-9) {
-    static std::mutex mutex;
-    static std::set<std::string> warned;
-    std::lock_guard<std::mutex> lock(mutex);
-    if (warned.insert(dir).second)
-      std::fprintf(stderr, "note: GNN model %s was trained with %g s epochs, this world decides every %g s\n", dir.c_str(),
-                   gnn->info.epoch_s, env.epoch_s);
-  }
+  auto policy = std::make_unique<GnnPolicy>(*env.model, gnn, env.agents, batch, env.demand, env.epoch_s);  // checks the fit
+  // Another epoch length changes what a move and a request rate mean, and a city model may run
+  // on a map it never saw: usable, but said (once).
+  static std::mutex mutex;
+  static std::set<std::string> warned;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (std::abs(gnn->info.epoch_s - env.epoch_s) > 1e-9 && warned.insert(dir).second)
+    std::fprintf(stderr, "note: GNN model %s was trained with %g s epochs, this world decides every %g s\n", dir.c_str(),
+                 gnn->info.epoch_s, env.epoch_s);
+  if (gnn->is_city() && !trained_on_map(*gnn, env.model->graph()) && warned.insert(dir + "\n map").second)
+    std::fprintf(stderr, "note: city GNN model %s was trained on %s, not on this map (%s): running it here\n", dir.c_str(),
+                 gnn->info.trained_on.c_str(), map_name(env.model->graph()).c_str());
   return policy;
 }
 

@@ -10,9 +10,15 @@
 // (rollout with this policy as its base) runs each step of its lookahead as batched inference.
 // The model is shared between clones; each clone has its own buffers (allocation-free once
 // warm). set_model() swaps the (pickup, move) pair, e.g. for Wasserstein switching.
+//
+// A model of the size-independent family (GnnModel::is_city) decides the same way, agent by
+// agent over the same context, from its ego-network input (city_features.h): board when the
+// pickup logit is positive, else the best-scored candidate (stay first: ties keep it).
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "learn/city_features.h"
 #include "learn/gnn_features.h"
 #include "learn/gnn_model.h"
 #include "policy/policy.h"
@@ -23,8 +29,10 @@ class PolicyRegistry;
 
 class GnnPolicy : public Policy {
  public:
-  // Throws InputError when the model does not fit the graph or fleet size.
-  GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel> gnn, int agents, int batch = 32);
+  // Throws InputError when the model does not fit the graph or fleet size. A city model
+  // needs the planning demand (its features read p_rho, p_delta and the rate) and the epoch.
+  GnnPolicy(const PlanningModel& model, std::shared_ptr<const GnnModel> gnn, int agents, int batch = 32,
+            const DemandModel* demand = nullptr, double epoch_s = 60);
   void decide(const State& state, Rng& rng, Controls& out) override;
   void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
   int preferred_batch() const override { return batch_; }
@@ -35,6 +43,7 @@ class GnnPolicy : public Policy {
 
  private:
   void decide_chunk(const State* const* states, int n, Control* out);
+  void decide_city(const State& state, Control* out);
 
   const PlanningModel* model_;
   std::shared_ptr<const GnnModel> gnn_;
@@ -43,6 +52,12 @@ class GnnPolicy : public Policy {
   std::shared_ptr<const GcnSharedRows> pickup_shared_, move_shared_;
   GnnFeatures features_;
   int batch_;
+  const DemandModel* demand_;
+  double epoch_s_;
+  std::optional<CityFeatures> city_features_;  // for a city model
+  CityInput city_input_;
+  CityNetwork::Workspace city_ws_;
+  std::vector<float> city_scores_;
   // Per-call buffers.
   std::vector<float> node_, global_, logits_;
   std::vector<int32_t> rows_, others_;  // state index of each batch row
