@@ -8,11 +8,13 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <map>
 
 #include "config/scenario_config.h"
 #include "policy/core_policies.h"
 #include "scenario/build_scenario.h"
 #include "learn/gnn_policy.h"
+#include "learn/city_training.h"
 #include "learn/gnn_training.h"
 #include "policy/core_policies.h"
 #include "policy/greedy.h"
@@ -56,6 +58,39 @@ void BM_GnnDecisionLargeMap(benchmark::State& bench) {
   gnn_decisions(bench, s);
 }
 BENCHMARK(BM_GnnDecisionLargeMap)->Unit(benchmark::kMillisecond);
+
+// The size-independent family: one decision of every free taxi, same weights on every map
+// (untrained: the time does not depend on the weights).
+void city_decisions(benchmark::State& bench, const Scenario& s) {
+  const DemandModel& d = s.demand("high");
+  const std::vector<State> states = decision_states(s, d, 7);
+  GnnPolicy policy(*s.model, std::make_shared<const GnnModel>(untrained_city_model(*s.graph)), s.taxis, 32, &d, s.epoch_s);
+  time_decisions(bench, policy, states);
+  bench.counters["states"] = static_cast<double>(states.size());
+  bench.counters["taxis"] = s.taxis;
+}
+
+const Scenario* sf_scenario(benchmark::State& bench, const char* config, const char* net) {
+  if (!std::filesystem::exists(std::string(FLEETPLAY_SOURCE_DIR) + "/build/sf/" + net)) {
+    bench.SkipWithError("build/sf/ nets missing: run tools/build_sf_scenarios.sh");
+    return nullptr;
+  }
+  static std::map<std::string, Scenario> loaded;
+  auto it = loaded.find(config);
+  if (it == loaded.end()) it = loaded.emplace(config, bench_scenario(std::string(FLEETPLAY_SOURCE_DIR) + "/configs/" + config)).first;
+  return &it->second;
+}
+
+void BM_CityGnnDecisionDefaultMap(benchmark::State& bench) { city_decisions(bench, default_scenario()); }
+BENCHMARK(BM_CityGnnDecisionDefaultMap)->Unit(benchmark::kMicrosecond);
+void BM_CityGnnDecisionLargeMap(benchmark::State& bench) {
+  if (const Scenario* s = sf_scenario(bench, "sf-mission-large.toml", "mission-large.net.xml")) city_decisions(bench, *s);
+}
+BENCHMARK(BM_CityGnnDecisionLargeMap)->Unit(benchmark::kMillisecond);
+void BM_CityGnnDecisionWholeMap(benchmark::State& bench) {
+  if (const Scenario* s = sf_scenario(bench, "sf-whole.toml", "whole.net.xml")) city_decisions(bench, *s);
+}
+BENCHMARK(BM_CityGnnDecisionWholeMap)->Unit(benchmark::kMillisecond);
 
 // One batched forward of each network, as the lookahead calls them: features of the
 // benchmark states (agent 0 decided, the others on greedy), Arg states per call.

@@ -126,6 +126,53 @@ TEST(Cli, GenDataResumesToTheSameFileAndTrainWritesAUsableModel) {
   EXPECT_NE(r.output.find("trained for 3 taxis"), std::string::npos) << r.output;
 }
 
+// The size-independent family (issue 35) from the command line, as a tiny DAgger round: data
+// of two maps and fleets (the default grid with 3 taxis, a 3x3 grid with 2) in one training
+// set, the states that network meets labelled, a second round resumed from its weights, and
+// the model run on a fleet size and a map of its own and on others (allowed, and said).
+TEST(Cli, ACityModelTrainsOnTwoMapsInADaggerRoundAndRunsOnAnyFleet) {
+  const std::string dir = testing::temp_dir("cli_city");
+  testing::write_file(dir + "/grid3.net.xml", testing::grid3_net_xml());
+  testing::write_file(dir + "/grid3.toml",
+                      "[scenario]\nname = \"grid3\"\nnet = \"grid3.net.xml\"\ntaxis = 2\nhorizon = 20\n"
+                      "[demand]\nmax_per_epoch = 3\n[demand.requests_per_hour]\nhigh = 20\n");
+  const std::string gen = bin() + " gen-data --demand high --param rollout.samples=20 --param rollout.lookahead=4 --states 30 --out ";
+  auto r = run_command(gen + dir + "/a.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(gen + dir + "/grid3.txt --config " + dir + "/grid3.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(bin() + " train --family city --hidden 8 --head 8 --epochs 2 --data " + dir + "/a.txt --map-data " + dir +
+                  "/grid3.toml=" + dir + "/grid3.txt --out " + dir + "/m1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const GnnModel m1 = load_gnn_model(dir + "/m1");
+  ASSERT_TRUE(m1.is_city());
+  EXPECT_NE(m1.info.trained_on.find("downtown:"), std::string::npos) << m1.info.trained_on;
+  EXPECT_NE(m1.info.trained_on.find("grid3:"), std::string::npos) << m1.info.trained_on;
+  r = run_command(gen + dir + "/visited.txt --visit gnn --param gnn.model=" + dir + "/m1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(bin() + " train --family city --resume " + dir + "/m1 --epochs 2 --data " + dir + "/a.txt " + dir +
+                  "/visited.txt --out " + dir + "/m2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming from"), std::string::npos) << r.output;
+  EXPECT_EQ(load_gnn_model(dir + "/m2").city.architecture().hidden, 8);
+  // Another fleet size on its map, and a map it never saw.
+  r = run_command(bin() + " run --world model --taxis 5 --horizon 10 --policy gnn --param gnn.model=" + dir + "/m2");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("not on this map"), std::string::npos) << r.output;
+  r = run_command(bin() + " train --family city --epochs 1 --config " + dir + "/grid3.toml --data " + dir + "/grid3.txt --out " +
+                  dir + "/m3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(bin() + " eval --world model --policies gnn,online-play --demands high --episodes 1 --param gnn.model=" + dir +
+                  "/m3 --param online-play.model=" + dir + "/m3 --param online-play.samples=10 --out " + dir + "/eval");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("trained on grid3:"), std::string::npos) << r.output;
+  // The paper's options are not the city family's, and the other way round.
+  r = run_command(bin() + " train --resume " + dir + "/m1 --data " + dir + "/a.txt --out " + dir + "/m4");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = run_command(bin() + " train --family city --resume " + dir + "/eval --data " + dir + "/a.txt --out " + dir + "/m4");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
 // Every fleetplay command the README shows (outside shell loops) still parses: no renamed or
 // removed option, no value out of range (FLEETPLAY_PARSE_ONLY stops each after the parse);
 // run and eval also pass their checks (FLEETPLAY_CHECK_ONLY).

@@ -1,5 +1,6 @@
 // `fleetplay train`: the pickup and move networks from gen-data files (Sec. IV-D), written as
 // a model directory (model.toml, pickup.net, move.net) with the learning curves beside it.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -74,14 +75,21 @@ void write_curves(const std::string& dir, const std::vector<EpochStats>& curve) 
   out.close();
   const std::string gp = dir + "/learning_curves.gp";
   std::ofstream g(gp);
+  std::vector<std::string> names;  // pickup and move, or city
+  for (const EpochStats& e : curve)
+    if (std::find(names.begin(), names.end(), e.network) == names.end()) names.push_back(e.network);
+  auto plot = [&](int column) {
+    std::string p = "plot ";
+    for (size_t k = 0; k < names.size(); ++k)
+      p += std::string(k ? ", ''" : "'" + csv + "'") + " using (strcol(1) eq '" + names[k] + "' ? $2 : 1/0):" +
+           std::to_string(column) + " every ::1 with lines lw 2 title '" + names[k] + "'";
+    return p + "\n";
+  };
   g << "set terminal pngcairo size 1000,400 font ',10'\nset output '" << dir << "/learning_curves.png'\n"
     << "set datafile separator ','\nset multiplot layout 1,2\n"
-    << "set title 'validation loss'\nset xlabel 'epoch'\nset key top right\n"
-    << "plot '" << csv << "' using (strcol(1) eq 'pickup' ? $2 : 1/0):4 every ::1 with lines lw 2 title 'pickup', "
-    << "'' using (strcol(1) eq 'move' ? $2 : 1/0):4 every ::1 with lines lw 2 title 'move'\n"
-    << "set title 'validation accuracy'\nset yrange [0:1]\nset key bottom right\n"
-    << "plot '" << csv << "' using (strcol(1) eq 'pickup' ? $2 : 1/0):6 every ::1 with lines lw 2 title 'pickup', "
-    << "'' using (strcol(1) eq 'move' ? $2 : 1/0):6 every ::1 with lines lw 2 title 'move'\nunset multiplot\n";
+    << "set title 'validation loss'\nset xlabel 'epoch'\nset key top right\n" << plot(4)
+    << "set title 'validation accuracy" << (names.size() == 1 ? " (move head)" : "") << "'\nset yrange [0:1]\nset key bottom right\n"
+    << plot(6) << "unset multiplot\n";
   g.close();
   const SubprocessResult r = run_subprocess({"gnuplot", gp});
   if (!r.started || r.exit_code != 0)

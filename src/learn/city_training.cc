@@ -250,6 +250,20 @@ CityTrainResult train_city(const std::vector<CitySample>& samples, const CityTra
   return result;
 }
 
+GnnModel untrained_city_model(const StreetGraph& graph, const CityArchitecture& arch) {
+  torch::manual_seed(1);
+  GnnModel m;
+  m.info.family = "city";
+  m.info.map_name = map_name(graph);
+  m.info.map_hash = map_hash(graph);
+  m.info.trained_on = m.info.map_name + ":" + m.info.map_hash;
+  m.info.nodes = graph.num_nodes();
+  m.info.agents = 1;
+  m.info.feature_layout = kCityFeatureLayoutVersion;
+  m.city = CityNet(arch)->export_weights();
+  return m;
+}
+
 std::vector<std::vector<float>> torch_city_forward(const CityNetwork& net, const std::vector<CitySample>& samples) {
   CityNet model(net.architecture());
   model->import_weights(net);

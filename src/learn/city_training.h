@@ -9,6 +9,7 @@
 
 #include "learn/city_network.h"
 #include "learn/city_samples.h"
+#include "learn/gnn_model.h"
 #include "learn/gnn_training.h"
 
 namespace fleetplay {
@@ -36,6 +37,9 @@ struct CityTrainResult {
 // Keeps the weights of the epoch with the lowest validation loss; `progress` after every epoch.
 CityTrainResult train_city(const std::vector<CitySample>& samples, const CityTrainOptions& options,
                            const std::function<void(const EpochStats&)>& progress = {});
+
+// A city model with libtorch's initial weights (benchmarks, tests), its info naming `graph`.
+GnnModel untrained_city_model(const StreetGraph& graph, const CityArchitecture& arch = {});
 
 // The libtorch forward of `net` on `samples` (the agreement test): per sample its candidates'
 // move scores, then the pickup logit.
