@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/Core>
+
 #include "util/input_error.h"
 
 namespace fleetplay {
@@ -19,20 +21,6 @@ DenseLayer dense(int in, int out, bool bias) {
   l.weight.assign(static_cast<size_t>(in) * out, 0.0f);
   if (bias) l.bias.assign(out, 0.0f);
   return l;
-}
-
-// y (+)= W x (+ b).
-void affine(const DenseLayer& l, const float* x, float* y, bool accumulate) {
-  for (int o = 0; o < l.out; ++o) {
-    const float* w = l.weight.data() + static_cast<size_t>(o) * l.in;
-    float sum = l.bias.empty() ? 0.0f : l.bias[o];
-    for (int i = 0; i < l.in; ++i) sum += w[i] * x[i];
-    y[o] = accumulate ? y[o] + sum : sum;
-  }
-}
-
-void relu(float* v, int n) {
-  for (int i = 0; i < n; ++i) v[i] = std::max(0.0f, v[i]);
 }
 
 }  // namespace
@@ -62,65 +50,71 @@ int64_t CityNetwork::parameter_count() const {
   return n;
 }
 
+namespace {
+
+using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using ConstMap = Eigen::Map<const Matrix>;
+using Map = Eigen::Map<Matrix>;
+using RowVec = Eigen::Matrix<float, 1, Eigen::Dynamic>;
+
+ConstMap weights(const DenseLayer& l) { return ConstMap(l.weight.data(), l.out, l.in); }
+Eigen::Map<const RowVec> bias(const DenseLayer& l) { return Eigen::Map<const RowVec>(l.bias.data(), l.out); }
+
+}  // namespace
+
 float CityNetwork::forward(const CityInput& in, bool pickup, std::vector<float>& scores, Workspace& ws) const {
-  const int H = arch_.hidden, C = arch_.channels, L = arch_.layers;
+  const int H = arch_.hidden, C = arch_.channels, L = arch_.layers, cc = arch_.candidate_channels;
   if (static_cast<int>(in.level_end.size()) < L + 2)
     throw std::invalid_argument("city network: the ego network is " + std::to_string(in.level_end.size() - 1) +
                                 " hops deep, the network needs " + std::to_string(L + 1));
-  // Layer k reads the junctions within L + 1 - k hops (k = 0: the encoder).
+  // Layer k reads the junctions within L + 1 - k hops (k = 0: the encoder): a prefix of rows.
   const int encoded = in.level_end[L + 1];
   ws.h.resize(static_cast<size_t>(encoded) * H);
   ws.next.resize(ws.h.size());
-  ws.agg.resize(H);
-  for (int v = 0; v < encoded; ++v) {
-    affine(encoder(), in.x.data() + static_cast<size_t>(v) * C, ws.h.data() + static_cast<size_t>(v) * H, false);
-    relu(ws.h.data() + static_cast<size_t>(v) * H, H);
-  }
+  ws.agg.resize(ws.h.size());
+  const ConstMap x(in.x.data(), encoded, C);
+  Map h(ws.h.data(), encoded, H);
+  h.noalias() = x * weights(encoder()).transpose();
+  h = (h.rowwise() + bias(encoder())).cwiseMax(0.0f);
   for (int k = 0; k < L; ++k) {
     const int rows = in.level_end[L - k];
+    Map agg(ws.agg.data(), rows, H), next(ws.next.data(), rows, H);
     for (int v = 0; v < rows; ++v) {
-      std::fill(ws.agg.begin(), ws.agg.end(), 0.0f);
+      agg.row(v).setZero();
+      for (int e = in.nb_offset[v]; e < in.nb_offset[v + 1]; ++e) agg.row(v) += h.row(in.nb[e]);
       const int deg = in.nb_offset[v + 1] - in.nb_offset[v];
-      for (int e = in.nb_offset[v]; e < in.nb_offset[v + 1]; ++e) {
-        const float* hu = ws.h.data() + static_cast<size_t>(in.nb[e]) * H;
-        for (int i = 0; i < H; ++i) ws.agg[i] += hu[i];
-      }
-      if (deg > 0)
-        for (int i = 0; i < H; ++i) ws.agg[i] /= static_cast<float>(deg);
-      const float* hv = ws.h.data() + static_cast<size_t>(v) * H;
-      float* out = ws.next.data() + static_cast<size_t>(v) * H;
-      affine(self(k), hv, out, false);
-      affine(neighbours(k), ws.agg.data(), out, true);
-      for (int i = 0; i < H; ++i) out[i] = hv[i] + std::max(0.0f, out[i]);
+      if (deg > 0) agg.row(v) /= static_cast<float>(deg);
     }
-    std::copy(ws.next.begin(), ws.next.begin() + static_cast<ptrdiff_t>(rows) * H, ws.h.begin());
+    next.noalias() = h.topRows(rows) * weights(self(k)).transpose();
+    next.noalias() += agg * weights(neighbours(k)).transpose();
+    h.topRows(rows) += (next.rowwise() + bias(self(k))).cwiseMax(0.0f);
   }
-  const float* hs = ws.h.data();
-  const float* xs = in.x.data();
-  const int cc = arch_.candidate_channels;
-  ws.z.resize(std::max(arch_.move_input(), arch_.pickup_input()));
-  ws.y.resize(arch_.head);
-  scores.resize(in.candidates());
-  for (int c = 0; c < in.candidates(); ++c) {
+  // The move head over every candidate at once: [h_c, h_s, x_c - x_s, candidate features].
+  const int K = in.candidates(), Z = arch_.move_input();
+  ws.z.resize(static_cast<size_t>(std::max(K, 1)) * std::max(Z, arch_.pickup_input()));
+  ws.y.resize(static_cast<size_t>(std::max(K, 1)) * arch_.head);
+  Map z(ws.z.data(), K, Z);
+  for (int c = 0; c < K; ++c) {
     const int v = in.candidate[c];
-    const float* xv = in.x.data() + static_cast<size_t>(v) * C;
-    std::copy(ws.h.data() + static_cast<size_t>(v) * H, ws.h.data() + static_cast<size_t>(v + 1) * H, ws.z.begin());
-    std::copy(hs, hs + H, ws.z.begin() + H);
-    for (int i = 0; i < C; ++i) ws.z[2 * H + i] = xv[i] - xs[i];
-    std::copy(in.candidate_x.begin() + static_cast<ptrdiff_t>(c) * cc, in.candidate_x.begin() + static_cast<ptrdiff_t>(c + 1) * cc,
-              ws.z.begin() + 2 * H + C);
-    affine(head(0), ws.z.data(), ws.y.data(), false);
-    relu(ws.y.data(), arch_.head);
-    affine(head(1), ws.y.data(), &scores[c], false);
+    z.row(c).segment(0, H) = h.row(v);
+    z.row(c).segment(H, H) = h.row(0);
+    z.row(c).segment(2 * H, C) = x.row(v) - x.row(0);
+    for (int i = 0; i < cc; ++i) z(c, 2 * H + C + i) = in.candidate_x[static_cast<size_t>(c) * cc + i];
   }
+  Map y(ws.y.data(), K, arch_.head);
+  y.noalias() = z * weights(head(0)).transpose();
+  y = (y.rowwise() + bias(head(0))).cwiseMax(0.0f);
+  scores.resize(K);
+  Eigen::Map<Eigen::VectorXf>(scores.data(), K).noalias() = y * Eigen::Map<const Eigen::VectorXf>(head(1).weight.data(), arch_.head);
+  for (float& s : scores) s += head(1).bias[0];
   if (!pickup) return 0.0f;
-  std::copy(hs, hs + H, ws.z.begin());
-  std::copy(xs, xs + C, ws.z.begin() + H);
-  affine(head(2), ws.z.data(), ws.y.data(), false);
-  relu(ws.y.data(), arch_.head);
-  float logit = 0;
-  affine(head(3), ws.y.data(), &logit, false);
-  return logit;
+  Map zp(ws.z.data(), 1, arch_.pickup_input());
+  zp.row(0).segment(0, H) = h.row(0);
+  zp.row(0).segment(H, C) = x.row(0);
+  Map yp(ws.y.data(), 1, arch_.head);
+  yp.noalias() = zp * weights(head(2)).transpose();
+  yp = (yp.rowwise() + bias(head(2))).cwiseMax(0.0f);
+  return yp.row(0).dot(Eigen::Map<const RowVec>(head(3).weight.data(), arch_.head)) + head(3).bias[0];
 }
 
 void CityNetwork::write(std::ostream& out) const {
