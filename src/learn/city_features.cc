@@ -25,6 +25,8 @@ CityFeatures::CityFeatures(const StreetGraph& g, const DemandModel& demand, doub
   for (int v = 0; v < n; ++v) {
     pickups_h_[v] = static_cast<float>(per_hour * (v < demand.pickup.size() ? demand.pickup.probability(v) : 0.0));
     dropoffs_h_[v] = static_cast<float>(per_hour * (v < demand.dropoff.size() ? demand.dropoff.probability(v) : 0.0));
+    log_pickups_h_.push_back(std::log1p(pickups_h_[v]));
+    log_dropoffs_h_.push_back(std::log1p(dropoffs_h_[v]));
   }
   for (int s = 0; s < 3; ++s) {
     // Up to where the decay is below 1e-4 (it is 0 beyond).
@@ -207,8 +209,8 @@ void CityFeatures::compute(const State& x, int l, const Control* context, CityIn
     f[5] = static_cast<float>(free_here);
     f[6] = static_cast<float>(heading);
     f[7] = busy_here;
-    f[8] = static_cast<float>(std::log1p(pickups_h_[v]));
-    f[9] = static_cast<float>(std::log1p(dropoffs_h_[v]));
+    f[8] = log_pickups_h_[v];
+    f[9] = log_dropoffs_h_[v];
     f[10] = near3;
     f[11] = near10;
     f[12] = free3;

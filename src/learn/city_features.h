@@ -68,6 +68,7 @@ class CityFeatures {
   int hops_;
   double epoch_min_;
   std::vector<float> pickups_h_, dropoffs_h_;  // per junction, per hour
+  std::vector<float> log_pickups_h_, log_dropoffs_h_;  // features 8, 9
   std::vector<float> demand_near_[2];          // features 14, 15 (static per map and demand)
   std::vector<float> decay_[3];                // sigma 3, 10, 5 minutes
   std::vector<int32_t> und_offset_, und_;      // streets taken both ways (CSR)
