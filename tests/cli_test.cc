@@ -166,6 +166,17 @@ TEST(Cli, ACityModelTrainsOnTwoMapsInADaggerRoundAndRunsOnAnyFleet) {
                   "/m3 --param online-play.model=" + dir + "/m3 --param online-play.samples=10 --out " + dir + "/eval");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("trained on grid3:"), std::string::npos) << r.output;
+  // Labels of another expert (rollout-ce over auction-cover): the city family learns from them,
+  // the paper's networks (which see the later taxis' greedy controls) refuse them.
+  r = run_command(bin() + " gen-data --demand high --states 10 --labeller rollout-ce --param rollout-ce.base=auction-cover "
+                  "--param rollout-ce.samples=10 --out " + dir + "/cover.txt");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(testing::read_file(dir + "/cover.txt").find("base=auction-cover"), std::string::npos);
+  r = run_command(bin() + " train --family city --epochs 1 --data " + dir + "/cover.txt --out " + dir + "/m5");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = run_command(bin() + " train --epochs 1 --data " + dir + "/cover.txt --out " + dir + "/m6");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("rollout over greedy only"), std::string::npos) << r.output;
   // The paper's options are not the city family's, and the other way round.
   r = run_command(bin() + " train --resume " + dir + "/m1 --data " + dir + "/a.txt --out " + dir + "/m4");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -143,12 +143,10 @@ int gen_data(const GenDataOptions& o) {
       if (k.key == key) return true;
     return false;
   };
-  // The GNN's features show the later agents greedy's controls: a labeller rolls out over
-  // greedy, or over a trained network (online play: approximate policy iteration).
-  if (declares("base") && env.params.text(o.labeller + ".base") != "greedy")
-    throw InputError("gen-data labels with rollout over the greedy base policy (the GNN's features give the later agents "
-                     "greedy controls); " + o.labeller + ".base=" + env.params.text(o.labeller + ".base") +
-                     " is not supported");
+  // The paper's features show the later agents greedy's controls, so its networks train only on
+  // labels of rollout over greedy (or over a trained network); the city family learns from any
+  // expert (rollout-ce over auction-cover on large maps). The header names the base; `train`
+  // checks it.
   std::string model_dir;
   if (declares("model")) {
     model_dir = resolve_gnn_model_dir(env.params.text(o.labeller + ".model"), *scenario.graph, scenario.taxis, demand.name);

@@ -229,6 +229,13 @@ int train(TrainCommandOptions o) {
   for (size_t i = 0; i < o.data.size(); ++i) {
     TrainingData d = read_training_data(o.data[i]);
     check_training_header(d.header, expected, o.data[i], false);
+    const size_t base = d.header.labeller.find(" base=");
+    const std::string labeller_base =
+        base == std::string::npos ? "greedy" : d.header.labeller.substr(base + 6, d.header.labeller.find(' ', base + 6) - base - 6);
+    if (labeller_base != "greedy")
+      throw InputError(o.data[i] + ": labelled by " + d.header.labeller +
+                       "; the paper's networks see the later taxis' greedy controls and train on rollout over greedy only "
+                       "(--family city learns from any expert)");
     if (i == 0) first = d.header, demand_name = d.header.demand_name;
     if (d.header.demand_name != demand_name) demand_name = "mixed";
     files += (i ? " " : "") + o.data[i];
