@@ -166,9 +166,10 @@ int train_city_family(const TrainCommandOptions& o, const ScenarioConfig& config
       model.info.eta = demand.eta.probabilities();
       model.info.eta_epoch_s = demand.epoch_s;
       model.info.requests_per_hour = demand.requests_per_hour();
-    } else if (d.header.demand_name != demand_name) {
-      demand_name = "mixed";
     }
+    // The demands (hours) of every file, in order: the model says what it was trained on.
+    if (("," + demand_name + ",").find("," + d.header.demand_name + ",") == std::string::npos)
+      demand_name += "," + d.header.demand_name;
   }
   if (samples.empty()) throw InputError("the training data holds no labelled state");
   std::printf("%d states -> %zu samples; %s; %d epochs, batch %d\n", states, samples.size(), t.arch.describe().c_str(),
