@@ -77,7 +77,8 @@ void save_gnn_model(const std::string& dir, const GnnModel& model) {
   const GnnModelInfo& i = model.info;
   std::ostringstream t;
   t << std::setprecision(17);
-  t << "# A fleetplay GNN policy model: networks pickup.net and move.net beside this file.\n";
+  t << (model.is_city() ? "# A fleetplay GNN policy model of the size-independent family: network city.net beside this file.\n"
+                        : "# A fleetplay GNN policy model: networks pickup.net and move.net beside this file.\n");
   t << "format = 1\n";
   if (model.is_city()) t << "family = \"city\"\ntrained_on = " << quoted(i.trained_on) << "\n";
   t << "map_name = " << quoted(i.map_name) << "\nmap_hash = " << quoted(i.map_hash) << "\n";
