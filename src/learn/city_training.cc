@@ -186,8 +186,7 @@ CityTrainResult train_city(const std::vector<CitySample>& samples, const CityTra
   // The split by labelled state, so the agents of one state never sit on both sides.
   std::vector<int64_t> train, validation;
   for (int64_t i = 0; i < static_cast<int64_t>(samples.size()); ++i) {
-    uint64_t x = mix_seed(o.seed, static_cast<uint64_t>(samples[i].state), 0x76616cull);
-    (splitmix64(x) % 1000000 < static_cast<uint64_t>(o.validation * 1e6) ? validation : train).push_back(i);
+    (held_out_for_validation(o.seed, samples[i].state, o.validation) ? validation : train).push_back(i);
   }
   if (validation.empty()) validation = train;
   result.train = static_cast<int64_t>(train.size());
@@ -202,7 +201,7 @@ CityTrainResult train_city(const std::vector<CitySample>& samples, const CityTra
     model->train();
     for (size_t i = train.size(); i > 1; --i) std::swap(train[i - 1], train[shuffle.below(static_cast<uint32_t>(i))]);
     double train_loss = 0;
-    int64_t labels = 0, correct = 0;
+    int64_t labels = 0, train_moves = 0, train_moves_correct = 0;
     for (size_t b = 0; b < train.size(); b += o.batch) {
       const int64_t count = std::min<int64_t>(o.batch, static_cast<int64_t>(train.size() - b));
       Losses l = losses(model, make_batch(samples, train.data() + b, count));
@@ -213,7 +212,7 @@ CityTrainResult train_city(const std::vector<CitySample>& samples, const CityTra
       adam.step();
       train_loss += l.loss.item<double>();
       labels += n;
-      correct += l.move_correct;
+      train_moves += l.move_labels, train_moves_correct += l.move_correct;
     }
     model->eval();
     double val_loss = 0;
@@ -233,11 +232,10 @@ CityTrainResult train_city(const std::vector<CitySample>& samples, const CityTra
     e.network = "city";
     e.epoch = epoch;
     e.train_loss = labels ? train_loss / labels : 0;
-    e.train_accuracy = 0;
+    e.train_accuracy = train_moves ? static_cast<double>(train_moves_correct) / train_moves : 0;
     e.validation_loss = val_labels ? val_loss / val_labels : 0;
     e.validation_accuracy = move_labels ? static_cast<double>(move_correct) / move_labels : 0;
     e.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    (void)correct;
     result.curve.push_back(e);
     if (progress) progress(e);
     if (e.validation_loss < best) {

@@ -112,8 +112,7 @@ struct Split {
 Split split_by_state(const SampleSet& set, double share, uint64_t seed) {
   std::vector<int64_t> train, validation;
   for (int64_t i = 0; i < set.count(); ++i) {
-    uint64_t x = mix_seed(seed, static_cast<uint64_t>(set.state[i]), 0x76616cull);
-    (splitmix64(x) % 1000000 < static_cast<uint64_t>(share * 1e6) ? validation : train).push_back(i);
+    (held_out_for_validation(seed, set.state[i], share) ? validation : train).push_back(i);
   }
   if (validation.empty()) validation = train;  // tiny sets: measure on what was seen
   return {torch::tensor(train, torch::kInt64), torch::tensor(validation, torch::kInt64)};
@@ -224,6 +223,11 @@ GnnArchitecture architecture(const FeatureShape& s, const std::vector<int>& gcn,
 }
 
 }  // namespace
+
+bool held_out_for_validation(uint64_t seed, int64_t state, double share) {
+  uint64_t x = mix_seed(seed, static_cast<uint64_t>(state), 0x76616cull);
+  return splitmix64(x) % 1000000 < static_cast<uint64_t>(share * 1e6);
+}
 
 GnnTrainResult train_gnn(const GnnSamples& samples, const GcnAdjacency& adjacency, const GnnTrainOptions& o,
                          const std::function<void(const EpochStats&)>& progress) {

@@ -43,6 +43,10 @@ struct GnnTrainResult {
   std::vector<EpochStats> curve;
 };
 
+// Whether labelled state `state` is held out for validation: by state, so the agents of one
+// state never sit on both sides; the same rule for both families.
+bool held_out_for_validation(uint64_t seed, int64_t state, double share);
+
 // Trains both networks; each keeps the weights of its epoch with the lowest validation loss.
 // `progress` is called after every epoch.
 GnnTrainResult train_gnn(const GnnSamples& samples, const GcnAdjacency& adjacency, const GnnTrainOptions& options,
