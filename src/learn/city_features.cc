@@ -158,6 +158,17 @@ void CityFeatures::compute(const State& x, int l, const Control* context, CityIn
       }
     if (first) queue_.push_back(p);
   }
+  // Features 5 and 6 by one pass over the agents (the ego network's junctions are marked).
+  free_here_.assign(nodes, 0);
+  heading_.assign(nodes, 0);
+  for (int j = 0; j < m; ++j) {
+    if (j == l || !x.agents[j].available()) continue;
+    const Control& c = context[j];
+    const int32_t here = local_[x.agents[j].node];
+    if (here >= 0) ++free_here_[here];
+    const int32_t to = c.type == ControlType::kMove ? local_[c.target] : c.type == ControlType::kPickup ? here : -1;
+    if (to >= 0) ++heading_[to];
+  }
   const float whole[3] = {static_cast<float>(std::log1p(waiting_.size())),
                           static_cast<float>(std::log1p(free_at_.size() + 1)),
                           static_cast<float>(std::log1p(queue_.size()))};
@@ -188,26 +199,19 @@ void CityFeatures::compute(const State& x, int l, const Control* context, CityIn
     for (const int32_t p : queue_) nearest_mine = std::min(nearest_mine, row[p]);
     f[3] = static_cast<float>(std::log1p(here));
     f[4] = here ? static_cast<float>(age_here / here) : 0.0f;
-    int free_here = 0, heading = 0;
     float free3 = 0, free10 = 0;
-    for (size_t k = 0; k < free_at_.size(); ++k) {
-      free_here += free_at_[k] == v;
-      const int32_t d = g.distance(free_to_[k], v);
+    for (const int32_t to : free_to_) {
+      const int32_t d = g.distance(to, v);
       free3 += decay(d, kSigma3);
       free10 += decay(d, kSigma10);
-    }
-    for (int j = 0; j < m; ++j) {
-      if (j == l || !x.agents[j].available()) continue;
-      const Control& c = context[j];
-      heading += (c.type == ControlType::kMove && c.target == v) || (c.type == ControlType::kPickup && x.agents[j].node == v);
     }
     float busy_here = 0, busy_near = 0;
     for (size_t k = 0; k < busy_at_.size(); ++k) {
       if (busy_at_[k] == v) busy_here += decay(busy_epochs_[k], kSigma5);
       busy_near += decay(busy_epochs_[k] + g.distance(busy_at_[k], v), kSigma10);
     }
-    f[5] = static_cast<float>(free_here);
-    f[6] = static_cast<float>(heading);
+    f[5] = static_cast<float>(free_here_[i]);
+    f[6] = static_cast<float>(heading_[i]);
     f[7] = busy_here;
     f[8] = log_pickups_h_[v];
     f[9] = log_dropoffs_h_[v];

@@ -75,6 +75,7 @@ class CityFeatures {
   // Scratch.
   std::vector<int32_t> local_, queue_, waiting_, busy_at_, busy_epochs_, free_at_, free_to_;
   std::vector<uint8_t> claimed_;
+  std::vector<int32_t> free_here_, heading_;  // features 5, 6 per local node
 };
 
 }  // namespace fleetplay
