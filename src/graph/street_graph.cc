@@ -130,6 +130,7 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
       nodes_.push_back(std::move(nodes[v]));
     }
   }
+  n_ = nodes_.size();
   report_.dropped_nodes = touched_total - static_cast<int>(nodes_.size());
   for (auto* v : {&turn_.street_from, &turn_.street_to})
     for (int32_t& j : *v) j = new_index[j];
@@ -185,10 +186,9 @@ void StreetGraph::build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edg
   nearest_ = NearestNodeIndex(nodes_);
 }
 
-int32_t StreetGraph::next_hop_after(int e, int i, int j) const {
+int32_t StreetGraph::next_hop_after_turns(int e, int i, int j) const {
   if (i == j) return -1;
   const int32_t hop = next_hop(i, j);
-  if (turn_.after.empty()) return hop;
   int best = -1;
   int64_t best_d = 0;
   for (int k = 0; k < adj_offset_[i + 1] - adj_offset_[i]; ++k) {

@@ -127,10 +127,10 @@ class StreetGraph {
   const std::vector<int32_t>& parking_edges() const { return parking_; }
 
   // Shortest travel time from i to j in epochs (kUnreachable never occurs after restriction).
-  int32_t distance(int i, int j) const { return dist_[static_cast<size_t>(i) * nodes_.size() + j]; }
+  int32_t distance(int i, int j) const { return dist_[static_cast<size_t>(i) * n_ + j]; }
   // First node after i on a shortest path to j (j itself when adjacent, i when i == j).
-  int32_t next_hop(int i, int j) const { return next_[static_cast<size_t>(i) * nodes_.size() + j]; }
-  const int32_t* distance_row(int i) const { return dist_.data() + static_cast<size_t>(i) * nodes_.size(); }
+  int32_t next_hop(int i, int j) const { return next_[static_cast<size_t>(i) * n_ + j]; }
+  const int32_t* distance_row(int i) const { return dist_.data() + static_cast<size_t>(i) * n_; }
 
   // Whether distances follow the net's turns (GraphOptions::turns and the net had them).
   bool turn_aware() const { return turn_.graph != nullptr; }
@@ -147,13 +147,17 @@ class StreetGraph {
   // The first node toward j from i for a vehicle that came to i by street e: next_hop(i, j)
   // where may_take allows it, else the allowed neighbour v of least epochs(i, v) +
   // distance(v, j) (the lower index on ties); -1 if none is (or i == j).
-  int32_t next_hop_after(int e, int i, int j) const;
+  // Inline for graphs without turns: every greedy move of the lookahead asks.
+  int32_t next_hop_after(int e, int i, int j) const {
+    if (turn_.after.empty()) return i == j ? -1 : next_hop(i, j);
+    return next_hop_after_turns(e, i, j);
+  }
   // Planned seconds from i to j before rounding to epochs: with turns the permitted way from
   // i's parking edge, else the sum of the path's street times.
-  double travel_s(int i, int j) const { return seconds_[static_cast<size_t>(i) * nodes_.size() + j]; }
+  double travel_s(int i, int j) const { return seconds_[static_cast<size_t>(i) * n_ + j]; }
   // With turns, whether a permitted way leads from i's parking edge into j (else distance and
   // travel_s are the street graph's: GraphReport::pairs_without_turn_route).
-  bool turn_routed(int i, int j) const { return turn_.graph && turn_.routed[static_cast<size_t>(i) * nodes_.size() + j]; }
+  bool turn_routed(int i, int j) const { return turn_.graph && turn_.routed[static_cast<size_t>(i) * n_ + j]; }
 
   // New travel times (epochs >= 1, one per edge); shortest paths are recomputed. Returns
   // whether anything changed. For graphs without turns.
@@ -173,6 +177,7 @@ class StreetGraph {
   int nearest_node(double x, double y, double* distance_m = nullptr) const;
 
  private:
+  int32_t next_hop_after_turns(int e, int i, int j) const;
   void build(std::vector<GraphNode> nodes, std::vector<GraphEdge> edges, const std::string& name);
   void choose_parking_edges();
   void compute_shortest_paths();
@@ -184,6 +189,7 @@ class StreetGraph {
   NetLocation location_;
   std::string source_;
   std::vector<GraphNode> nodes_;
+  size_t n_ = 0;  // nodes_.size(), the tables' row stride: kept, not divided out per lookup
   std::vector<GraphEdge> edges_;
   std::vector<int32_t> adj_offset_, adj_target_, adj_edge_;
   std::vector<int32_t> dist_, next_;

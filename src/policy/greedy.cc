@@ -2,36 +2,47 @@
 
 namespace fleetplay {
 
-Control GreedyPolicy::control_for(const StreetGraph& g, const State& state, int l, int boarded_here) {
+namespace {
+
+// How many requests at agent l's node the agents before it board (their controls in earlier).
+int boarded_before(const State& state, int l, const Control* earlier) {
+  int boarded = 0;
+  for (int j = 0; j < l; ++j)
+    if (earlier[j].type == ControlType::kPickup && state.agents[j].node == state.agents[l].node) ++boarded;
+  return boarded;
+}
+
+}  // namespace
+
+Control GreedyPolicy::control_for(const StreetGraph& g, const State& state, int l, const Control* earlier) {
   const Agent& a = state.agents[l];
   if (!a.available()) return Control::stay();
   const int32_t* dist = g.distance_row(a.node);
+  const Request* requests = state.outstanding.data();
+  const size_t n = state.outstanding.size();
+  // One pass, without early exit: the requests waiting here are counted, the nearest other
+  // one kept. Keys are distance - 1 unsigned, so the 0 of a request here never wins and one
+  // compare tests 0 < d < best_d; strict: the older request wins ties.
   int best = -1;
-  int32_t best_d = StreetGraph::kUnreachable;
+  uint32_t best_key = static_cast<uint32_t>(StreetGraph::kUnreachable) - 1u;
   int at_node = 0;
-  for (size_t i = 0; i < state.outstanding.size(); ++i) {
-    const int32_t p = state.outstanding[i].pickup;
-    if (p == a.node && at_node++ >= boarded_here) return Control::pickup();
-    const int32_t d = dist[p];
-    if (d > 0 && d < best_d) {  // strict: the older request wins ties
-      best_d = d;
+  for (size_t i = 0; i < n; ++i) {
+    const int32_t p = requests[i].pickup;
+    at_node += p == a.node;
+    const uint32_t key = static_cast<uint32_t>(dist[p]) - 1u;
+    if (key < best_key) {
+      best_key = key;
       best = static_cast<int>(i);
     }
   }
+  if (at_node > 0 && at_node > boarded_before(state, l, earlier)) return Control::pickup();
   if (best < 0) return Control::stay();
-  return move_toward(g, a, state.outstanding[best].pickup);
+  return move_toward(g, a, requests[best].pickup);
 }
 
 void GreedyPolicy::decide_all(const StreetGraph& g, const State& state, Control* out) {
   const int m = static_cast<int>(state.agents.size());
-  for (int l = 0; l < m; ++l) {
-    int boarded_here = 0;
-    if (state.agents[l].available())
-      for (int j = 0; j < l; ++j)
-        if (out[j].type == ControlType::kPickup && state.agents[j].node == state.agents[l].node)
-          ++boarded_here;
-    out[l] = control_for(g, state, l, boarded_here);
-  }
+  for (int l = 0; l < m; ++l) out[l] = control_for(g, state, l, out);
 }
 
 void GreedyPolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {

@@ -16,9 +16,9 @@ class GreedyPolicy : public Policy {
   std::unique_ptr<Policy> clone() const override { return std::make_unique<GreedyPolicy>(*this); }
   void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
 
-  // The greedy control of one agent, given how many requests at its node are already
-  // being boarded by earlier agents.
-  static Control control_for(const StreetGraph& g, const State& state, int l, int boarded_here);
+  // The greedy control of agent l, given the controls of the agents before it (earlier[0..l)):
+  // it does not try to board a request they board.
+  static Control control_for(const StreetGraph& g, const State& state, int l, const Control* earlier);
   // Every agent's control without a virtual call (tests, benchmarks).
   static void decide_all(const StreetGraph& g, const State& state, Control* out);
 
