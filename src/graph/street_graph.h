@@ -134,6 +134,8 @@ class StreetGraph {
 
   // Whether distances follow the net's turns (GraphOptions::turns and the net had them).
   bool turn_aware() const { return turn_.graph != nullptr; }
+  // Whether the street a vehicle came by changes where it may go (may_take, next_hop_after).
+  bool streets_matter() const { return !turn_.after.empty(); }
   // Whether a vehicle at `node` that came by street e (-1: unknown) may take neighbour k:
   // with turns, a street SUMO can drive on from (never into a dead end it cannot leave),
   // by a turn SUMO permits from e. The planning state is the junction; the street a taxi

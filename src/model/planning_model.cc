@@ -17,11 +17,14 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
   const int m = static_cast<int>(state.agents.size());
   // Without turns the hops bring a passenger's taxi to its dropoff in tau epochs; with turns
   // they may not have: the trip still ends there, as planned.
-  auto put_at_dropoff = [&g](Agent& a) {
+  // The street a taxi came by is read only where turns are (may_take): elsewhere the
+  // lookahead's hottest loop need not search it out of the adjacency.
+  const bool streets = g.streets_matter();
+  auto put_at_dropoff = [&g, streets](Agent& a) {
     if (a.node == a.dropoff && a.transit == 0) return;
     a.node = a.dropoff;
     a.transit = 0;
-    a.street = g.parking_edge(a.dropoff);
+    if (streets) a.street = g.parking_edge(a.dropoff);
   };
   for (int l = 0; l < m; ++l) {
     Agent& a = state.agents[l];
@@ -42,7 +45,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
         // parking edge, next hops the street graph's paths): the difference can be 0 or
         // negative, and a negative transit would never count down.
         a.transit = std::max<int32_t>(0, g.distance(a.node, a.dropoff) - g.distance(h, a.dropoff) - 1);
-        a.street = g.edge_between(a.node, h);
+        if (streets) a.street = g.edge_between(a.node, h);
         a.node = h;
       }
       if (--a.tau == 0) {
