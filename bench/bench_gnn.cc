@@ -22,6 +22,7 @@
 #include "run/run_episode.h"
 #include "decision_states.h"
 #include "run/episode.h"
+#include "run/world_registry.h"
 
 namespace fleetplay {
 namespace {
@@ -180,6 +181,42 @@ BENCHMARK(BM_AtDefaultsDefaultMap)
     ->ArgsProduct({{0, 1, 2}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// SF large as world sumo plans it (8-s epochs, turns, the lights' waits, its lookahead
+// defaults), medium demand, 2 threads: rollout-ce 500 over auction-cover (0) and online play
+// over the committed city network (1) as eval builds them, on the same states: "online play
+// at no more decision time than rollout-ce" (issue 35) measured in one run.
+void BM_AtSumoDefaultsLargeMap(benchmark::State& bench) {
+  static const PolicyRegistry registry = [] {
+    PolicyRegistry r;
+    register_core_policies(r);
+    register_learned_policies(r);
+    return r;
+  }();
+  const std::string dir = std::string(FLEETPLAY_SOURCE_DIR) + "/";
+  if (!std::filesystem::exists(dir + "build/sf/mission-large.net.xml")) {
+    bench.SkipWithError("build/sf/ nets missing: run tools/build_sf_scenarios.sh");
+    return;
+  }
+  static const Scenario s = [&] {
+    ScenarioConfig c = load_scenario_config(dir + "configs/sf-mission-large.toml",
+                                            {&registry, {"model", "sumo", "sumo-scenario"},
+                                             {"sumo:greedyClosest", "sumo:greedy", "sumo:greedyShared", "sumo:routeExtension"}, {}});
+    WorldInfo sumo_planning;  // what world sumo changes, without SUMO
+    sumo_planning.adjust = apply_sumo_table;
+    sumo_planning.policy_defaults = short_epoch_lookahead_defaults();
+    c.params.set("rollout-ce.base", "auction-cover");
+    c.params.set("rollout-ce.samples", "500");
+    c.params.set("online-play.model", dir + "models/city/sf-mission-large-sumo");
+    return build_scenario(for_world(c, sumo_planning, registry));
+  }();
+  const std::string name = bench.range(0) == 0 ? "rollout-ce" : "online-play";
+  const DemandModel& d = s.demand("medium");
+  const std::unique_ptr<Policy> policy = registry.make(name, policy_env(s, *s.model, d, 2));
+  time_decisions(bench, *policy, decision_states(s, d, 7));
+  bench.SetLabel(name);
+}
+BENCHMARK(BM_AtSumoDefaultsLargeMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace fleetplay
