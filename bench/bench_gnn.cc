@@ -155,18 +155,24 @@ BENCHMARK(BM_OnlinePlayDefaultMap)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Rollout and online play as `fleetplay eval` builds them (the registry, every parameter at
-// its default, the model world's one-minute epochs, 2 threads) on the same states: the
-// decision times the defaults compare at. Policy (0 rollout, 1 online-play at its default,
-// the GNN for the first 3 lookahead steps, 2 online-play with the GNN at every step, the
-// paper's), demand level.
-void BM_AtDefaultsDefaultMap(benchmark::State& bench) {
+// The policies `fleetplay eval` knows, but SUMO's dispatchers.
+const PolicyRegistry& eval_registry() {
   static const PolicyRegistry registry = [] {
     PolicyRegistry r;
     register_core_policies(r);
     register_learned_policies(r);
     return r;
   }();
+  return registry;
+}
+
+// Rollout and online play as `fleetplay eval` builds them (the registry, every parameter at
+// its default, the model world's one-minute epochs, 2 threads) on the same states: the
+// decision times the defaults compare at. Policy (0 rollout, 1 online-play at its default,
+// the GNN for the first 3 lookahead steps, 2 online-play with the GNN at every step, the
+// paper's), demand level.
+void BM_AtDefaultsDefaultMap(benchmark::State& bench) {
+  const PolicyRegistry& registry = eval_registry();
   const Scenario& s = default_scenario();
   const std::string level = std::vector<std::string>{"low", "medium", "high"}.at(bench.range(1));
   const std::string name = bench.range(0) == 0 ? "rollout" : "online-play";
@@ -187,12 +193,7 @@ BENCHMARK(BM_AtDefaultsDefaultMap)
 // over the committed city network (1) as eval builds them, on the same states: "online play
 // at no more decision time than rollout-ce" (issue 35) measured in one run.
 void BM_AtSumoDefaultsLargeMap(benchmark::State& bench) {
-  static const PolicyRegistry registry = [] {
-    PolicyRegistry r;
-    register_core_policies(r);
-    register_learned_policies(r);
-    return r;
-  }();
+  const PolicyRegistry& registry = eval_registry();
   const std::string dir = std::string(FLEETPLAY_SOURCE_DIR) + "/";
   if (!std::filesystem::exists(dir + "build/sf/mission-large.net.xml")) {
     bench.SkipWithError("build/sf/ nets missing: run tools/build_sf_scenarios.sh");
