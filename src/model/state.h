@@ -19,7 +19,8 @@ struct Agent {
   int32_t tau = 0;       // epochs left of the passenger trip; 0 = no passenger
   int32_t dropoff = -1;  // the passenger's dropoff node while tau > 0
   // The street it came to `node` by (-1: unknown, every turn open). With a turn-aware graph
-  // (world sumo) it decides which neighbours SUMO lets it drive to next without a detour.
+  // (world sumo) it decides which neighbours SUMO lets it drive to next without a detour;
+  // without turns nothing reads it, and the planning step sets it on moves only.
   int32_t street = -1;
 
   // The paper's "available": no passenger and standing at an intersection.

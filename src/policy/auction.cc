@@ -95,12 +95,18 @@ void AuctionPolicy::controls(const State& state, Control* out) {
   }
   const bool taxis_bid = f <= r;
   const int persons = taxis_bid ? f : r, objects = taxis_bid ? r : f;
+  // benefit = -travel time; the bidders' rows written in order, one loop per layout.
   benefit_.resize(static_cast<size_t>(persons) * objects);
-  for (int t = 0; t < f; ++t) {
-    const int32_t* dist = g_->distance_row(state.agents[taxis_[t]].node);
+  if (rows_.size() < static_cast<size_t>(f)) rows_.resize(f);  // grown only: most calls need no fill
+  for (int t = 0; t < f; ++t) rows_[t] = g_->distance_row(state.agents[taxis_[t]].node);
+  int64_t* b = benefit_.data();
+  if (taxis_bid) {
+    for (int t = 0; t < f; ++t)
+      for (int q = 0; q < r; ++q) *b++ = -static_cast<int64_t>(rows_[t][state.outstanding[q].pickup]);
+  } else {
     for (int q = 0; q < r; ++q) {
-      const int64_t b = -static_cast<int64_t>(dist[state.outstanding[q].pickup]);
-      benefit_[taxis_bid ? static_cast<size_t>(t) * r + q : static_cast<size_t>(q) * f + t] = b;
+      const int32_t p = state.outstanding[q].pickup;
+      for (int t = 0; t < f; ++t) *b++ = -static_cast<int64_t>(rows_[t][p]);
     }
   }
   assignment_.resize(persons);
