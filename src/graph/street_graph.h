@@ -151,7 +151,7 @@ class StreetGraph {
   // distance(v, j) (the lower index on ties); -1 if none is (or i == j).
   // Inline for graphs without turns: every greedy move of the lookahead asks.
   int32_t next_hop_after(int e, int i, int j) const {
-    if (turn_.after.empty()) return i == j ? -1 : next_hop(i, j);
+    if (!streets_matter()) return i == j ? -1 : next_hop(i, j);
     return next_hop_after_turns(e, i, j);
   }
   // Planned seconds from i to j before rounding to epochs: with turns the permitted way from

@@ -78,12 +78,17 @@ class PlanningModel {
   // do not board under `controls` (one control per agent; only those before l are read).
   static bool can_board(const State& state, int l, const Control* controls) {
     const int32_t node = state.agents[l].node;
-    int waiting = 0, boarded = 0;
+    int waiting = 0;
     for (const Request& r : state.outstanding) waiting += r.pickup == node;
-    if (waiting == 0) return false;
+    return waiting > 0 && waiting > boarded_before(state, l, controls);
+  }
+  // How many requests at agent l's node the free agents 0..l-1 board under `controls`.
+  static int boarded_before(const State& state, int l, const Control* controls) {
+    const int32_t node = state.agents[l].node;
+    int boarded = 0;
     for (int j = 0; j < l; ++j)
       boarded += controls[j].type == ControlType::kPickup && state.agents[j].available() && state.agents[j].node == node;
-    return waiting > boarded;
+    return boarded;
   }
 
  private:

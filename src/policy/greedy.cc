@@ -2,18 +2,6 @@
 
 namespace fleetplay {
 
-namespace {
-
-// How many requests at agent l's node the agents before it board (their controls in earlier).
-int boarded_before(const State& state, int l, const Control* earlier) {
-  int boarded = 0;
-  for (int j = 0; j < l; ++j)
-    if (earlier[j].type == ControlType::kPickup && state.agents[j].node == state.agents[l].node) ++boarded;
-  return boarded;
-}
-
-}  // namespace
-
 Control GreedyPolicy::control_for(const StreetGraph& g, const State& state, int l, const Control* earlier) {
   const Agent& a = state.agents[l];
   if (!a.available()) return Control::stay();
@@ -35,7 +23,8 @@ Control GreedyPolicy::control_for(const StreetGraph& g, const State& state, int 
       best = static_cast<int>(i);
     }
   }
-  if (at_node > 0 && at_node > boarded_before(state, l, earlier)) return Control::pickup();
+  // can_board() without its second scan; the earlier taxis' boardings counted only when one waits here.
+  if (at_node > 0 && at_node > PlanningModel::boarded_before(state, l, earlier)) return Control::pickup();
   if (best < 0) return Control::stay();
   return move_toward(g, a, requests[best].pickup);
 }
