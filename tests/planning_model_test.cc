@@ -142,6 +142,31 @@ TEST_F(ModelTest, ADropoffDwellKeepsTheTaxiAtItsDropoffBeforeItIsFree) {
   EXPECT_EQ(t.agents[0].node, 4);
 }
 
+// A SUMO person's own street may lead away from its destination (Request::ride_delta): the
+// taxi is busy for the shortest path and that much more, and free at the dropoff after it.
+TEST_F(ModelTest, ARideLongerThanTheShortestPathKeepsTheTaxiBusyForIt) {
+  State s = initial_state({4});
+  Request r = req(4, 8);
+  r.ride_delta = 3;
+  model.step(s, {Control::stay()}, {r});
+  model.step(s, {Control::pickup()}, {});
+  EXPECT_EQ(s.agents[0].tau, 2 + 3);
+  for (int k = 0; k < 4; ++k) {
+    model.step(s, {Control::stay()}, {});
+    EXPECT_FALSE(s.agents[0].available()) << k;
+  }
+  model.step(s, {Control::stay()}, {});
+  EXPECT_TRUE(s.agents[0].available());
+  EXPECT_EQ(s.agents[0].node, 8);
+  // From and to one junction by a loop of streets: busy for the loop.
+  State t = initial_state({4});
+  Request loop = req(4, 4);
+  loop.ride_delta = 2;
+  model.step(t, {Control::stay()}, {loop});
+  model.step(t, {Control::pickup()}, {});
+  EXPECT_EQ(t.agents[0].tau, 2);
+}
+
 TEST_F(ModelTest, LegalControls) {
   State s = initial_state({4});
   Controls u;

@@ -362,6 +362,16 @@ TEST(Rollout, TheQueueTruncationCostMakesLaterRequestsWaitForABusyTaxi) {
             QPair(4 * (2 + 2 + 8 + 18), 4 * (2 + 2 + 9 + 19)));
 }
 
+// The same two requests charged as a nearest-request dispatcher serves them: from node 1 the
+// one at 8 first (7 away, boarded in 1, 1 to its dropoff 9 and 2 there: free at 11), then the
+// one at 9 where it stands; staying at 0, 8 then 12.
+TEST(Rollout, TheNearestTruncationCostServesTheQueueNearestFirst) {
+  const LineWithoutArrivals fixture(/*dropoff_epochs=*/2);
+  const std::vector<Request> far{Request{-1, 9, 5, 0}, Request{-1, 8, 9, 0}};
+  EXPECT_EQ(move_and_stay_q(fixture, far, TerminalCost::kNearest),
+            QPair(4 * (2 + 2 + 7 + 11), 4 * (2 + 2 + 8 + 12)));
+}
+
 // One taxi at node 4 of the line, two requests: a fresh one at 6 (nearest, a short trip to 5)
 // and an old one at 1 (a long trip to 9) that leaves unless boarded within the next 4 steps,
 // just time enough to reach it. Greedy heads for the nearest; rollout that knows the maximum
@@ -411,6 +421,13 @@ TEST(Rollout, AWorldsDefaultsGiveTheLookaheadItsRegime) {
     EXPECT_EQ(o.stops, Stops::kBase) << name;
     EXPECT_EQ(o.futures, Futures::kStochastic) << name;
   }
+  // A SUMO user's own scenario: the same, but its queue charged nearest first.
+  WorldInfo user_scenario;
+  user_scenario.policy_defaults = user_scenario_lookahead_defaults();
+  const RolloutOptions user = rollout_table().read(for_world(config, user_scenario, core_policies()).params, "rollout");
+  EXPECT_EQ(user.terminal, TerminalCost::kNearest);
+  EXPECT_EQ(user.deviate_z, 2);
+  EXPECT_EQ(user.stops, Stops::kBase);
   EXPECT_EQ(rollout_ce_table().read(config.params, "rollout-ce").futures, Futures::kCertaintyEquivalent);
   apply_param_override(config, "rollout.deviate_z=0", core_policies());
   EXPECT_EQ(rollout_table().read(for_world(config, short_epochs, core_policies()).params, "rollout").deviate_z, 0);

@@ -59,6 +59,7 @@ ScenarioRun run_scenario(const std::string& sumocfg, const std::string& policy, 
 // SUMO's tripinfo, read independently: each taxi person's (waitingTime, vehicle, boarded).
 struct Ride {
   double wait_s = 0;
+  double duration_s = 0;  // boarding to alighting, the dropoff's stop included
   std::string vehicle;
   bool boarded = false;
 };
@@ -70,6 +71,7 @@ std::map<std::string, Ride> tripinfo_rides(const std::string& path) {
     for (const pugi::xml_node ride : p.children("ride")) {
       Ride r;
       r.wait_s = ride.attribute("waitingTime").as_double();
+      r.duration_s = ride.attribute("duration").as_double();
       r.vehicle = ride.attribute("vehicle").value();
       r.boarded = ride.attribute("arrival").as_double(-1) >= 0 || ride.attribute("depart").as_double(-1) >= 0;
       rides[p.attribute("id").value()] = r;
@@ -293,6 +295,52 @@ TEST(SumoScenario, PersonsNotBoardedWithinTheMaximumWaitLeave) {
 }
 
 // The same scenario over libsumo and over TraCI (fleetplay starting sumo) gives the same waits.
+// The planning model rides a person's own streets: one whose street leads away from where it
+// goes (B0B1 to B0A0: on to B1, back, then B0A0) keeps its taxi busy for the three streets
+// SUMO drives, not the one street between the junctions; one whose street leads on (A0A1 to
+// A1A2) for its two streets (the junctions' own path from A0 may begin with a u-turn). Both
+// within a few epochs of SUMO's own ride (its starts and stops are not planned).
+TEST(SumoScenario, ThePlannedRideDrivesThePersonsOwnStreets) {
+  if (!std::filesystem::exists(taxi_tests())) GTEST_SKIP();
+  const std::string cfg = write_scenario(
+      "ride", std::string(kTaxiType) + taxi("t", "C2C1", 0),
+      "  <person id=\"away\" depart=\"10\"><ride from=\"B0B1\" to=\"B0A0\" lines=\"taxi\"/></person>\n"
+      "  <person id=\"along\" depart=\"10\"><ride from=\"A0A1\" to=\"A1A2\" lines=\"taxi\"/></person>\n");
+  ScenarioConfig base = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_vocabulary());
+  const ScenarioConfig c = sumocfg_scenario_config(cfg, base, "");
+  const Scenario s = build_scenario(c);
+  const WorldInfo& info = fleetplay_worlds().get("sumo-scenario");
+  WorldSettings settings;
+  settings.seed_simulator = false;
+  std::unique_ptr<World> world = info.make(s, c, settings);
+  world->reset(draw_for(info, s, parse_demand_schedule(s.demands.front().name, s), 1), 1);
+  std::vector<Request> asked;
+  for (int k = 0; k < 10 && asked.size() < 2; ++k) {
+    const State& x = world->observe();
+    asked = x.outstanding;
+    world->apply(Controls(x.agents.size()));
+    world->advance();
+  }
+  world->finish();
+  ASSERT_EQ(asked.size(), 2u);
+  const StreetGraph& g = *s.graph;
+  std::map<std::string, int> planned;  // epochs from boarding to free again
+  for (const Request& r : asked) {
+    const std::string who = r.pickup == g.find_node("B0") ? "away" : "along";
+    planned[who] = s.model->trip_epochs(r.pickup, r.dropoff) + r.ride_delta;
+    if (who == "away") {
+      EXPECT_GE(r.ride_delta, 4);
+    }
+  }
+  const ScenarioRun run = run_scenario(cfg, "greedy", std::filesystem::path(cfg).parent_path().string() + "/out");
+  ASSERT_EQ(run.result.served, 2);
+  const std::map<std::string, Ride> rides = tripinfo_rides(run.out + "/tripinfo.xml");
+  for (const auto& [who, epochs] : planned) {
+    const double sumo_epochs = rides.at(who).duration_s / s.epoch_s;
+    EXPECT_NEAR(epochs, sumo_epochs, 3.0) << who;
+  }
+}
+
 TEST(SumoScenario, BothBridgesGiveTheSameWaits) {
   const std::string cfg = taxi_tests() + "/2taxis_10persons/run.sumocfg";
   if (!std::filesystem::exists(cfg)) GTEST_SKIP();

@@ -201,6 +201,18 @@ int32_t StreetGraph::next_hop_after_turns(int e, int i, int j) const {
   return best;
 }
 
+double StreetGraph::seconds_between_edges(int a, int b) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!turn_.graph) {
+    const double between = edges_[a].to == edges_[b].from ? 0.0 : travel_s(edges_[a].to, edges_[b].from);
+    return distance(edges_[a].to, edges_[b].from) >= kUnreachable ? inf : between + street_s_[b];
+  }
+  std::vector<double> seconds;
+  std::vector<int32_t> first;
+  turn_.graph->shortest_from(turn_.edge_street[a], street_s_, seconds, first);
+  return seconds[turn_.edge_street[b]];
+}
+
 // The first street into the junction long enough to stop on, else the longest; with turns
 // streets SUMO can drive around from come first.
 void StreetGraph::choose_parking_edges() {

@@ -157,6 +157,10 @@ class StreetGraph {
   // Planned seconds from i to j before rounding to epochs: with turns the permitted way from
   // i's parking edge, else the sum of the path's street times.
   double travel_s(int i, int j) const { return seconds_[static_cast<size_t>(i) * n_ + j]; }
+  // Seconds from the end of edge a to the end of edge b (b driven whole): with turns by the
+  // ways SUMO permits, else b's time after travel_s from a's end to b's start; infinity
+  // where no way leads. A search per call: for a ride, not for the lookahead.
+  double seconds_between_edges(int a, int b) const;
   // With turns, whether a permitted way leads from i's parking edge into j (else distance and
   // travel_s are the street graph's: GraphReport::pairs_without_turn_route).
   bool turn_routed(int i, int j) const { return turn_.graph && turn_.routed[static_cast<size_t>(i) * n_ + j]; }

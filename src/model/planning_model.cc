@@ -71,7 +71,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
       if (i >= 0) {
         const Request r = state.outstanding[i];
         state.outstanding.erase(state.outstanding.begin() + i);
-        a.tau = trip_epochs(a.node, r.dropoff);
+        a.tau = trip_epochs(a.node, r.dropoff) + r.ride_delta;
         a.dropoff = a.tau > 0 ? r.dropoff : -1;
         if (pickups) pickups->push_back({l, r});
       }

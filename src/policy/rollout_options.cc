@@ -19,9 +19,11 @@ OptionTable<RolloutOptions> lookahead_options(const RolloutOptions& preset) {
            "at least this many seconds ahead: t = max(lookahead, lookahead_s / epoch) (SUMO's 8-s epochs: 30 "
            "steps; 0: lookahead alone)");
   t.integer("threads", &O::threads, 0, 256, "threads per decision (0: the evaluation's share of the cores)").hidden();
-  t.choice("terminal", &O::terminal, {{"count", TerminalCost::kCount}, {"queue", TerminalCost::kQueue}},
+  t.choice("terminal", &O::terminal,
+           {{"count", TerminalCost::kCount}, {"queue", TerminalCost::kQueue}, {"nearest", TerminalCost::kNearest}},
            "cost at truncation: count (the paper's |r|), queue (the waiting requests oldest first, each by the taxi "
-           "free to reach it first, which is then busy with its trip)");
+           "free to reach it first, which is then busy with its trip), nearest (the same queue as a nearest-request "
+           "dispatcher serves it: the taxi free first takes its nearest waiting request)");
   t.number("deviate_z", &O::deviate_z, 0, 100,
            "leave the base policy's control only for a candidate whose mean Q-factor is lower by more than this many "
            "standard errors of the paired difference over the same futures (0: the plain argmin)");
@@ -46,6 +48,17 @@ const std::map<std::string, std::string>& short_epoch_lookahead_defaults() {
   return defaults;
 }
 
-const char* terminal_cost_name(TerminalCost c) { return c == TerminalCost::kQueue ? "queue" : "count"; }
+const std::map<std::string, std::string>& user_scenario_lookahead_defaults() {
+  static const std::map<std::string, std::string> defaults = [] {
+    std::map<std::string, std::string> d = short_epoch_lookahead_defaults();
+    d["terminal"] = "nearest";
+    return d;
+  }();
+  return defaults;
+}
+
+const char* terminal_cost_name(TerminalCost c) {
+  return c == TerminalCost::kQueue ? "queue" : c == TerminalCost::kNearest ? "nearest" : "count";
+}
 
 }  // namespace fleetplay

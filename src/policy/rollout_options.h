@@ -12,7 +12,7 @@ namespace fleetplay {
 // expected arrivals in every sample (certainty equivalence, Sec. IV-H).
 enum class Futures { kStochastic, kCertaintyEquivalent };
 // The cost charged where the lookahead is truncated (policy/truncation_cost.h).
-enum class TerminalCost { kCount, kQueue };
+enum class TerminalCost { kCount, kQueue, kNearest };
 // Which free taxis rollout may stop: any (the paper's), or only those the base policy stops.
 enum class Stops { kAny, kBase };
 
@@ -50,6 +50,12 @@ OptionTable<RolloutOptions> rollout_option_table(const RolloutOptions& preset);
 //    the same junctions in every sample and decision, and steered idle taxis to them.
 // docs/decisions.md has the measurements.
 const std::map<std::string, std::string>& short_epoch_lookahead_defaults();
+// The same for a SUMO user's own scenario (world sumo-scenario), but terminal = nearest: its
+// persons come as they come, often more than its taxis serve within the lookahead, and the
+// base (greedy, the auction) serves that queue nearest first, not oldest first; charging it
+// oldest first made rollout prefer what the base would not do (4taxis_120persons: rollout
+// 2892 min against its base's 2662 with queue, 2621 with nearest; docs/results/sumo-native).
+const std::map<std::string, std::string>& user_scenario_lookahead_defaults();
 
 const char* terminal_cost_name(TerminalCost cost);
 

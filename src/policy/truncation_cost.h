@@ -6,6 +6,11 @@
 //    then busy with the boarding and the trip. |r| is blind to a request no taxi reaches
 //    within the lookahead; the queue sees it, and when requests outnumber the free taxis the
 //    later ones wait for a trip to end instead of all counting on the same nearest taxi.
+//  nearest: the same queue in the order a nearest-request dispatcher (greedy, the auction
+//    when one taxi is free at a time) serves it: the taxi free first takes its nearest
+//    waiting request. Where the queue is long (more requests than a lookahead serves) the
+//    cost-to-go then follows the base policy the lookahead simulates, not first come first
+//    served, which the base is not.
 // With a maximum wait, a request no taxi reaches before it leaves costs the rest of its
 // wait and the cost of leaving, and takes no taxi.
 #include <cstdint>
@@ -26,7 +31,12 @@ class TruncationCost {
  private:
   const PlanningModel* model_ = nullptr;
   TerminalCost kind_ = TerminalCost::kCount;
+  int64_t oldest_first(const State& st);
+  int64_t nearest_first(const State& st);
+  void busy_with(size_t taxi, int64_t reach, const Request& r);
+
   std::vector<int32_t> free_at_, free_node_;  // when and where each taxi is next free
+  std::vector<char> waiting_;                 // nearest_first: not yet taken
 };
 
 }  // namespace fleetplay

@@ -129,6 +129,21 @@ int SumoScenarioWorld::pickup_node(const std::string& edge, double pos) {
   return node_of_edge(edge);
 }
 
+int SumoScenarioWorld::ride_delta_epochs(const ReservationInfo& r, int pickup, int dropoff) const {
+  // The taxi drives the rest of the person's street, then to the end of the street asked
+  // for: from a street leading away, or to one entered from the far side, that is blocks
+  // more than the shortest path between the two junctions; where the junctions' own paths
+  // begin with a turn the person's street does not need, less.
+  const auto from = edge_index_.find(r.from_edge), to = edge_index_.find(r.to_edge);
+  if (from == edge_index_.end() || to == edge_index_.end() || from->second == to->second) return 0;
+  const StreetGraph& g = graph();
+  const GraphEdge& e = g.edge(from->second);
+  const double ride_s = std::max(0.0, e.length_m - r.depart_pos) / e.speed_ms + g.seconds_between_edges(from->second, to->second);
+  if (!std::isfinite(ride_s)) return 0;
+  const int ride = std::max(pickup == dropoff ? 0 : 1, static_cast<int>(std::lround(ride_s / scenario_->epoch_s)));
+  return ride - g.distance(pickup, dropoff);
+}
+
 void SumoScenarioWorld::sync_fleet() {
   SumoBridge& sumo = session_.sumo();
   const double now = now_s();
@@ -166,6 +181,7 @@ void SumoScenarioWorld::poll_reservations() {
     q.request.id = static_cast<int32_t>(requests_.live.size());
     q.request.pickup = pickup_node(r.from_edge, r.depart_pos);
     q.request.dropoff = node_of_edge(r.to_edge);
+    q.request.ride_delta = ride_delta_epochs(r, q.request.pickup, q.request.dropoff);
     q.request.arrival = k_;
     q.person = r.person;
     q.reservation = r.id;
@@ -311,7 +327,7 @@ void register_sumo_scenario_world(WorldRegistry& registry) {
   w.thread_safe = false;
   w.own_demand = true;
   w.dispatchers = sumo_dispatchers();
-  w.policy_defaults = short_epoch_lookahead_defaults();
+  w.policy_defaults = user_scenario_lookahead_defaults();
   w.make = [](const Scenario& scenario, const ScenarioConfig& config, const WorldSettings& s) -> std::unique_ptr<World> {
     SumoScenarioOptions o;
     o.sumo = sumo_world_options(config, s);

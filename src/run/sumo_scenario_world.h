@@ -62,6 +62,7 @@ class SumoScenarioWorld : public World {
   void update_demand();       // the planning demand after an epoch
   int node_of_edge(const std::string& edge);                // the junction a street leads to
   int pickup_node(const std::string& edge, double pos);     // where a taxi meets a person at pos
+  int ride_delta_epochs(const ReservationInfo& r, int pickup, int dropoff) const;  // Request::ride_delta
 
   const Scenario* scenario_;
   SumoScenarioOptions options_;
