@@ -142,29 +142,32 @@ TEST_F(ModelTest, ADropoffDwellKeepsTheTaxiAtItsDropoffBeforeItIsFree) {
   EXPECT_EQ(t.agents[0].node, 4);
 }
 
-// A SUMO person's own street may lead away from its destination (Request::ride_delta): the
-// taxi is busy for the shortest path and that much more, and free at the dropoff after it.
+// A SUMO person's own street may lead away from its destination (PlanningModel::ride_delta):
+// the taxi is busy for the shortest path and that much more, and free at the dropoff after it.
 TEST_F(ModelTest, ARideLongerThanTheShortestPathKeepsTheTaxiBusyForIt) {
+  PlanningModel rides(g);
+  rides.set_ride_delta(0, 3);  // the first request
+  rides.set_ride_delta(2, -1);
+  EXPECT_EQ(rides.ride_delta(1), 0);
+  EXPECT_EQ(rides.ride_delta(7), 0);
   State s = initial_state({4});
-  Request r = req(4, 8);
-  r.ride_delta = 3;
-  model.step(s, {Control::stay()}, {r});
-  model.step(s, {Control::pickup()}, {});
+  rides.step(s, {Control::stay()}, {req(4, 8)});
+  rides.step(s, {Control::pickup()}, {});
   EXPECT_EQ(s.agents[0].tau, 2 + 3);
   for (int k = 0; k < 4; ++k) {
-    model.step(s, {Control::stay()}, {});
+    rides.step(s, {Control::stay()}, {});
     EXPECT_FALSE(s.agents[0].available()) << k;
   }
-  model.step(s, {Control::stay()}, {});
+  rides.step(s, {Control::stay()}, {});
   EXPECT_TRUE(s.agents[0].available());
   EXPECT_EQ(s.agents[0].node, 8);
-  // From and to one junction by a loop of streets: busy for the loop.
+  // Request 2, from 4 to 2: a street shorter than the junctions' path (which may begin with a
+  // u-turn the person's street does not need).
   State t = initial_state({4});
-  Request loop = req(4, 4);
-  loop.ride_delta = 2;
-  model.step(t, {Control::stay()}, {loop});
-  model.step(t, {Control::pickup()}, {});
-  EXPECT_EQ(t.agents[0].tau, 2);
+  t.next_request_id = 2;
+  rides.step(t, {Control::stay()}, {req(4, 2)});
+  rides.step(t, {Control::pickup()}, {});
+  EXPECT_EQ(t.agents[0].tau, 2 - 1);
 }
 
 TEST_F(ModelTest, LegalControls) {

@@ -321,17 +321,17 @@ TEST(SumoScenario, ThePlannedRideDrivesThePersonsOwnStreets) {
     world->apply(Controls(x.agents.size()));
     world->advance();
   }
-  world->finish();
   ASSERT_EQ(asked.size(), 2u);
   const StreetGraph& g = *s.graph;
   std::map<std::string, int> planned;  // epochs from boarding to free again
   for (const Request& r : asked) {
     const std::string who = r.pickup == g.find_node("B0") ? "away" : "along";
-    planned[who] = s.model->trip_epochs(r.pickup, r.dropoff) + r.ride_delta;
+    planned[who] = world->planning_model().trip_epochs(r);
     if (who == "away") {
-      EXPECT_GE(r.ride_delta, 4);
+      EXPECT_GE(world->planning_model().ride_delta(r.id), 4);
     }
   }
+  world->finish();
   const ScenarioRun run = run_scenario(cfg, "greedy", std::filesystem::path(cfg).parent_path().string() + "/out");
   ASSERT_EQ(run.result.served, 2);
   const std::map<std::string, Ride> rides = tripinfo_rides(run.out + "/tripinfo.xml");

@@ -71,7 +71,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
       if (i >= 0) {
         const Request r = state.outstanding[i];
         state.outstanding.erase(state.outstanding.begin() + i);
-        a.tau = trip_epochs(a.node, r.dropoff) + r.ride_delta;
+        a.tau = trip_epochs(r);
         a.dropoff = a.tau > 0 ? r.dropoff : -1;
         if (pickups) pickups->push_back({l, r});
       }
@@ -99,6 +99,12 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
     state.outstanding.resize(kept);
   }
   return static_cast<int>(state.outstanding.size()) + penalty;
+}
+
+void PlanningModel::set_ride_delta(int32_t id, int32_t delta) {
+  if (id < 0) return;
+  if (static_cast<size_t>(id) >= ride_delta_.size()) ride_delta_.resize(static_cast<size_t>(id) + 1, 0);
+  ride_delta_[id] = delta;
 }
 
 bool PlanningModel::is_legal(const State& state, int l, const Control& c) const {

@@ -49,6 +49,19 @@ class PlanningModel {
   const Abandonment& abandonment() const { return abandonment_; }
   // Epochs a passenger boarded at `pickup` keeps the taxi busy: the drive and the dwell (tau).
   int trip_epochs(int pickup, int dropoff) const { return graph_->distance(pickup, dropoff) + dropoff_epochs_; }
+  // The same for request r, its ride as the world measured it.
+  int trip_epochs(const Request& r) const { return trip_epochs(r.pickup, r.dropoff) + ride_delta(r.id); }
+
+  // Epochs request `id`'s ride takes beyond (negative: short of) the shortest path between
+  // its junctions, where the world knows it: a SUMO person waits on a street of its own,
+  // which may lead away from where it goes, and asks for a street to be taken to, which may
+  // be entered from the far side. 0 for any other request (the lookahead's sampled ones).
+  // Kept beside the requests, not in them: Request stays 16 bytes in the lookahead's copies.
+  int32_t ride_delta(int32_t id) const {
+    return id >= 0 && static_cast<size_t>(id) < ride_delta_.size() ? ride_delta_[id] : 0;
+  }
+  void set_ride_delta(int32_t id, int32_t delta);
+  void clear_ride_deltas() { ride_delta_.clear(); }
 
   // Applies `controls` (one per agent) and the arrivals (their ids are assigned here from
   // state.next_request_id), advances state.time, and returns the stage cost |r_k|; with a
@@ -95,6 +108,7 @@ class PlanningModel {
   const StreetGraph* graph_;
   int dropoff_epochs_;
   Abandonment abandonment_;
+  std::vector<int32_t> ride_delta_;  // by request id
 };
 
 // A fresh state at time 0 with agents at `nodes`, no requests.

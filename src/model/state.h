@@ -11,10 +11,6 @@ struct Request {
   int32_t pickup = -1;   // node rho_r
   int32_t dropoff = -1;  // node delta_r
   int32_t arrival = 0;   // epoch k_r in which it entered the system
-  // Epochs its ride takes beyond (negative: short of) the shortest path from pickup to
-  // dropoff: a SUMO person waits on a street of its own, which may lead away from where it
-  // goes, and asks for a street to be taken to, which may be entered from the far side.
-  int32_t ride_delta = 0;
 };
 
 struct Agent {

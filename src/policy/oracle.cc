@@ -64,7 +64,7 @@ OraclePlan plan_oracle(const StreetGraph& g, const std::vector<int32_t>& starts,
       out.emplace_back();
       in.emplace_back();
       serve_cols[j].push_back(arc(at, after, -static_cast<double>(unserved(req[j]) - (t - req[j].arrival)), 1, j, t));
-      fan_out(after, req[j].dropoff, t + 1 + g.distance(req[j].pickup, req[j].dropoff) + req[j].ride_delta + dropoff_epochs);
+      fan_out(after, req[j].dropoff, t + 1 + g.distance(req[j].pickup, req[j].dropoff) + dropoff_epochs);
     }
   for (int v = 0; v < static_cast<int>(out.size()); ++v) {
     std::vector<int> cols;

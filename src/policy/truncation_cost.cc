@@ -82,7 +82,7 @@ int64_t TruncationCost::nearest_first(const State& st) {
 void TruncationCost::busy_with(size_t taxi, int64_t reach, const Request& r) {
   // Busy boarding (one epoch), then with the trip; free again at r's dropoff.
   free_at_[taxi] = static_cast<int32_t>(
-      std::min<int64_t>(StreetGraph::kUnreachable, reach + 1 + model_->trip_epochs(r.pickup, r.dropoff) + r.ride_delta));
+      std::min<int64_t>(StreetGraph::kUnreachable, reach + 1 + model_->trip_epochs(r)));
   free_node_[taxi] = r.dropoff;
 }
 

@@ -71,10 +71,10 @@ SumoScenarioWorld::SumoScenarioWorld(const Scenario& scenario, const SumoScenari
   }
   begin_s_ = sumocfg_seconds(cfg, "begin", 0);
   last_depart_s_ = files_.rides.empty() ? begin_s_ : files_.rides.back().depart_s;
-  if (options.sumo.refresh_edge_times_s > 0) {
-    live_graph_ = std::make_unique<StreetGraph>(*scenario.graph);
-    live_model_ = std::make_unique<PlanningModel>(*live_graph_, scenario.model->dropoff_epochs(), scenario.model->abandonment());
-  }
+  if (options.sumo.refresh_edge_times_s > 0) live_graph_ = std::make_unique<StreetGraph>(*scenario.graph);
+  // Its own model: the scenario's, on the live graph if any, with the rides of its persons.
+  model_ = std::make_unique<PlanningModel>(live_graph_ ? *live_graph_ : *scenario.graph,
+                                           scenario.model->dropoff_epochs(), scenario.model->abandonment());
   const StreetGraph& g = *scenario.graph;
   for (int e = 0; e < g.num_edges(); ++e) edge_index_.emplace(g.edge(e).id, e);
 }
@@ -88,6 +88,7 @@ void SumoScenarioWorld::reset(const EpisodeDraw& /*draw: the scenario brings its
                  sumo_scenario_launch(options_.sumo.sumocfg, options_.sumo, scenario_->epoch_s,
                                       options_.seed_simulator ? &seed_value : nullptr, session_.out_dir()));
   if (live_graph_) *live_graph_ = *scenario_->graph;  // every episode from the scenario's times
+  model_->clear_ride_deltas();
   taxis_.begin(session_.sumo(), graph(), files_.taxi_vtypes.empty() ? "DEFAULT_VEHTYPE" : files_.taxi_vtypes.front());
   meter_ = SumoFleetMeter();
   taxis_.set_meter(&meter_);
@@ -181,7 +182,7 @@ void SumoScenarioWorld::poll_reservations() {
     q.request.id = static_cast<int32_t>(requests_.live.size());
     q.request.pickup = pickup_node(r.from_edge, r.depart_pos);
     q.request.dropoff = node_of_edge(r.to_edge);
-    q.request.ride_delta = ride_delta_epochs(r, q.request.pickup, q.request.dropoff);
+    model_->set_ride_delta(q.request.id, ride_delta_epochs(r, q.request.pickup, q.request.dropoff));
     q.request.arrival = k_;
     q.person = r.person;
     q.reservation = r.id;

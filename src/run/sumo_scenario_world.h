@@ -44,7 +44,7 @@ class SumoScenarioWorld : public World {
   SumoScenarioWorld(const Scenario& scenario, const SumoScenarioOptions& options);
   ~SumoScenarioWorld() override;
   std::string name() const override { return "sumo-scenario"; }
-  const PlanningModel& planning_model() const override { return live_model_ ? *live_model_ : *scenario_->model; }
+  const PlanningModel& planning_model() const override { return *model_; }
   const DemandModel* planning_demand() const override { return &demand_; }
   void reset(const EpisodeDraw& draw, uint64_t seed) override;
   const State& observe() override;
@@ -62,14 +62,14 @@ class SumoScenarioWorld : public World {
   void update_demand();       // the planning demand after an epoch
   int node_of_edge(const std::string& edge);                // the junction a street leads to
   int pickup_node(const std::string& edge, double pos);     // where a taxi meets a person at pos
-  int ride_delta_epochs(const ReservationInfo& r, int pickup, int dropoff) const;  // Request::ride_delta
+  int ride_delta_epochs(const ReservationInfo& r, int pickup, int dropoff) const;  // PlanningModel::ride_delta
 
   const Scenario* scenario_;
   SumoScenarioOptions options_;
   TaxiScenarioFiles files_;
   double begin_s_ = 0, last_depart_s_ = 0;
   std::unique_ptr<StreetGraph> live_graph_;
-  std::unique_ptr<PlanningModel> live_model_;
+  std::unique_ptr<PlanningModel> model_;
   SumoSession session_;
   SumoTaxis taxis_;
   SumoFleetMeter meter_;
