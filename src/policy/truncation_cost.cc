@@ -22,7 +22,6 @@ int64_t TruncationCost::oldest_first(const State& st) {
   const StreetGraph& g = model_->graph();
   const size_t m = st.agents.size();
   int64_t total = static_cast<int64_t>(st.outstanding.size());
-  const Abandonment& leave = model_->abandonment();
   for (const Request& r : st.outstanding) {
     int64_t best = StreetGraph::kUnreachable;
     size_t by = 0;
@@ -30,16 +29,7 @@ int64_t TruncationCost::oldest_first(const State& st) {
       const int64_t reach = free_at_[j] + static_cast<int64_t>(g.distance(free_node_[j], r.pickup));
       if (reach < best) best = reach, by = j;
     }
-    // A request that would leave before a taxi comes costs its wait until then and leaving.
-    if (leave.on()) {
-      const int64_t left = std::max<int64_t>(0, leave.max_wait - (st.time - r.arrival));
-      if (best > left) {
-        total += left + leave.cost;
-        continue;
-      }
-    }
-    total += best;
-    if (best < StreetGraph::kUnreachable) busy_with(by, best, r);
+    total += serve(st, r, by, best);
   }
   return total;
 }
@@ -48,7 +38,6 @@ int64_t TruncationCost::nearest_first(const State& st) {
   const StreetGraph& g = model_->graph();
   const size_t m = st.agents.size(), n = st.outstanding.size();
   int64_t total = static_cast<int64_t>(n);
-  const Abandonment& leave = model_->abandonment();
   waiting_.assign(n, 1);
   for (size_t left = n; left > 0;) {
     size_t by = 0;  // the taxi free first (the lower index on ties)
@@ -64,26 +53,26 @@ int64_t TruncationCost::nearest_first(const State& st) {
     const Request& r = st.outstanding[which];
     waiting_[which] = 0;
     --left;
-    const int64_t reach = free_at_[by] + nearest;
-    if (leave.on()) {  // gone before the taxi comes: its wait until then and leaving, no taxi taken
-      const int64_t stays = std::max<int64_t>(0, leave.max_wait - (st.time - r.arrival));
-      if (reach > stays) {
-        total += stays + leave.cost;
-        continue;
-      }
-    }
-    total += reach;
-    if (nearest < StreetGraph::kUnreachable) busy_with(by, reach, r);
-    else free_at_[by] = StreetGraph::kUnreachable;  // reaches nothing more
+    total += serve(st, r, by, free_at_[by] + nearest);
+    if (nearest >= StreetGraph::kUnreachable) free_at_[by] = StreetGraph::kUnreachable;  // reaches nothing more
   }
   return total;
 }
 
-void TruncationCost::busy_with(size_t taxi, int64_t reach, const Request& r) {
-  // Busy boarding (one epoch), then with the trip; free again at r's dropoff.
-  free_at_[taxi] = static_cast<int32_t>(
-      std::min<int64_t>(StreetGraph::kUnreachable, reach + 1 + model_->trip_epochs(r)));
-  free_node_[taxi] = r.dropoff;
+int64_t TruncationCost::serve(const State& st, const Request& r, size_t by, int64_t reach) {
+  // A request that would leave before its taxi comes costs its wait until then and leaving,
+  // and takes no taxi.
+  const Abandonment& leave = model_->abandonment();
+  if (leave.on()) {
+    const int64_t stays = std::max<int64_t>(0, leave.max_wait - (st.time - r.arrival));
+    if (reach > stays) return stays + leave.cost;
+  }
+  if (reach < StreetGraph::kUnreachable) {
+    // Busy boarding (one epoch), then with the trip; free again at r's dropoff.
+    free_at_[by] = static_cast<int32_t>(std::min<int64_t>(StreetGraph::kUnreachable, reach + 1 + model_->trip_epochs(r)));
+    free_node_[by] = r.dropoff;
+  }
+  return reach;
 }
 
 }  // namespace fleetplay

@@ -33,7 +33,9 @@ class TruncationCost {
   TerminalCost kind_ = TerminalCost::kCount;
   int64_t oldest_first(const State& st);
   int64_t nearest_first(const State& st);
-  void busy_with(size_t taxi, int64_t reach, const Request& r);
+  // The cost of request r reached by taxi `by` at `reach` epochs (kUnreachable: by none), which
+  // is then busy with its trip.
+  int64_t serve(const State& st, const Request& r, size_t by, int64_t reach);
 
   std::vector<int32_t> free_at_, free_node_;  // when and where each taxi is next free
   std::vector<char> waiting_;                 // nearest_first: not yet taken
