@@ -54,7 +54,7 @@ const std::map<std::string, std::string>& short_epoch_lookahead_defaults();
 // persons come as they come, often more than its taxis serve within the lookahead, and the
 // base (greedy, the auction) serves that queue nearest first, not oldest first; charging it
 // oldest first made rollout prefer what the base would not do (4taxis_120persons: rollout
-// 2892 min against its base's 2662 with queue, 2621 with nearest; docs/results/sumo-native).
+// 2900 min against its base's 2662 with queue, 2621 with nearest; docs/results/sumo-native).
 const std::map<std::string, std::string>& user_scenario_lookahead_defaults();
 
 const char* terminal_cost_name(TerminalCost cost);
