@@ -31,15 +31,20 @@ struct ScenarioRun {
   std::string out;  // SUMO's outputs (tripinfo.xml)
 };
 
-// One episode of `policy` (or SUMO's own dispatcher) on the configuration, as `run --sumocfg`.
-ScenarioRun run_scenario(const std::string& sumocfg, const std::string& policy, const std::string& out,
-                         const std::string& bridge = "", double max_wait_min = 0) {
+// The scenario `run --sumocfg` builds for the configuration, its lookaheads smaller for tests.
+ScenarioConfig user_scenario_config(const std::string& sumocfg, double max_wait_min = 0) {
   ScenarioConfig base = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_vocabulary());
   base.max_wait_min = max_wait_min;
   base.params.set("rollout.samples", 100);
   base.params.set("rollout-ce.samples", 100);
   base.params.set("tss.samples", 20);
-  const ScenarioConfig c = sumocfg_scenario_config(sumocfg, base, "");
+  return sumocfg_scenario_config(sumocfg, base, "");
+}
+
+// One episode of `policy` (or SUMO's own dispatcher) on the configuration, as `run --sumocfg`.
+ScenarioRun run_scenario(const std::string& sumocfg, const std::string& policy, const std::string& out,
+                         const std::string& bridge = "", double max_wait_min = 0) {
+  const ScenarioConfig c = user_scenario_config(sumocfg, max_wait_min);
   const Scenario s = build_scenario(c);
   WorldSettings settings;
   settings.out_dir = out;
@@ -306,8 +311,7 @@ TEST(SumoScenario, ThePlannedRideDrivesThePersonsOwnStreets) {
       "ride", std::string(kTaxiType) + taxi("t", "C2C1", 0),
       "  <person id=\"away\" depart=\"10\"><ride from=\"B0B1\" to=\"B0A0\" lines=\"taxi\"/></person>\n"
       "  <person id=\"along\" depart=\"10\"><ride from=\"A0A1\" to=\"A1A2\" lines=\"taxi\"/></person>\n");
-  ScenarioConfig base = load_scenario_config(testing::source_dir() + "/configs/default.toml", fleetplay_vocabulary());
-  const ScenarioConfig c = sumocfg_scenario_config(cfg, base, "");
+  const ScenarioConfig c = user_scenario_config(cfg);
   const Scenario s = build_scenario(c);
   const WorldInfo& info = fleetplay_worlds().get("sumo-scenario");
   WorldSettings settings;
