@@ -172,6 +172,46 @@ TEST(SumoScenario, ATaxiThatDepartsLateIsUsed) {
   EXPECT_EQ(r.result.request_log[0].taxi, "late");
 }
 
+// A scenario's taxi drives its own route to its first stop (here the whole street it departs
+// on, 286 m, its trip going on beyond it as in SUMO's taxi tests) until fleetplay sends it: it is free to decide at the junction that street leads
+// to as soon as it is within an epoch of it, before it parks at the stop (SUMO's dispatchers
+// send it at once; waiting for it to park had cost the scenario's fleet its first half
+// minute). Then greedy sends it from there to the person waiting beyond that junction.
+TEST(SumoScenario, ATaxiOnItsScenariosRouteIsFreeBeforeItParks) {
+  if (!std::filesystem::exists(taxi_tests())) GTEST_SKIP();
+  const std::string cfg = write_scenario(
+      "own_route",
+      std::string(kTaxiType) +
+          "  <trip id=\"t\" type=\"taxi\" depart=\"0\" from=\"A0B0\" to=\"B0B1\"><stop lane=\"A0B0_1\" "
+          "triggered=\"person\"/></trip>\n",
+      "  <person id=\"p\" depart=\"0\"><ride from=\"B0C0\" to=\"C0C1\" lines=\"taxi\"/></person>\n");
+  const ScenarioConfig c = user_scenario_config(cfg);
+  const Scenario s = build_scenario(c);
+  const WorldInfo& info = fleetplay_worlds().get("sumo-scenario");
+  WorldSettings settings;
+  settings.seed_simulator = false;
+  std::unique_ptr<World> world = info.make(s, c, settings);
+  world->reset(draw_for(info, s, parse_demand_schedule(s.demands.front().name, s), 1), 1);
+  int free_at = -1;
+  for (int k = 0; k < 8 && free_at < 0; ++k) {
+    const State& x = world->observe();
+    ASSERT_EQ(x.agents.size(), 1u);
+    if (x.agents[0].available()) {
+      free_at = k;
+      EXPECT_EQ(x.agents[0].node, s.graph->find_node("B0"));
+    }
+    world->apply(Controls(x.agents.size()));  // stay: it drives on to its stop
+    world->advance();
+  }
+  world->finish();
+  // 286 m at 13.9 m/s: within an epoch of B0 from about 12 s, parked there at 33 s.
+  EXPECT_GE(free_at, 1);
+  EXPECT_LE(free_at, 3);
+  const ScenarioRun run = run_scenario(cfg, "greedy", std::filesystem::path(cfg).parent_path().string() + "/out");
+  ASSERT_EQ(run.result.served, 1);
+  EXPECT_LT(tripinfo_rides(run.out + "/tripinfo.xml").at("p").wait_s, 33.0);
+}
+
 // A taxi whose shift has ended is no longer dispatched: the person asks next to it after its
 // end (device.taxi.end), and the other taxi serves.
 TEST(SumoScenario, ATaxiWhoseShiftEndedIsNotSent) {

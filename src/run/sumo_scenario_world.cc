@@ -165,7 +165,7 @@ void SumoScenarioWorld::sync_fleet() {
   }
   const std::vector<std::string>& ids = taxis_.ids();
   for (const std::string& id : active)
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) taxis_.add(id, node_of_edge(sumo.taxi(id).edge));
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) taxis_.add(id, node_of_edge(sumo.taxi(id).edge), true);
 }
 
 void SumoScenarioWorld::poll_reservations() {

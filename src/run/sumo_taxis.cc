@@ -34,11 +34,13 @@ void SumoTaxis::begin(SumoBridge& sumo, const StreetGraph& g, const std::string&
   carrying_.clear();
   dropping_since_s_.clear();
   shown_colour_.clear();
+  own_route_.clear();
   counts_ = SumoTaxiCounts();
 }
 
-void SumoTaxis::add(const std::string& id, int node) {
+void SumoTaxis::add(const std::string& id, int node, bool own_route) {
   ids_.push_back(id);
+  own_route_.push_back(own_route);
   last_node_.push_back(node);
   carrying_.push_back(-1);
   dropping_since_s_.push_back(-1);
@@ -47,6 +49,7 @@ void SumoTaxis::add(const std::string& id, int node) {
 
 void SumoTaxis::remove(size_t l) {
   ids_.erase(ids_.begin() + l);
+  own_route_.erase(own_route_.begin() + l);
   last_node_.erase(last_node_.begin() + l);
   carrying_.erase(carrying_.begin() + l);
   dropping_since_s_.erase(dropping_since_s_.begin() + l);
@@ -55,6 +58,7 @@ void SumoTaxis::remove(size_t l) {
 
 void SumoTaxis::put_back(size_t l, int node) {
   last_node_[l] = node;
+  own_route_[l] = false;
   carrying_[l] = -1;
   dropping_since_s_[l] = -1;
 }
@@ -84,16 +88,23 @@ void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, doubl
     // The node at the end of its route: where a moving taxi arrives, and where an occupied
     // one becomes free again (the planning model lets it wait there for tau).
     // A free taxi parked on its way (a scenario's taxi waiting at its first stop, whose trip
-    // goes on beyond it) is where it stands.
-    const bool parked_free = s.stopped && s.taxi_state == 0 && !s.edge.empty();
-    const auto e = edge_index_.find(parked_free || s.target_edge.empty() ? s.edge : s.target_edge);
+    // goes on beyond it) is where it stands. One still driving its scenario's route (to that
+    // first stop, often the whole street it departed on) arrives at the junction its street
+    // leads to: waiting for it to park there had cost every scenario's fleet its first half
+    // minute (SUMO's dispatchers send such a taxi at once).
+    const bool scenario_route = own_route_[l] && s.taxi_state == 0 && edge_index_.count(s.edge);
+    const bool on_its_street = (s.stopped || scenario_route) && s.taxi_state == 0 && !s.edge.empty();
+    const auto e = edge_index_.find(on_its_street || s.target_edge.empty() ? s.edge : s.target_edge);
     a.node = e != edge_index_.end() ? g.edge(e->second).to : last_node_[l];
     // The street it arrives by: which moves SUMO can drive from there without a detour.
     a.street = e != edge_index_.end() ? e->second : -1;
     // Drift: what SUMO shows that the planning state cannot say (a street the graph lacks,
     // a passenger on board of a taxi with no ride recorded).
     if (e == edge_index_.end() || ((s.taxi_state & 2) && carrying_[l] < 0)) ++counts_.drift;
-    const double seconds_left = s.remaining_route_m / (0.8 * mean_speed_);
+    const double metres_left = scenario_route && !s.stopped
+                                   ? std::max(0.0, g.edge(e->second).length_m - s.lane_position)
+                                   : s.remaining_route_m;
+    const double seconds_left = metres_left / (0.8 * mean_speed_);
     const int epochs_left = static_cast<int>(std::lround(seconds_left / epoch));
     if (s.taxi_state != 0 && carrying_[l] >= 0) {
       const LiveRequest& q = requests.live[carrying_[l]];
@@ -156,6 +167,7 @@ void SumoTaxis::apply(const PlanningModel& model, State& state, const Controls& 
                        now_s);
         continue;
       }
+      own_route_[l] = false;
       q.state |= 4;
       q.taxi = ids_[l];
       // Later agents must not board the same request this epoch.
@@ -164,6 +176,7 @@ void SumoTaxis::apply(const PlanningModel& model, State& state, const Controls& 
     } else if (c.type == ControlType::kMove) {
       const int e = g.edge_between(a.node, c.target);
       if (e < 0) continue;
+      own_route_[l] = false;
       const std::vector<std::string> before = sumo_->route_ahead(ids_[l]);
       const bool honoured = sumo_->move_and_hold(ids_[l], g.edge(e).id, parking_position(g.edge(e)), streets_into_[c.target]);
       const std::vector<std::string> route = honoured ? sumo_->route_ahead(ids_[l]) : std::vector<std::string>();

@@ -29,8 +29,10 @@ class SumoTaxis {
   // A new simulation on `graph`: its parking streets, the streets into each junction, the hub
   // SUMO's reachability is judged from; no taxi yet. `vtype` routes the reachability checks.
   void begin(SumoBridge& sumo, const StreetGraph& graph, const std::string& vtype);
-  // Taxi `id` joins as the last agent, last seen at `node`.
-  void add(const std::string& id, int node);
+  // Taxi `id` joins as the last agent, last seen at `node`. `own_route`: it drives a route of
+  // its scenario's (to its first stop, say) until fleetplay first sends it somewhere; a taxi
+  // fleetplay placed is parked where it was put.
+  void add(const std::string& id, int node, bool own_route = false);
   // Agent l leaves (its shift ended, it left the simulation); the later agents move up.
   void remove(size_t l);
   size_t size() const { return ids_.size(); }
@@ -79,6 +81,7 @@ class SumoTaxis {
   std::vector<int> last_node_, carrying_;   // carrying: request dispatched to each taxi, -1
   std::vector<double> dropping_since_s_;    // when each taxi was first seen stopped at its dropoff, -1
   std::vector<int> shown_colour_;           // what sumo-gui draws (-1: not set yet)
+  std::vector<char> own_route_;             // still on its scenario's route: fleetplay has not sent it yet
   SumoTaxiCounts counts_;
   SumoFleetMeter* meter_ = nullptr;
 };
