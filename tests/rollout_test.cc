@@ -419,6 +419,7 @@ TEST(Rollout, AWorldsDefaultsGiveTheLookaheadItsRegime) {
     EXPECT_EQ(o.terminal, TerminalCost::kQueue) << name;
     EXPECT_EQ(o.deviate_z, 2) << name;
     EXPECT_EQ(o.stops, Stops::kBase) << name;
+    EXPECT_EQ(o.boardings, Boardings::kAny) << name;
     EXPECT_EQ(o.futures, Futures::kStochastic) << name;
   }
   // A SUMO user's own scenario: the same, but its queue charged nearest first.
@@ -428,6 +429,7 @@ TEST(Rollout, AWorldsDefaultsGiveTheLookaheadItsRegime) {
   EXPECT_EQ(user.terminal, TerminalCost::kNearest);
   EXPECT_EQ(user.deviate_z, 2);
   EXPECT_EQ(user.stops, Stops::kBase);
+  EXPECT_EQ(user.boardings, Boardings::kBase);
   EXPECT_EQ(rollout_ce_table().read(config.params, "rollout-ce").futures, Futures::kCertaintyEquivalent);
   apply_param_override(config, "rollout.deviate_z=0", core_policies());
   EXPECT_EQ(rollout_table().read(for_world(config, short_epochs, core_policies()).params, "rollout").deviate_z, 0);
@@ -453,6 +455,34 @@ TEST(Rollout, StopsAtTheBaseOnlyKeepsStayOutOfAMovingTaxisCandidates) {
     ASSERT_EQ(c[0], Control::move(5));
     EXPECT_EQ(std::count(c.begin(), c.end(), Control::stay()), stops == Stops::kAny ? 1 : 0);
     EXPECT_GE(c.size(), 2u);  // the other move is still a candidate
+  }
+}
+
+// A taxi its base boards at its junction may be sent on instead (boardings = any): on a line,
+// the person at node 4 rides four streets away from the three at node 5, each riding one
+// street; rollout leaves the one at 4 for later and heads for the three. With boardings =
+// base the taxi boards as greedy does, and rollout does not score it.
+TEST(Rollout, BoardingsAtTheBaseKeepTheBaseBoarding) {
+  const LineWithoutArrivals fixture(0);
+  const PlanningModel& model = fixture.model;
+  State x = initial_state({4});
+  model.step(x, Controls(1),
+             {Request{-1, 4, 0, 0}, Request{-1, 5, 6, 0}, Request{-1, 5, 6, 0}, Request{-1, 5, 6, 0}});
+  for (Boardings boardings : {Boardings::kAny, Boardings::kBase}) {
+    RolloutOptions o;
+    o.lookahead_s = 0;
+    o.samples = 4, o.lookahead = 6, o.boardings = boardings;
+    RolloutPolicy rollout(fixture.env, o, BasePolicy(std::make_unique<GreedyPolicy>(model), "greedy"));
+    Rng rng(1);
+    Controls out;
+    rollout.decide(x, rng, out);
+    if (boardings == Boardings::kAny) {
+      EXPECT_EQ(out[0], Control::move(5));
+      EXPECT_EQ(rollout.stats().deviations, 1);
+    } else {
+      EXPECT_EQ(out[0].type, ControlType::kPickup);
+      EXPECT_EQ(rollout.stats().decided, 0);
+    }
   }
 }
 

@@ -87,6 +87,7 @@ std::string labeller_text(const RolloutPolicy& labeller, const std::string& name
     std::snprintf(gate, sizeof gate, " deviate_z=%g", r.deviate_z);
     text += gate;
   }
+  if (r.boardings == Boardings::kBase) text += " boardings=base";  // named only when set, as the gate
   if (r.gnn_steps >= 0) text += " gnn_steps=" + std::to_string(r.gnn_steps);  // named only when set, as the gate
   if (!visit.empty()) {
     text += " states=visited-by-" + visit;

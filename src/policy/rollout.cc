@@ -47,6 +47,7 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
   for (int l = 0; l < m; ++l) {
     const Agent& a = x.agents[l];
     if (!a.available()) continue;
+    if (options_.boardings == Boardings::kBase && mu_[l].type == ControlType::kPickup) continue;
     candidates_.clear();
     candidates_.push_back(mu_[l]);  // the base control first: ties keep it (cost improvement)
     auto add = [&](const Control& c) {

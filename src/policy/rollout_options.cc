@@ -29,6 +29,9 @@ OptionTable<RolloutOptions> lookahead_options(const RolloutOptions& preset) {
            "standard errors of the paired difference over the same futures (0: the plain argmin)");
   t.choice("stops", &O::stops, {{"any", Stops::kAny}, {"base", Stops::kBase}},
            "which free taxis rollout may stop: any (the paper's), base (only those the base policy stops)");
+  t.choice("boardings", &O::boardings, {{"any", Boardings::kAny}, {"base", Boardings::kBase}},
+           "which boardings rollout may forgo: any (the paper's), base (none the base policy makes: a taxi it "
+           "boards at its junction boards there)");
   return t;
 }
 
@@ -52,6 +55,7 @@ const std::map<std::string, std::string>& user_scenario_lookahead_defaults() {
   static const std::map<std::string, std::string> defaults = [] {
     std::map<std::string, std::string> d = short_epoch_lookahead_defaults();
     d["terminal"] = "nearest";
+    d["boardings"] = "base";
     return d;
   }();
   return defaults;

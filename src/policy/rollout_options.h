@@ -15,6 +15,9 @@ enum class Futures { kStochastic, kCertaintyEquivalent };
 enum class TerminalCost { kCount, kQueue, kNearest };
 // Which free taxis rollout may stop: any (the paper's), or only those the base policy stops.
 enum class Stops { kAny, kBase };
+// Which boardings rollout may forgo: any (the paper's), or none its base policy makes (a taxi
+// its base boards at its junction boards there).
+enum class Boardings { kAny, kBase };
 
 struct RolloutOptions {
   int samples = 5000;        // Monte-Carlo trajectories per candidate control
@@ -26,6 +29,7 @@ struct RolloutOptions {
   TerminalCost terminal = TerminalCost::kCount;
   double deviate_z = 0;      // > 0: the significance gate (policy/significance_gate.h)
   Stops stops = Stops::kAny;
+  Boardings boardings = Boardings::kAny;
   int gnn_steps = -1;        // online play: steps the GNN decides before greedy; -1: all
 
   // The lookahead's base-policy steps over epochs of `epoch_s`: t, or more to reach lookahead_s.
@@ -50,11 +54,16 @@ OptionTable<RolloutOptions> rollout_option_table(const RolloutOptions& preset);
 //    the same junctions in every sample and decision, and steered idle taxis to them.
 // docs/decisions.md has the measurements.
 const std::map<std::string, std::string>& short_epoch_lookahead_defaults();
-// The same for a SUMO user's own scenario (world sumo-scenario), but terminal = nearest: its
-// persons come as they come, often more than its taxis serve within the lookahead, and the
-// base (greedy, the auction) serves that queue nearest first, not oldest first; charging it
-// oldest first made rollout prefer what the base would not do (4taxis_120persons: rollout
-// 2900 min against its base's 2662 with queue, 2621 with nearest; docs/results/sumo-native).
+// The same for a SUMO user's own scenario (world sumo-scenario), but
+//  terminal = nearest: its persons come as they come, often more than its taxis serve within
+//    the lookahead, and the base (greedy, the auction) serves that queue nearest first, not
+//    oldest first; charging it oldest first made rollout prefer what the base would not
+//    (4taxis_120persons: rollout 2900 min against its base's 2662 with queue, 2621 with
+//    nearest; docs/results/sumo-native).
+//  boardings = base: half of rollout's deviations there passed over the person at the taxi's
+//    own junction for one a street away, each predicted to gain, together losing to the base
+//    (2taxis_10persons 60.8 min against greedy's 55.3; 4taxis_120persons 2631 against 2585
+//    over 20 seeds); with them kept, rollout-ce over auction-cover waits 4.5% less in Bologna.
 const std::map<std::string, std::string>& user_scenario_lookahead_defaults();
 
 const char* terminal_cost_name(TerminalCost cost);
