@@ -61,6 +61,16 @@ ScenarioRun run_scenario(const std::string& sumocfg, const std::string& policy, 
   return r;
 }
 
+// World sumo-scenario on `s`, reset to its first episode, for a test to step by hand.
+std::unique_ptr<World> started_world(const Scenario& s, const ScenarioConfig& c) {
+  const WorldInfo& info = fleetplay_worlds().get("sumo-scenario");
+  WorldSettings settings;
+  settings.seed_simulator = false;
+  std::unique_ptr<World> world = info.make(s, c, settings);
+  world->reset(draw_for(info, s, parse_demand_schedule(s.demands.front().name, s), 1), 1);
+  return world;
+}
+
 // SUMO's tripinfo, read independently: each taxi person's (waitingTime, vehicle, boarded).
 struct Ride {
   double wait_s = 0;
@@ -187,11 +197,7 @@ TEST(SumoScenario, ATaxiOnItsScenariosRouteIsFreeBeforeItParks) {
       "  <person id=\"p\" depart=\"0\"><ride from=\"B0C0\" to=\"C0C1\" lines=\"taxi\"/></person>\n");
   const ScenarioConfig c = user_scenario_config(cfg);
   const Scenario s = build_scenario(c);
-  const WorldInfo& info = fleetplay_worlds().get("sumo-scenario");
-  WorldSettings settings;
-  settings.seed_simulator = false;
-  std::unique_ptr<World> world = info.make(s, c, settings);
-  world->reset(draw_for(info, s, parse_demand_schedule(s.demands.front().name, s), 1), 1);
+  std::unique_ptr<World> world = started_world(s, c);
   int free_at = -1;
   for (int k = 0; k < 8 && free_at < 0; ++k) {
     const State& x = world->observe();
@@ -353,11 +359,7 @@ TEST(SumoScenario, ThePlannedRideDrivesThePersonsOwnStreets) {
       "  <person id=\"along\" depart=\"10\"><ride from=\"A0A1\" to=\"A1A2\" lines=\"taxi\"/></person>\n");
   const ScenarioConfig c = user_scenario_config(cfg);
   const Scenario s = build_scenario(c);
-  const WorldInfo& info = fleetplay_worlds().get("sumo-scenario");
-  WorldSettings settings;
-  settings.seed_simulator = false;
-  std::unique_ptr<World> world = info.make(s, c, settings);
-  world->reset(draw_for(info, s, parse_demand_schedule(s.demands.front().name, s), 1), 1);
+  std::unique_ptr<World> world = started_world(s, c);
   std::vector<Request> asked;
   for (int k = 0; k < 10 && asked.size() < 2; ++k) {
     const State& x = world->observe();
