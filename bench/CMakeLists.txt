@@ -16,3 +16,7 @@ target_compile_definitions(bench_cover PRIVATE FLEETPLAY_SOURCE_DIR="${CMAKE_SOU
 # Not a timing benchmark: instructions per trajectory step under callgrind (tools/instructions_per_step.sh).
 add_executable(instructions_per_step instructions_per_step.cc)
 target_link_libraries(instructions_per_step PRIVATE fleetplay_core benchmark::benchmark)
+# The cost model of decision time against m, R and n (tools/cost_model.py; BENCHMARKS.md).
+add_executable(cost_model cost_model.cc)
+target_link_libraries(cost_model PRIVATE fleetplay_core benchmark::benchmark)
+target_compile_definitions(cost_model PRIVATE FLEETPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
