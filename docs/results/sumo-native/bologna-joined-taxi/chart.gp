@@ -1,5 +1,5 @@
 set terminal pngcairo size 900,520 font 'sans,11'
-set output '/work/bol-native/chart.png'
+set output 'docs/results/sumo-native/bologna-joined-taxi/chart.png'
 set title "bologna-joined-taxi/run: normalised total wait (world sumo-scenario)" noenhanced
 set ylabel 'normalised total wait (0 = best, 1 = worst)'
 set xlabel 'demand level (min / max mean total wait)'
@@ -11,4 +11,4 @@ set boxwidth 0.9
 set key outside right top noenhanced
 set grid ytics
 set xtics noenhanced
-plot for [i=2:5] '/work/bol-native/chart.dat' using i:xtic(1) title columnheader(i)
+plot for [i=2:5] 'docs/results/sumo-native/bologna-joined-taxi/chart.dat' using i:xtic(1) title columnheader(i)
