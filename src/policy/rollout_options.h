@@ -63,7 +63,8 @@ const std::map<std::string, std::string>& short_epoch_lookahead_defaults();
 //  boardings = base: half of rollout's deviations there passed over the person at the taxi's
 //    own junction for one a street away, each predicted to gain, together losing to the base
 //    (2taxis_10persons 60.8 min against greedy's 55.3; 4taxis_120persons 2631 against 2585
-//    over 20 seeds); with them kept, rollout-ce over auction-cover waits 4.5% less in Bologna.
+//    over 20 seeds); with them kept, rollout-ce over auction-cover waited 4.8% ± 2.9% less in
+//    Bologna (6 seeds; docs/decisions.md).
 const std::map<std::string, std::string>& user_scenario_lookahead_defaults();
 
 const char* terminal_cost_name(TerminalCost cost);
