@@ -191,7 +191,8 @@ BENCHMARK(BM_AtDefaultsDefaultMap)
 // SF large as world sumo plans it (8-s epochs, turns, the lights' waits, its lookahead
 // defaults), medium demand, 2 threads: rollout-ce 500 over auction-cover (0) and online play
 // over the committed city network (1) as eval builds them, on the same states: "online play
-// at no more decision time than rollout-ce" (issue 35) measured in one run.
+// at no more decision time than rollout-ce" (issue 35) measured in one run. Online play's
+// gnn_steps and samples: the second and third arguments (0: its default, 3 and 200).
 void BM_AtSumoDefaultsLargeMap(benchmark::State& bench) {
   const PolicyRegistry& registry = eval_registry();
   const std::string dir = std::string(FLEETPLAY_SOURCE_DIR) + "/";
@@ -213,11 +214,21 @@ void BM_AtSumoDefaultsLargeMap(benchmark::State& bench) {
   }();
   const std::string name = bench.range(0) == 0 ? "rollout-ce" : "online-play";
   const DemandModel& d = s.demand("medium");
-  const std::unique_ptr<Policy> policy = registry.make(name, policy_env(s, *s.model, d, 2));
+  PolicyEnv env = policy_env(s, *s.model, d, 2);
+  if (bench.range(1) > 0) env.params.set("online-play.gnn_steps", std::to_string(bench.range(1)));
+  if (bench.range(2) > 0) env.params.set("online-play.samples", std::to_string(bench.range(2)));
+  const std::unique_ptr<Policy> policy = registry.make(name, env);
   time_decisions(bench, *policy, decision_states(s, d, 7));
   bench.SetLabel(name);
 }
-BENCHMARK(BM_AtSumoDefaultsLargeMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AtSumoDefaultsLargeMap)
+    ->Args({0, 0, 0})
+    ->Args({1, 0, 0})
+    ->Args({1, 2, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 3, 140})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace fleetplay
