@@ -93,7 +93,7 @@ void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, doubl
     // leads to: waiting for it to park there had cost every scenario's fleet its first half
     // minute (SUMO's dispatchers send such a taxi at once).
     const bool scenario_route = own_route_[l] && s.taxi_state == 0 && edge_index_.count(s.edge);
-    const bool on_its_street = (s.stopped || scenario_route) && s.taxi_state == 0 && !s.edge.empty();
+    const bool on_its_street = scenario_route || (s.stopped && s.taxi_state == 0 && !s.edge.empty());
     const auto e = edge_index_.find(on_its_street || s.target_edge.empty() ? s.edge : s.target_edge);
     a.node = e != edge_index_.end() ? g.edge(e->second).to : last_node_[l];
     // The street it arrives by: which moves SUMO can drive from there without a detour.
