@@ -534,7 +534,7 @@ TEST(RolloutGate, SquaredPairedDifferencesAreExactInBothLookaheads) {
     const Controls& candidates = rollout.last_candidates();
     std::vector<int64_t> cost(o.samples), base_cost(o.samples);
     for (size_t c = 0; c < candidates.size(); ++c) {
-      int64_t squares = 0;
+      int64_t squares = 0, q = 0;
       for (int k = 0; k < o.samples; ++k) {
         State st = x;
         Controls u = {decided[0], candidates[c]};
@@ -546,8 +546,11 @@ TEST(RolloutGate, SquaredPairedDifferencesAreExactInBothLookaheads) {
         total += static_cast<int64_t>(st.outstanding.size());
         if (c == 0) base_cost[k] = total;
         squares += (total - base_cost[k]) * (total - base_cost[k]);
+        q += total;
       }
       EXPECT_EQ(rollout.last_sq()[c], squares) << "candidate " << c << (batched ? " (tree)" : "");
+      // Candidate 0's costs are carried from agent 0's chosen candidate, not simulated again.
+      EXPECT_EQ(rollout.last_q()[c], q) << "candidate " << c << (batched ? " (tree)" : "");
     }
     EXPECT_EQ(rollout.last_sq()[0], 0);
     EXPECT_GT(*std::max_element(rollout.last_sq().begin(), rollout.last_sq().end()), 0);  // the candidates differ

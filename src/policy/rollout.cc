@@ -43,6 +43,7 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
   else
     futures_.sample_stochastic(*demand_, rng, options_.samples, steps);
   ++futures_drawn_;
+  carried_ = -1;
 
   for (int l = 0; l < m; ++l) {
     const Agent& a = x.agents[l];
@@ -64,6 +65,7 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     bool held = false;
     const size_t best = best_candidate(q_, sq_, options_.samples, options_.deviate_z, held);
     chosen_[l] = candidates_[best];
+    carried_ = static_cast<int>(best);
     ++stats_.decided;
     stats_.deviations += best != 0;
     stats_.held += held;
@@ -129,7 +131,7 @@ void RolloutPolicy::score(const State& x, int agent, int steps, bool truncated) 
       for (int c = 0; c < num_candidates; ++c) sq_[c] += wk.sq[c];
     stats_.steps += wk.steps;
   }
-  stats_.trajectories += static_cast<int64_t>(samples) * num_candidates;
+  stats_.trajectories += static_cast<int64_t>(samples) * (num_candidates - (carried_ >= 0));
 }
 
 // A base policy without gain from batches: one trajectory at a time, its state in the first
@@ -141,25 +143,33 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
   if (wk.states.empty()) wk.states.resize(1);
   State& st = wk.states[0];
   wk.controls.resize(x.agents.size());
+  wk.next_costs.resize(wk.active.size() * num_candidates);
   for (size_t a = 0; a < wk.active.size(); ++a) {
-    int64_t base_cost = 0;  // candidate 0's (scored first) on this sample
+    const int s = wk.active[a];
+    int64_t* cost_of = wk.next_costs.data() + a * num_candidates;
     for (int c = 0; c < num_candidates; ++c) {
-      const int s = wk.active[a];
-      wk.first[agent] = candidates_[c];
-      st = x;
-      int64_t cost = model_->step(st, wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
-      int i = 1;
-      for (; i < steps && !finished(st, s, i); ++i) {
-        base_at(wk, i).controls(st, wk.controls.data());
-        cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
+      int64_t cost;
+      if (c == 0 && carried_ >= 0) {
+        cost = wk.costs[a * wk.cost_stride + carried_];
+      } else {
+        wk.first[agent] = candidates_[c];
+        st = x;
+        cost = model_->step(st, wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
+        int i = 1;
+        for (; i < steps && !finished(st, s, i); ++i) {
+          base_at(wk, i).controls(st, wk.controls.data());
+          cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
+        }
+        if (truncated) cost += wk.truncation(st);
+        wk.steps += i;
       }
-      if (truncated) cost += wk.truncation(st);
+      cost_of[c] = cost;
       sums[c] += cost * wk.weight[a];
-      if (c == 0) base_cost = cost;
-      if (squares) squares[c] += (cost - base_cost) * (cost - base_cost) * wk.weight[a];
-      wk.steps += i;
+      if (squares) squares[c] += (cost - cost_of[0]) * (cost - cost_of[0]) * wk.weight[a];
     }
   }
+  std::swap(wk.costs, wk.next_costs);
+  wk.cost_stride = num_candidates;
 }
 
 }  // namespace fleetplay

@@ -72,6 +72,11 @@ class RolloutPolicy : public Policy {
     Controls first, controls;
     std::vector<int64_t> q, sq;
     std::vector<int64_t> path, next_path, leaf0;  // score_tree: cost so far per node, leaves' of candidate 0
+    // The last scored agent's trajectory costs: per active sample (score_sequential) or per
+    // leaf (score_tree, with squares) times its `cost_stride` candidates, and per candidate
+    // the total (score_tree). The next agent's candidate 0 has the same trajectories.
+    std::vector<int64_t> costs, next_costs, totals;
+    int cost_stride = 0;
     int64_t steps = 0;
   };
   void score(const State& x, int agent, int steps, bool truncated);
@@ -105,6 +110,11 @@ class RolloutPolicy : public Policy {
   LookaheadScenarios futures_;
   int64_t futures_drawn_ = 0;  // counts decide()'s draws of futures_
   Controls chosen_, candidates_;
+  // Of the agent scored last in this decision: the index of the candidate it was given, -1
+  // before the first. The next agent's candidate 0 (its base control, the later agents on
+  // theirs, the earlier ones as chosen) is that candidate's control vector, so its costs on
+  // the same futures are carried instead of simulated again.
+  int carried_ = -1;
   RolloutStats stats_;
 };
 

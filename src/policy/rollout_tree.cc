@@ -81,7 +81,20 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
     wk.path.resize(widest);
     wk.next_path.resize(widest);
   }
+  const size_t leaves_count = wk.levels[steps].size();
+  std::vector<int64_t> next_totals(num_candidates);
+  if (squares) wk.next_costs.resize(leaves_count * num_candidates);
   for (int c = 0; c < num_candidates; ++c) {
+    if (c == 0 && carried_ >= 0) {  // the last scored agent's chosen candidate: the same trajectories
+      next_totals[0] = wk.totals[carried_];
+      sums[0] += next_totals[0];
+      if (squares) {
+        wk.leaf0.resize(leaves_count);
+        for (size_t k = 0; k < leaves_count; ++k)
+          wk.next_costs[k * num_candidates] = wk.leaf0[k] = wk.costs[k * wk.cost_stride + carried_];
+      }
+      continue;
+    }
     wk.first[agent] = candidates_[c];
     int64_t total = 0;
     wk.states[0] = x;
@@ -138,6 +151,7 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
           if (squares) wk.path[k] += cost;
         }
     sums[c] += total;
+    next_totals[c] = total;
     if (!squares) continue;
     // Finished early: the leaves' costs are their ancestors' at the level reached.
     for (int i = level_reached; i < steps; ++i) {
@@ -149,8 +163,12 @@ void RolloutPolicy::score_tree(Worker& wk, const State& x, int agent, int steps,
     for (size_t k = 0; k < leaves.size(); ++k) {
       const int64_t d = wk.path[k] - wk.leaf0[k];
       squares[c] += d * d * leaves[k].count;
+      wk.next_costs[k * num_candidates + c] = wk.path[k];
     }
   }
+  wk.totals.swap(next_totals);
+  if (squares) std::swap(wk.costs, wk.next_costs);
+  wk.cost_stride = num_candidates;
 }
 
 }  // namespace fleetplay
