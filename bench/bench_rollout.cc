@@ -24,7 +24,7 @@ namespace fleetplay {
 namespace {
 
 void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel& d, RolloutOptions o,
-                   const BasePolicy& base, size_t max_states = 0) {
+                   const BasePolicy& base, size_t max_states = 0, bool every_state = false) {
   std::vector<State> states = decision_states(s, d, 7);
   if (max_states > 0 && states.size() > max_states) states.resize(max_states);
   PolicyEnv env;
@@ -33,7 +33,10 @@ void run_decisions(benchmark::State& bench, const Scenario& s, const DemandModel
   env.horizon = s.horizon;
   o.threads = static_cast<int>(bench.range(0));
   RolloutPolicy rollout(env, o, base);
-  time_decisions(bench, rollout, states);
+  if (every_state)
+    time_all_decisions(bench, rollout, states);
+  else
+    time_decisions(bench, rollout, states);
   bench.counters["traj_steps_per_s"] =
       benchmark::Counter(static_cast<double>(rollout.stats().steps), benchmark::Counter::kIsRate);
   bench.counters["states"] = static_cast<double>(states.size());
@@ -65,9 +68,12 @@ void BM_RolloutCeLargeMap(benchmark::State& bench) {
   RolloutOptions o;
   o.samples = 2000;
   o.futures = Futures::kCertaintyEquivalent;
-  run_decisions(bench, s, s.demand("high"), o, BasePolicy(std::make_unique<AuctionPolicy>(*s.graph), "auction"));
+  // Every state each iteration: their decisions take 0.1-3 s, so a cycle through a few of
+  // them says little.
+  run_decisions(bench, s, s.demand("high"), o, BasePolicy(std::make_unique<AuctionPolicy>(*s.graph), "auction"), 0,
+                true);
 }
-BENCHMARK(BM_RolloutCeLargeMap)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RolloutCeLargeMap)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 // Threads, base (0 auction, 1 auction-cover); medium demand, the first 10 decision states.
 void BM_RolloutCeWholeMap(benchmark::State& bench) {

@@ -49,4 +49,19 @@ inline void time_decisions(benchmark::State& bench, Policy& policy, const std::v
   }
 }
 
+// One pass over every state per benchmark iteration, for decisions whose cost varies much
+// from state to state (iterations of time_decisions would each time cover another subset):
+// `decision_s` is the mean over the states.
+inline void time_all_decisions(benchmark::State& bench, Policy& policy, const std::vector<State>& states) {
+  Rng rng(1);
+  Controls u;
+  for (auto _ : bench)
+    for (const State& x : states) {
+      policy.decide(x, rng, u);
+      benchmark::DoNotOptimize(u.data());
+    }
+  bench.counters["decision_s"] = benchmark::Counter(static_cast<double>(states.size()),
+                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace fleetplay

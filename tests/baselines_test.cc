@@ -32,12 +32,31 @@ int64_t brute_force(int persons, int objects, const std::vector<int64_t>& b) {
   return best;
 }
 
-TEST(Auction, EqualsBruteForceOptimalMatching) {
+// The same over subsets of objects (persons in order, each taking one unused object): up
+// to 16 objects.
+int64_t subset_optimum(int persons, int objects, const std::vector<int64_t>& b) {
+  std::vector<int64_t> best(size_t{1} << objects, INT64_MIN);
+  best[0] = 0;
+  int64_t answer = INT64_MIN;
+  for (uint32_t mask = 0; mask < best.size(); ++mask) {
+    if (best[mask] == INT64_MIN) continue;
+    const int i = __builtin_popcount(mask);
+    if (i == persons) {
+      answer = std::max(answer, best[mask]);
+      continue;
+    }
+    for (int j = 0; j < objects; ++j)
+      if (!(mask >> j & 1)) best[mask | 1u << j] = std::max(best[mask | 1u << j], best[mask] + b[i * objects + j]);
+  }
+  return answer;
+}
+
+TEST(AssignmentSolver, EqualsBruteForceOptimalMatching) {
   Rng rng(17);
-  AuctionSolver solver;
-  for (int trial = 0; trial < 300; ++trial) {
-    const int persons = 1 + rng.below(5);
-    const int objects = persons + rng.below(3);
+  AssignmentSolver solver;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int persons = 1 + rng.below(trial < 300 ? 5 : 7);
+    const int objects = persons + rng.below(trial < 300 ? 3 : 8 - persons + 1);
     std::vector<int64_t> b(persons * objects);
     for (auto& x : b) x = -static_cast<int64_t>(rng.below(trial % 2 ? 4 : 40));  // many ties half the time
     std::vector<int32_t> a(persons);
@@ -46,32 +65,75 @@ TEST(Auction, EqualsBruteForceOptimalMatching) {
     std::vector<int32_t> sorted(a);
     std::sort(sorted.begin(), sorted.end());
     EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "object used twice";
+    EXPECT_GE(sorted.front(), 0);
+    EXPECT_LT(sorted.back(), objects);
   }
 }
 
-// Many objects, few persons (100 free taxis, a dozen requests): bidding among each person's
-// best objects first gives the very assignment of scanning all of them in every bid, ties
-// (integer distances) included, and a small brute-forced case is still optimal.
-TEST(Auction, CandidateBidsGiveTheFullScansAssignment) {
-  Rng rng(23);
-  AuctionSolver with_candidates(1), full_scan(INT32_MAX);
-  int checked = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    const int persons = 1 + rng.below(trial < 100 ? 3 : 20);
-    const int objects = persons + AuctionSolver::kExtraCandidates + 1 + rng.below(trial < 100 ? 3 : 100);
+// Among equal assignments earlier persons keep their choices: each takes its best object,
+// ties to the lower index, and a later person takes an equally good free object rather than
+// displace an earlier one.
+TEST(AssignmentSolver, TiesKeepEarlierPersonsChoices) {
+  AssignmentSolver solver;
+  std::vector<int32_t> a(2);
+  // Both persons value objects 0 and 1 alike: person 0 gets 0, person 1 the other.
+  const std::vector<int64_t> alike = {-2, -2, -5, -2, -2, -5};
+  EXPECT_EQ(solver.solve(2, 3, alike.data(), a.data()), -4);
+  EXPECT_EQ(a, (std::vector<int32_t>{0, 1}));
+  // Person 1 is better off with object 0 by 1, person 0 indifferent between 0 and 2: the
+  // optimum moves person 0 (one total, -3, reached only that way).
+  const std::vector<int64_t> displace = {-1, -9, -1, -1, -3, -9};
+  EXPECT_EQ(solver.solve(2, 3, displace.data(), a.data()), -2);
+  EXPECT_EQ(a, (std::vector<int32_t>{2, 0}));
+}
+
+// The auction's price wars (near-square problems whose persons value objects alike: the
+// lookahead's dozen taxis and dozen requests) against the optimum over subsets.
+TEST(AssignmentSolver, NearSquareProblemsWithTiesAreOptimal) {
+  Rng rng(29);
+  AssignmentSolver solver;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int persons = 8 + rng.below(7);
+    const int objects = persons + rng.below(3);
     std::vector<int64_t> b(static_cast<size_t>(persons) * objects);
-    const uint32_t range = trial % 3 == 0 ? 3 : trial % 3 == 1 ? 30 : 3000;
-    for (auto& x : b) x = -static_cast<int64_t>(rng.below(range));
-    std::vector<int32_t> a(persons), expected(persons);
-    const int64_t total = with_candidates.solve(persons, objects, b.data(), a.data());
-    EXPECT_EQ(total, full_scan.solve(persons, objects, b.data(), expected.data())) << "trial " << trial;
-    ASSERT_EQ(a, expected) << "trial " << trial;
-    if (objects <= 8) {
-      EXPECT_EQ(total, brute_force(persons, objects, b)) << "trial " << trial;
-      ++checked;
-    }
+    for (auto& x : b) x = -static_cast<int64_t>(rng.below(trial % 2 ? 5 : 25));
+    std::vector<int32_t> a(persons);
+    EXPECT_EQ(solver.solve(persons, objects, b.data(), a.data()), subset_optimum(persons, objects, b)) << "trial " << trial;
   }
-  EXPECT_GT(checked, 10);
+}
+
+// Many more objects than persons: solved on the objects that are some person's best (up to
+// 16, against the optimum over subsets).
+TEST(AssignmentSolver, WideProblemsAreOptimal) {
+  Rng rng(31);
+  AssignmentSolver solver;
+  for (int trial = 0; trial < 100; ++trial) {
+    const int persons = 1 + rng.below(5);
+    const int objects = 2 * persons + 1 + rng.below(16 - 2 * persons);
+    std::vector<int64_t> b(static_cast<size_t>(persons) * objects);
+    for (auto& x : b) x = -static_cast<int64_t>(rng.below(trial % 2 ? 4 : 40));
+    std::vector<int32_t> a(persons);
+    EXPECT_EQ(solver.solve(persons, objects, b.data(), a.data()), subset_optimum(persons, objects, b)) << "trial " << trial;
+  }
+}
+
+// Wide problems (100 taxis, a dozen requests): the same optimal total with the objects in
+// reverse order (another search).
+TEST(AssignmentSolver, WideProblemsReachTheSameOptimumInAnyObjectOrder) {
+  Rng rng(23);
+  AssignmentSolver solver;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int persons = 1 + rng.below(20);
+    const int objects = persons + rng.below(100);
+    const uint32_t range = trial % 3 == 0 ? 3 : trial % 3 == 1 ? 30 : 3000;
+    std::vector<int64_t> b(static_cast<size_t>(persons) * objects), reversed(b.size());
+    for (auto& x : b) x = -static_cast<int64_t>(rng.below(range));
+    for (int i = 0; i < persons; ++i)
+      for (int j = 0; j < objects; ++j) reversed[i * objects + j] = b[i * objects + objects - 1 - j];
+    std::vector<int32_t> a(persons), r(persons);
+    EXPECT_EQ(solver.solve(persons, objects, b.data(), a.data()), solver.solve(persons, objects, reversed.data(), r.data()))
+        << "trial " << trial;
+  }
 }
 
 // Taxis at `taxis`, then one epoch in which the requests (pickup, dropoff) arrive.

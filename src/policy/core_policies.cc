@@ -82,7 +82,7 @@ void register_core_policies(PolicyRegistry& r) {
          "stochastic in the SUMO worlds)",
          rollout_ce_table().params(), false},
         rollout_factory("rollout-ce", rollout_ce_table()));
-  r.add({"auction", "instantaneous assignment of free taxis to requests by Bertsekas' auction (Sec. IV-F)", {}, true},
+  r.add({"auction", "instantaneous assignment of free taxis to requests (Sec. IV-F: the paper's auction; an optimal assignment by shortest augmenting paths)", {}, true},
         [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });
   r.add({"auction-cover",
          "the auction, and the taxis it leaves without a request head for the greedy k-median spots of the pickup "
