@@ -218,7 +218,9 @@ void BM_AtSumoDefaultsLargeMap(benchmark::State& bench) {
   if (bench.range(1) > 0) env.params.set("online-play.gnn_steps", std::to_string(bench.range(1)));
   if (bench.range(2) > 0) env.params.set("online-play.samples", std::to_string(bench.range(2)));
   const std::unique_ptr<Policy> policy = registry.make(name, env);
-  time_decisions(bench, *policy, decision_states(s, d, 7));
+  const std::vector<State> states = decision_states(s, d, 7);
+  time_all_decisions(bench, *policy, states);  // every state: their decisions differ several-fold
+  bench.counters["states"] = static_cast<double>(states.size());
   bench.SetLabel(name);
 }
 BENCHMARK(BM_AtSumoDefaultsLargeMap)
@@ -227,6 +229,7 @@ BENCHMARK(BM_AtSumoDefaultsLargeMap)
     ->Args({1, 2, 0})
     ->Args({1, 1, 0})
     ->Args({1, 3, 140})
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
