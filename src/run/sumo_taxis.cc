@@ -30,37 +30,28 @@ void SumoTaxis::begin(SumoBridge& sumo, const StreetGraph& g, const std::string&
   hub_edge_ = g.edge(in_edge_[hub_node]).id;
   reachable_.clear();
   ids_.clear();
-  last_node_.clear();
-  carrying_.clear();
-  dropping_since_s_.clear();
-  shown_colour_.clear();
-  own_route_.clear();
+  track_.clear();
   counts_ = SumoTaxiCounts();
 }
 
 void SumoTaxis::add(const std::string& id, int node, bool own_route) {
   ids_.push_back(id);
-  own_route_.push_back(own_route);
-  last_node_.push_back(node);
-  carrying_.push_back(-1);
-  dropping_since_s_.push_back(-1);
-  shown_colour_.push_back(-1);
+  Track t;
+  t.last_node = node;
+  t.own_route = own_route;
+  track_.push_back(t);
 }
 
 void SumoTaxis::remove(size_t l) {
   ids_.erase(ids_.begin() + l);
-  own_route_.erase(own_route_.begin() + l);
-  last_node_.erase(last_node_.begin() + l);
-  carrying_.erase(carrying_.begin() + l);
-  dropping_since_s_.erase(dropping_since_s_.begin() + l);
-  shown_colour_.erase(shown_colour_.begin() + l);
+  track_.erase(track_.begin() + l);
 }
 
 void SumoTaxis::put_back(size_t l, int node) {
-  last_node_[l] = node;
-  own_route_[l] = false;
-  carrying_[l] = -1;
-  dropping_since_s_[l] = -1;
+  const int colour = track_[l].shown_colour;
+  track_[l] = Track();
+  track_[l].last_node = node;
+  track_[l].shown_colour = colour;
 }
 
 int SumoTaxis::junction_to_hold_at(const StreetGraph& g, int node) {
@@ -85,6 +76,7 @@ void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, doubl
     const TaxiSnapshot s = sumo_->taxi(ids_[l]);
     if (meter_) meter_->observe(ids_[l], s);
     Agent& a = agents[l];
+    Track& t = track_[l];
     // The node at the end of its route: where a moving taxi arrives, and where an occupied
     // one becomes free again (the planning model lets it wait there for tau).
     // A free taxi parked on its way (a scenario's taxi waiting at its first stop, whose trip
@@ -92,32 +84,32 @@ void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, doubl
     // first stop, often the whole street it departed on) arrives at the junction its street
     // leads to: waiting for it to park there had cost every scenario's fleet its first half
     // minute (SUMO's dispatchers send such a taxi at once).
-    const bool scenario_route = own_route_[l] && s.taxi_state == 0 && edge_index_.count(s.edge);
+    const bool scenario_route = t.own_route && s.taxi_state == 0 && edge_index_.count(s.edge);
     const bool on_its_street = scenario_route || (s.stopped && s.taxi_state == 0 && !s.edge.empty());
     const auto e = edge_index_.find(on_its_street || s.target_edge.empty() ? s.edge : s.target_edge);
-    a.node = e != edge_index_.end() ? g.edge(e->second).to : last_node_[l];
+    a.node = e != edge_index_.end() ? g.edge(e->second).to : t.last_node;
     // The street it arrives by: which moves SUMO can drive from there without a detour.
     a.street = e != edge_index_.end() ? e->second : -1;
     // Drift: what SUMO shows that the planning state cannot say (a street the graph lacks,
     // a passenger on board of a taxi with no ride recorded).
-    if (e == edge_index_.end() || ((s.taxi_state & 2) && carrying_[l] < 0)) ++counts_.drift;
+    if (e == edge_index_.end() || ((s.taxi_state & 2) && t.carrying < 0)) ++counts_.drift;
     const double metres_left = scenario_route && !s.stopped
                                    ? std::max(0.0, g.edge(e->second).length_m - s.lane_position)
                                    : s.remaining_route_m;
     const double seconds_left = metres_left / (0.8 * mean_speed_);
     const int epochs_left = static_cast<int>(std::lround(seconds_left / epoch));
-    if (s.taxi_state != 0 && carrying_[l] >= 0) {
-      const LiveRequest& q = requests.live[carrying_[l]];
+    if (s.taxi_state != 0 && t.carrying >= 0) {
+      const LiveRequest& q = requests.live[t.carrying];
       a.dropoff = q.request.dropoff;
       // The drive to the dropoff and then its whole stop, or, standing there, what is left of it.
       double stop_left_s = dropoff_s;
       int drive = std::max(epochs_left, g.distance(a.node, a.dropoff));
       if (s.stopped && (s.taxi_state & 2) && s.edge == g.edge(q.dropoff_edge).id) {
-        if (dropping_since_s_[l] < 0) dropping_since_s_[l] = now;
-        stop_left_s = std::max(0.0, dropoff_s - (now - dropping_since_s_[l]));
+        if (t.dropping_since_s < 0) t.dropping_since_s = now;
+        stop_left_s = std::max(0.0, dropoff_s - (now - t.dropping_since_s));
         drive = 0;
       } else {
-        dropping_since_s_[l] = -1;
+        t.dropping_since_s = -1;
       }
       a.tau = std::max(1, drive + dropoff_epochs(stop_left_s, epoch));
     } else if (s.taxi_state != 0 || (!s.stopped && seconds_left > epoch)) {
@@ -127,10 +119,10 @@ void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, doubl
     } else {
       // Parked, or reaching its target within this epoch: free to decide now, so a taxi
       // going on passes the junction without stopping.
-      carrying_[l] = -1;
-      dropping_since_s_[l] = -1;
+      t.carrying = -1;
+      t.dropping_since_s = -1;
     }
-    last_node_[l] = a.node;
+    t.last_node = a.node;
     if (show) show_state(l, s);
   }
 }
@@ -140,9 +132,9 @@ void SumoTaxis::read(const StreetGraph& g, double epoch, double dropoff_s, doubl
 void SumoTaxis::show_state(size_t l, const TaxiSnapshot& s) {
   static const int kColours[4][3] = {{40, 170, 60}, {150, 150, 150}, {245, 140, 0}, {215, 30, 30}};
   const int c = s.taxi_state >= 2 ? 3 : s.taxi_state == 1 ? 2 : s.stopped ? 1 : 0;
-  if (shown_colour_[l] == c) return;
+  if (track_[l].shown_colour == c) return;
   sumo_->set_colour(ids_[l], kColours[c][0], kColours[c][1], kColours[c][2]);
-  shown_colour_[l] = c;
+  track_[l].shown_colour = c;
 }
 
 void SumoTaxis::apply(const PlanningModel& model, State& state, const Controls& controls, SumoRequests& requests,
@@ -167,16 +159,16 @@ void SumoTaxis::apply(const PlanningModel& model, State& state, const Controls& 
                        now_s);
         continue;
       }
-      own_route_[l] = false;
+      track_[l].own_route = false;
       q.state |= 4;
       q.taxi = ids_[l];
       // Later agents must not board the same request this epoch.
       state.outstanding.erase(state.outstanding.begin() + i);
-      carrying_[l] = id;
+      track_[l].carrying = id;
     } else if (c.type == ControlType::kMove) {
       const int e = g.edge_between(a.node, c.target);
       if (e < 0) continue;
-      own_route_[l] = false;
+      track_[l].own_route = false;
       const std::vector<std::string> before = sumo_->route_ahead(ids_[l]);
       const bool honoured = sumo_->move_and_hold(ids_[l], g.edge(e).id, parking_position(g.edge(e)), streets_into_[c.target]);
       const std::vector<std::string> route = honoured ? sumo_->route_ahead(ids_[l]) : std::vector<std::string>();

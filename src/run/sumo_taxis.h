@@ -37,7 +37,7 @@ class SumoTaxis {
   void remove(size_t l);
   size_t size() const { return ids_.size(); }
   const std::vector<std::string>& ids() const { return ids_; }
-  int last_node(size_t l) const { return last_node_[l]; }
+  int last_node(size_t l) const { return track_[l].last_node; }
   // A taxi SUMO removed and the world put back at `node`: it carries nobody any more.
   void put_back(size_t l, int node);
 
@@ -77,11 +77,16 @@ class SumoTaxis {
   double mean_speed_ = 0;
   std::string hub_edge_;
   std::unordered_map<std::string, bool> reachable_;
-  std::vector<std::string> ids_;
-  std::vector<int> last_node_, carrying_;   // carrying: request dispatched to each taxi, -1
-  std::vector<double> dropping_since_s_;    // when each taxi was first seen stopped at its dropoff, -1
-  std::vector<int> shown_colour_;           // what sumo-gui draws (-1: not set yet)
-  std::vector<char> own_route_;             // still on its scenario's route: fleetplay has not sent it yet
+  // What fleetplay remembers of a taxi between epochs.
+  struct Track {
+    int last_node = 0;
+    int carrying = -1;               // the request dispatched to it, -1
+    double dropping_since_s = -1;    // when it was first seen stopped at its dropoff, -1
+    int shown_colour = -1;           // what sumo-gui draws (-1: not set yet)
+    bool own_route = false;          // still on its scenario's route: fleetplay has not sent it yet
+  };
+  std::vector<std::string> ids_;  // per agent, in the agents' order
+  std::vector<Track> track_;      // per agent, beside ids_
   SumoTaxiCounts counts_;
   SumoFleetMeter* meter_ = nullptr;
 };
