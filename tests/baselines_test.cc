@@ -102,8 +102,24 @@ TEST(AssignmentSolver, NearSquareProblemsWithTiesAreOptimal) {
   }
 }
 
-// Many more objects than persons: solved on the objects that are some person's best (up to
-// 16, against the optimum over subsets).
+// Travel times minimised give the assignment of their negatives maximised.
+TEST(AssignmentSolver, CostsGiveTheAssignmentOfTheirNegativeBenefits) {
+  Rng rng(37);
+  AssignmentSolver by_cost, by_benefit;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int persons = 1 + rng.below(15);
+    const int objects = persons + rng.below(trial % 2 ? 3 : 40);
+    std::vector<int32_t> cost(static_cast<size_t>(persons) * objects);
+    std::vector<int64_t> benefit(cost.size());
+    for (size_t k = 0; k < cost.size(); ++k) benefit[k] = -(cost[k] = static_cast<int32_t>(rng.below(trial % 3 ? 6 : 60)));
+    std::vector<int32_t> a(persons), b(persons);
+    EXPECT_EQ(by_cost.solve_costs(persons, objects, cost.data(), a.data()),
+              -by_benefit.solve(persons, objects, benefit.data(), b.data()));
+    EXPECT_EQ(a, b) << "trial " << trial;
+  }
+}
+
+// Many more objects than persons (up to 16, against the optimum over subsets).
 TEST(AssignmentSolver, WideProblemsAreOptimal) {
   Rng rng(31);
   AssignmentSolver solver;

@@ -9,16 +9,25 @@ namespace fleetplay {
 int64_t AssignmentSolver::solve(int persons, int objects, const int64_t* benefit, int32_t* assignment) {
   if (persons > objects) throw std::invalid_argument("AssignmentSolver: more persons than objects");
   if (persons == 0) return 0;
-  solve_dense(persons, objects, benefit, assignment);
+  solve_min<int64_t, true>(persons, objects, benefit, assignment);
   int64_t total = 0;
   for (int i = 0; i < persons; ++i) total += benefit[static_cast<size_t>(i) * objects + assignment[i]];
   return total;
 }
 
-void AssignmentSolver::solve_dense(int persons, int objects, const int64_t* benefit, int32_t* assignment) {
-  // cost = top - benefit >= 0: the same optimum (every person is assigned once).
-  const size_t cells = static_cast<size_t>(persons) * objects;
-  const int64_t top = *std::max_element(benefit, benefit + cells);
+int64_t AssignmentSolver::solve_costs(int persons, int objects, const int32_t* cost, int32_t* assignment) {
+  if (persons > objects) throw std::invalid_argument("AssignmentSolver: more persons than objects");
+  if (persons == 0) return 0;
+  solve_min<int32_t, false>(persons, objects, cost, assignment);
+  int64_t total = 0;
+  for (int i = 0; i < persons; ++i) total += cost[static_cast<size_t>(i) * objects + assignment[i]];
+  return total;
+}
+
+// Minimises the total of value(i, j) = (negate ? -1 : 1) * m[i * objects + j]. Any sign will
+// do: each person's potential starts at its lowest value, so reduced costs start >= 0.
+template <typename T, bool negate>
+void AssignmentSolver::solve_min(int persons, int objects, const T* m, int32_t* assignment) {
   constexpr int64_t kInf = std::numeric_limits<int64_t>::max() / 4;
   v_.assign(objects, 0);
   u_.resize(persons);
@@ -29,10 +38,12 @@ void AssignmentSolver::solve_dense(int persons, int objects, const int64_t* bene
   // person whose cheapest object (the lowest index among equals) is still free takes it:
   // where persons want different objects, no search is needed.
   unassigned_.clear();
+  auto value = [](T x) { return negate ? -static_cast<int64_t>(x) : static_cast<int64_t>(x); };
   for (int i = 0; i < persons; ++i) {
-    const int64_t* b = benefit + static_cast<size_t>(i) * objects;
-    const int best = static_cast<int>(std::max_element(b, b + objects) - b);  // the first of the highest
-    u_[i] = top - b[best];
+    const T* row = m + static_cast<size_t>(i) * objects;
+    // the first of the lowest values
+    const int best = static_cast<int>((negate ? std::max_element(row, row + objects) : std::min_element(row, row + objects)) - row);
+    u_[i] = value(row[best]);
     if (row_of_col_[best] < 0)
       row_of_col_[best] = i, assignment[i] = best;
     else
@@ -47,15 +58,15 @@ void AssignmentSolver::solve_dense(int persons, int objects, const int64_t* bene
     int i = cur, sink = -1;
     while (sink < 0) {
       rows_seen_.push_back(i);
-      const int64_t* b = benefit + static_cast<size_t>(i) * objects;
-      const int64_t base = min_val - u_[i] + top;
+      const T* row = m + static_cast<size_t>(i) * objects;
+      const int64_t base = min_val - u_[i];
       // The nearest column; among equals a free one (the path ends there), then the lower
       // index: the least key = 2 * distance + (taken).
       int best = -1;
       int64_t best_key = std::numeric_limits<int64_t>::max();
       for (int j = 0; j < objects; ++j) {
         if (scanned_[j]) continue;
-        const int64_t r = base - b[j] - v_[j];
+        const int64_t r = base + value(row[j]) - v_[j];
         int64_t d = shortest_[j];
         if (r < d) d = shortest_[j] = r, path_[j] = i;
         const int64_t key = 2 * d + (row_of_col_[j] >= 0);

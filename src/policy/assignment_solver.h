@@ -21,10 +21,13 @@ class AssignmentSolver {
  public:
   // benefit[i * objects + j]; assignment[i] = object of person i. Returns the total benefit.
   int64_t solve(int persons, int objects, const int64_t* benefit, int32_t* assignment);
+  // The same minimising cost[i * objects + j] (travel times, no copy into benefits): the
+  // assignment solve() gives for benefit = -cost. Returns the total cost.
+  int64_t solve_costs(int persons, int objects, const int32_t* cost, int32_t* assignment);
 
  private:
-  // Shortest augmenting paths over every object.
-  void solve_dense(int persons, int objects, const int64_t* benefit, int32_t* assignment);
+  template <typename T, bool negate>
+  void solve_min(int persons, int objects, const T* m, int32_t* assignment);
 
   std::vector<int64_t> u_, v_, shortest_;
   std::vector<int32_t> row_of_col_, path_, unassigned_, rows_seen_, cols_seen_;

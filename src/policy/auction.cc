@@ -23,24 +23,24 @@ void AuctionPolicy::controls(const State& state, Control* out) {
     send_idle_to_cover(state, out);
     return;
   }
-  const bool taxis_bid = f <= r;
+  const bool taxis_bid = f <= r;  // the fewer are the persons
   const int persons = taxis_bid ? f : r, objects = taxis_bid ? r : f;
-  // benefit = -travel time; the bidders' rows written in order, one loop per layout.
-  benefit_.resize(static_cast<size_t>(persons) * objects);
+  // cost = travel time; the persons' rows written in order, one loop per layout.
+  cost_.resize(static_cast<size_t>(persons) * objects);
   if (rows_.size() < static_cast<size_t>(f)) rows_.resize(f);  // grown only: most calls need no fill
   for (int t = 0; t < f; ++t) rows_[t] = g_->distance_row(state.agents[taxis_[t]].node);
-  int64_t* b = benefit_.data();
+  int32_t* c = cost_.data();
   if (taxis_bid) {
     for (int t = 0; t < f; ++t)
-      for (int q = 0; q < r; ++q) *b++ = -static_cast<int64_t>(rows_[t][state.outstanding[q].pickup]);
+      for (int q = 0; q < r; ++q) *c++ = rows_[t][state.outstanding[q].pickup];
   } else {
     for (int q = 0; q < r; ++q) {
       const int32_t p = state.outstanding[q].pickup;
-      for (int t = 0; t < f; ++t) *b++ = -static_cast<int64_t>(rows_[t][p]);
+      for (int t = 0; t < f; ++t) *c++ = rows_[t][p];
     }
   }
   assignment_.resize(persons);
-  solver_.solve(persons, objects, benefit_.data(), assignment_.data());
+  solver_.solve_costs(persons, objects, cost_.data(), assignment_.data());
   for (int p = 0; p < persons; ++p) {
     const int t = taxis_bid ? p : assignment_[p];
     const int q = taxis_bid ? assignment_[p] : p;

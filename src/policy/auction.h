@@ -41,7 +41,7 @@ class AuctionPolicy : public Policy {
   CoverAssignment cover_;
   AssignmentSolver solver_;
   std::vector<int32_t> taxis_, assignment_, matched_, idle_, idle_nodes_, taken_;
-  std::vector<int64_t> benefit_;
+  std::vector<int32_t> cost_;  // persons x objects travel times
   std::vector<const int32_t*> rows_;  // each free taxi's row of travel times
 };
 
