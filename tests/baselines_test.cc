@@ -87,18 +87,26 @@ TEST(AssignmentSolver, TiesKeepEarlierPersonsChoices) {
   EXPECT_EQ(a, (std::vector<int32_t>{2, 0}));
 }
 
-// The auction's price wars (near-square problems whose persons value objects alike: the
-// lookahead's dozen taxis and dozen requests) against the optimum over subsets.
-TEST(AssignmentSolver, NearSquareProblemsWithTiesAreOptimal) {
+// Against the optimum over subsets: the auction's price wars (near-square problems whose
+// persons value objects alike: the lookahead's dozen taxis and dozen requests), and many more
+// objects than persons (up to 16).
+TEST(AssignmentSolver, NearSquareAndWideProblemsAreOptimal) {
   Rng rng(29);
   AssignmentSolver solver;
+  auto check = [&](int persons, int objects, uint32_t range, int trial) {
+    std::vector<int64_t> b(static_cast<size_t>(persons) * objects);
+    for (auto& x : b) x = -static_cast<int64_t>(rng.below(range));
+    std::vector<int32_t> a(persons);
+    EXPECT_EQ(solver.solve(persons, objects, b.data(), a.data()), subset_optimum(persons, objects, b))
+        << "trial " << trial << ", " << persons << " x " << objects;
+  };
   for (int trial = 0; trial < 60; ++trial) {
     const int persons = 8 + rng.below(7);
-    const int objects = persons + rng.below(3);
-    std::vector<int64_t> b(static_cast<size_t>(persons) * objects);
-    for (auto& x : b) x = -static_cast<int64_t>(rng.below(trial % 2 ? 5 : 25));
-    std::vector<int32_t> a(persons);
-    EXPECT_EQ(solver.solve(persons, objects, b.data(), a.data()), subset_optimum(persons, objects, b)) << "trial " << trial;
+    check(persons, persons + rng.below(3), trial % 2 ? 5 : 25, trial);
+  }
+  for (int trial = 0; trial < 100; ++trial) {
+    const int persons = 1 + rng.below(5);
+    check(persons, 2 * persons + 1 + rng.below(16 - 2 * persons), trial % 2 ? 4 : 40, trial);
   }
 }
 
@@ -116,20 +124,6 @@ TEST(AssignmentSolver, CostsGiveTheAssignmentOfTheirNegativeBenefits) {
     EXPECT_EQ(by_cost.solve_costs(persons, objects, cost.data(), a.data()),
               -by_benefit.solve(persons, objects, benefit.data(), b.data()));
     EXPECT_EQ(a, b) << "trial " << trial;
-  }
-}
-
-// Many more objects than persons (up to 16, against the optimum over subsets).
-TEST(AssignmentSolver, WideProblemsAreOptimal) {
-  Rng rng(31);
-  AssignmentSolver solver;
-  for (int trial = 0; trial < 100; ++trial) {
-    const int persons = 1 + rng.below(5);
-    const int objects = 2 * persons + 1 + rng.below(16 - 2 * persons);
-    std::vector<int64_t> b(static_cast<size_t>(persons) * objects);
-    for (auto& x : b) x = -static_cast<int64_t>(rng.below(trial % 2 ? 4 : 40));
-    std::vector<int32_t> a(persons);
-    EXPECT_EQ(solver.solve(persons, objects, b.data(), a.data()), subset_optimum(persons, objects, b)) << "trial " << trial;
   }
 }
 

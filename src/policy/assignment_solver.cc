@@ -7,20 +7,20 @@
 namespace fleetplay {
 
 int64_t AssignmentSolver::solve(int persons, int objects, const int64_t* benefit, int32_t* assignment) {
-  if (persons > objects) throw std::invalid_argument("AssignmentSolver: more persons than objects");
-  if (persons == 0) return 0;
-  solve_min<int64_t, true>(persons, objects, benefit, assignment);
-  int64_t total = 0;
-  for (int i = 0; i < persons; ++i) total += benefit[static_cast<size_t>(i) * objects + assignment[i]];
-  return total;
+  return solve_checked<int64_t, true>(persons, objects, benefit, assignment);
 }
 
 int64_t AssignmentSolver::solve_costs(int persons, int objects, const int32_t* cost, int32_t* assignment) {
+  return solve_checked<int32_t, false>(persons, objects, cost, assignment);
+}
+
+template <typename T, bool negate>
+int64_t AssignmentSolver::solve_checked(int persons, int objects, const T* m, int32_t* assignment) {
   if (persons > objects) throw std::invalid_argument("AssignmentSolver: more persons than objects");
   if (persons == 0) return 0;
-  solve_min<int32_t, false>(persons, objects, cost, assignment);
+  solve_min<T, negate>(persons, objects, m, assignment);
   int64_t total = 0;
-  for (int i = 0; i < persons; ++i) total += cost[static_cast<size_t>(i) * objects + assignment[i]];
+  for (int i = 0; i < persons; ++i) total += m[static_cast<size_t>(i) * objects + assignment[i]];
   return total;
 }
 

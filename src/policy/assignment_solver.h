@@ -26,6 +26,9 @@ class AssignmentSolver {
   int64_t solve_costs(int persons, int objects, const int32_t* cost, int32_t* assignment);
 
  private:
+  // The checks and the total (of the matrix's own entries) around solve_min.
+  template <typename T, bool negate>
+  int64_t solve_checked(int persons, int objects, const T* m, int32_t* assignment);
   template <typename T, bool negate>
   void solve_min(int persons, int objects, const T* m, int32_t* assignment);
 
