@@ -1,9 +1,5 @@
 #include "policy/auction.h"
 
-#include <algorithm>
-#include <limits>
-#include <numeric>
-
 namespace fleetplay {
 
 AuctionPolicy::AuctionPolicy(const StreetGraph& g, std::vector<int32_t> cover) : g_(&g), cover_(g, std::move(cover)) {}

@@ -3,10 +3,10 @@
 // available taxis are matched to outstanding requests by shortest-path travel time, an
 // optimal assignment (the paper solves it by Bertsekas' auction, whose name the policy
 // keeps; fleetplay by shortest augmenting paths, policy/assignment_solver.h); matched taxis
-// head for (and board) their request, unmatched taxis stay. No look at future requests. With cover targets (`auction-cover`)
-// the f unmatched taxis instead head for the first f cover targets, each target in order
-// taking the nearest of them not yet sent: where the next requests are most likely reached
-// from.
+// head for (and board) their request, unmatched taxis stay. No look at future requests.
+// With cover targets (`auction-cover`) the f unmatched taxis instead head for the first f
+// cover targets, each target in order taking the nearest of them not yet sent: where the
+// next requests are most likely reached from.
 #include <cstdint>
 #include <utility>
 #include <vector>
