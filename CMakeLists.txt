@@ -58,6 +58,7 @@ add_library(fleetplay_core STATIC
   src/graph/turn_graph.cc
   src/graph/street_graph.cc
   src/graph/street_graph_paths.cc
+  src/graph/distance_columns.cc
   src/graph/nearest_node_index.cc
   src/graph/projection.cc
   src/graph/map_import.cc

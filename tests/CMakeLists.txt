@@ -31,6 +31,7 @@ add_test(NAME Structure.ACheckThatCanFail
 add_executable(core_tests
   test_support.cc
   graph_test.cc
+  distance_columns_test.cc
   turn_graph_test.cc
   demand_test.cc
   planning_model_test.cc

@@ -131,6 +131,10 @@ class StreetGraph {
   // First node after i on a shortest path to j (j itself when adjacent, i when i == j).
   int32_t next_hop(int i, int j) const { return next_[static_cast<size_t>(i) * n_ + j]; }
   const int32_t* distance_row(int i) const { return dist_.data() + static_cast<size_t>(i) * n_; }
+  // Names the tables' contents: new with every computation of the shortest paths (no two
+  // computations share one), kept by copies. A cache of distances (DistanceColumns) keyed
+  // by it stays right when edge times change.
+  uint64_t distances_id() const { return distances_id_; }
 
   // Whether distances follow the net's turns (GraphOptions::turns and the net had them).
   bool turn_aware() const { return turn_.graph != nullptr; }
@@ -196,6 +200,7 @@ class StreetGraph {
   std::string source_;
   std::vector<GraphNode> nodes_;
   size_t n_ = 0;  // nodes_.size(), the tables' row stride: kept, not divided out per lookup
+  uint64_t distances_id_ = 0;
   std::vector<GraphEdge> edges_;
   std::vector<int32_t> adj_offset_, adj_target_, adj_edge_;
   std::vector<int32_t> dist_, next_;

@@ -1,6 +1,7 @@
 // The street graph's all-pairs shortest travel times and next hops: Dijkstra from every
 // junction over whole epochs per street, or over the net's permitted turns (TurnGraph).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -12,6 +13,8 @@
 namespace fleetplay {
 
 void StreetGraph::compute_shortest_paths() {
+  static std::atomic<uint64_t> computations{0};
+  distances_id_ = ++computations;
   if (turn_.graph) {
     compute_turn_paths();
     return;

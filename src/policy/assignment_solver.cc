@@ -28,11 +28,10 @@ int64_t AssignmentSolver::solve_checked(int persons, int objects, const T* m, in
 // do: each person's potential starts at its lowest value, so reduced costs start >= 0.
 template <typename T, bool negate>
 void AssignmentSolver::solve_min(int persons, int objects, const T* m, int32_t* assignment) {
-  constexpr int64_t kInf = std::numeric_limits<int64_t>::max() / 4;
   v_.assign(objects, 0);
   u_.resize(persons);
   row_of_col_.assign(objects, -1);
-  path_.assign(objects, -1);
+  path_.resize(objects);  // set by each search's first scan
   std::fill(assignment, assignment + persons, -1);
   // Row reduction: each person's potential its lowest cost (every reduced cost >= 0), and a
   // person whose cheapest object (the lowest index among equals) is still free takes it:
@@ -41,17 +40,23 @@ void AssignmentSolver::solve_min(int persons, int objects, const T* m, int32_t* 
   auto value = [](T x) { return negate ? -static_cast<int64_t>(x) : static_cast<int64_t>(x); };
   for (int i = 0; i < persons; ++i) {
     const T* row = m + static_cast<size_t>(i) * objects;
-    // the first of the lowest values
-    const int best = static_cast<int>((negate ? std::max_element(row, row + objects) : std::min_element(row, row + objects)) - row);
-    u_[i] = value(row[best]);
+    // The first of the lowest values: the lowest found by a loop without branches (which
+    // the compiler vectorises; min_element's compare-and-branch mispredicts on rows like
+    // these), then its first place.
+    T lowest = row[0];  // of value(): the largest entry where negated
+    for (int j = 1; j < objects; ++j) lowest = negate ? std::max(lowest, row[j]) : std::min(lowest, row[j]);
+    int best = 0;
+    while (row[best] != lowest) ++best;
+    u_[i] = value(lowest);
     if (row_of_col_[best] < 0)
       row_of_col_[best] = i, assignment[i] = best;
     else
       unassigned_.push_back(i);
   }
+  if (unassigned_.empty()) return;
+  shortest_.resize(objects);
+  scanned_.assign(objects, 0);  // and after each search back to 0 where it scanned
   for (int cur : unassigned_) {
-    shortest_.assign(objects, kInf);
-    scanned_.assign(objects, 0);
     rows_seen_.clear();
     cols_seen_.clear();
     int64_t min_val = 0;
@@ -61,16 +66,26 @@ void AssignmentSolver::solve_min(int persons, int objects, const T* m, int32_t* 
       const T* row = m + static_cast<size_t>(i) * objects;
       const int64_t base = min_val - u_[i];
       // The nearest column; among equals a free one (the path ends there), then the lower
-      // index: the least key = 2 * distance + (taken).
+      // index: the least key = 2 * distance + (taken). The first row's scan sets every
+      // distance (they start infinite).
       int best = -1;
       int64_t best_key = std::numeric_limits<int64_t>::max();
-      for (int j = 0; j < objects; ++j) {
-        if (scanned_[j]) continue;
-        const int64_t r = base + value(row[j]) - v_[j];
-        int64_t d = shortest_[j];
-        if (r < d) d = shortest_[j] = r, path_[j] = i;
-        const int64_t key = 2 * d + (row_of_col_[j] >= 0);
-        if (key < best_key) best_key = key, best = j;
+      if (i == cur) {
+        for (int j = 0; j < objects; ++j) {
+          const int64_t d = shortest_[j] = base + value(row[j]) - v_[j];
+          path_[j] = i;
+          const int64_t key = 2 * d + (row_of_col_[j] >= 0);
+          if (key < best_key) best_key = key, best = j;
+        }
+      } else {
+        for (int j = 0; j < objects; ++j) {
+          if (scanned_[j]) continue;
+          const int64_t r = base + value(row[j]) - v_[j];
+          int64_t d = shortest_[j];
+          if (r < d) d = shortest_[j] = r, path_[j] = i;
+          const int64_t key = 2 * d + (row_of_col_[j] >= 0);
+          if (key < best_key) best_key = key, best = j;
+        }
       }
       const int64_t lowest = shortest_[best];
       const bool best_free = row_of_col_[best] < 0;
@@ -86,7 +101,7 @@ void AssignmentSolver::solve_min(int persons, int objects, const T* m, int32_t* 
     u_[cur] += min_val;
     for (int r : rows_seen_)
       if (r != cur) u_[r] += min_val - shortest_[assignment[r]];
-    for (int c : cols_seen_) v_[c] -= min_val - shortest_[c];
+    for (int c : cols_seen_) v_[c] -= min_val - shortest_[c], scanned_[c] = 0;
     for (int j = sink;;) {  // flip the alternating path back to cur
       const int r = path_[j];
       row_of_col_[j] = r;

@@ -2,7 +2,10 @@
 
 namespace fleetplay {
 
-AuctionPolicy::AuctionPolicy(const StreetGraph& g, std::vector<int32_t> cover) : g_(&g), cover_(g, std::move(cover)) {}
+AuctionPolicy::AuctionPolicy(const StreetGraph& g) : g_(&g), columns_(g) {}
+
+AuctionPolicy::AuctionPolicy(const StreetGraph& g, std::vector<int32_t> cover)
+    : g_(&g), cover_(g, std::move(cover)), columns_(g) {}
 
 void AuctionPolicy::controls(const State& state, Control* out) {
   const int m = static_cast<int>(state.agents.size());
@@ -21,17 +24,27 @@ void AuctionPolicy::controls(const State& state, Control* out) {
   }
   const bool taxis_bid = f <= r;  // the fewer are the persons
   const int persons = taxis_bid ? f : r, objects = taxis_bid ? r : f;
-  // cost = travel time; the persons' rows written in order, one loop per layout.
+  // cost = travel time; the persons' rows written in order, one loop per layout. The
+  // taxis' times to the pickups come from a table of the pickups' own (graph/distance_columns.h).
   cost_.resize(static_cast<size_t>(persons) * objects);
   if (rows_.size() < static_cast<size_t>(f)) rows_.resize(f);  // grown only: most calls need no fill
-  for (int t = 0; t < f; ++t) rows_[t] = g_->distance_row(state.agents[taxis_[t]].node);
+  pickups_.resize(r);
+  slots_.resize(r);
+  for (int q = 0; q < r; ++q) pickups_[q] = state.outstanding[q].pickup;
+  const int32_t* slot = slots_.data();
+  if (columns_.columns(pickups_.data(), r, slots_.data())) {
+    for (int t = 0; t < f; ++t) rows_[t] = columns_.row(state.agents[taxis_[t]].node);
+  } else {  // more pickups than the table holds
+    for (int t = 0; t < f; ++t) rows_[t] = g_->distance_row(state.agents[taxis_[t]].node);
+    slot = pickups_.data();
+  }
   int32_t* c = cost_.data();
   if (taxis_bid) {
     for (int t = 0; t < f; ++t)
-      for (int q = 0; q < r; ++q) *c++ = rows_[t][state.outstanding[q].pickup];
+      for (int q = 0; q < r; ++q) *c++ = rows_[t][slot[q]];
   } else {
     for (int q = 0; q < r; ++q) {
-      const int32_t p = state.outstanding[q].pickup;
+      const int32_t p = slot[q];
       for (int t = 0; t < f; ++t) *c++ = rows_[t][p];
     }
   }

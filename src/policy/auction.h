@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "graph/distance_columns.h"
 #include "policy/assignment_solver.h"
 #include "policy/cover_assignment.h"
 #include "policy/policy.h"
@@ -21,7 +22,7 @@ namespace fleetplay {
 // base policy: deterministic, clonable).
 class AuctionPolicy : public Policy {
  public:
-  explicit AuctionPolicy(const StreetGraph& g) : g_(&g) {}
+  explicit AuctionPolicy(const StreetGraph& g);
   // Unmatched taxis head for `cover` (cover_targets(), greedy order) instead of staying.
   AuctionPolicy(const StreetGraph& g, std::vector<int32_t> cover);
   void decide(const State& state, Rng& rng, Controls& out) override;
@@ -40,9 +41,11 @@ class AuctionPolicy : public Policy {
   const StreetGraph* g_;
   CoverAssignment cover_;
   AssignmentSolver solver_;
+  DistanceColumns columns_;  // taxis' travel times to the pickups
   std::vector<int32_t> taxis_, assignment_, matched_, idle_, idle_nodes_, taken_;
   std::vector<int32_t> cost_;  // persons x objects travel times
-  std::vector<const int32_t*> rows_;  // each free taxi's row of travel times
+  std::vector<const int32_t*> rows_;  // each free taxi's row of travel times (columns_ or the graph's)
+  std::vector<int32_t> pickups_, slots_;  // per request: its pickup, its column in rows_
 };
 
 }  // namespace fleetplay
