@@ -63,5 +63,24 @@ TEST(CoverAssignment, AgreesWithThePlainScan) {
   }
 }
 
+// New edge times renew the distances to the spots, and the remembered answers with them
+// (16 taxis: enough to be remembered).
+TEST(CoverAssignment, FollowsNewEdgeTimes) {
+  StreetGraph g = testing::grid_graph(1, 3);  // 0 - 1 - 2, two-way
+  CoverAssignment cover(g, {1});
+  std::vector<int32_t> nodes(16, 2);
+  for (int i = 0; i < 8; ++i) nodes[i] = 0;  // eight taxis at 0, eight at 2, all one from the spot
+  std::vector<int32_t> taken;
+  cover.assign(nodes.data(), 16, taken);
+  EXPECT_EQ(taken, (std::vector<int32_t>{0}));  // a tie: the lowest index
+  std::vector<int32_t> epochs(g.num_edges(), 1);
+  epochs[g.edge_between(0, 1)] = 5;  // a jam from 0 to 1
+  ASSERT_TRUE(g.set_edge_epochs(epochs));
+  cover.assign(nodes.data(), 16, taken);
+  EXPECT_EQ(taken, (std::vector<int32_t>{8}));  // the first taxi at 2
+  cover.assign(nodes.data(), 3, taken);  // without the memo too
+  EXPECT_EQ(taken, (std::vector<int32_t>{0}));  // all three at 0: the lowest index
+}
+
 }  // namespace
 }  // namespace fleetplay

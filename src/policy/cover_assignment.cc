@@ -7,7 +7,11 @@
 
 namespace fleetplay {
 
-CoverAssignment::CoverAssignment(const StreetGraph& g, std::vector<int32_t> spots) {
+CoverAssignment::CoverAssignment(const StreetGraph& g, std::vector<int32_t> spots)
+    : g_(&g), tables_(make_tables(g, std::move(spots))) {}
+
+std::shared_ptr<const CoverAssignment::Tables> CoverAssignment::make_tables(const StreetGraph& g,
+                                                                            std::vector<int32_t> spots) {
   auto t = std::make_shared<Tables>();
   const int n = g.num_nodes();
   const size_t k = spots.size();
@@ -15,7 +19,8 @@ CoverAssignment::CoverAssignment(const StreetGraph& g, std::vector<int32_t> spot
   for (int v = 0; v < n; ++v)
     for (size_t c = 0; c < k; ++c) t->to_spot[v * k + c] = g.distance(v, spots[c]);
   t->spots = std::move(spots);
-  tables_ = std::move(t);
+  t->distances_id = g.distances_id();
+  return t;
 }
 
 const std::vector<int32_t>& CoverAssignment::spots() const {
@@ -24,6 +29,10 @@ const std::vector<int32_t>& CoverAssignment::spots() const {
 }
 
 void CoverAssignment::assign(const int32_t* nodes, int f, std::vector<int32_t>& taken) {
+  if (tables_->distances_id != g_->distances_id()) {
+    tables_ = make_tables(*g_, tables_->spots);
+    memo_ = Memo();
+  }
   if (f < kMemoFromTaxis) return solve(nodes, f, taken);
   uint64_t h = 1469598103934665603ull;  // FNV-1a over the nodes
   for (int i = 0; i < f; ++i) h = (h ^ static_cast<uint32_t>(nodes[i])) * 1099511628211ull;

@@ -11,7 +11,7 @@
 // gives the same answer as solving (tests/cover_assignment_test.cc). Solving itself is
 // a pass over a spot-major copy of the taxis' distances per spot; walking each spot's
 // nodes nearest first, or skipping the taxis already sent, saved no more than 10% there
-// (bench/bench_cover.cc).
+// (bench/bench_cover.cc). New edge times (StreetGraph::distances_id) renew the tables.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -35,7 +35,9 @@ class CoverAssignment {
   struct Tables {  // immutable after construction: clones share them
     std::vector<int32_t> spots;
     std::vector<int32_t> to_spot;  // [v * spots + c] = distance(v, spots[c])
+    uint64_t distances_id = 0;     // the graph's tables to_spot was read from
   };
+  static std::shared_ptr<const Tables> make_tables(const StreetGraph& g, std::vector<int32_t> spots);
   void solve(const int32_t* nodes, int f, std::vector<int32_t>& taken);
 
   // The remembered answers: a slot per hash of the nodes, the nodes themselves to compare.
@@ -52,7 +54,8 @@ class CoverAssignment {
   static constexpr int kMemoSlots = 4096;
   static constexpr int kMemoFromTaxis = 16;  // below, solving costs less than remembering
 
-  std::shared_ptr<const Tables> tables_;
+  const StreetGraph* g_ = nullptr;
+  std::shared_ptr<const Tables> tables_;  // made again (and the memo emptied) when g_'s distances change
   std::vector<int32_t> by_spot_, taken_mask_;  // per call
   Memo memo_;
 };
