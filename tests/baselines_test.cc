@@ -169,6 +169,22 @@ TEST(Auction, MatchesTaxisToRequestsAndBoards) {
   EXPECT_EQ(u[1], Control::stay());
 }
 
+// Committed, the same match sends taxi 0 to request 0 at once; the boarding at the taxi's
+// own junction stays a boarding. Through the registry: `auction.dispatch = committed`.
+TEST(Auction, CommittedSendsMatchedTaxisToTheirRequests) {
+  const StreetGraph g = testing::grid_graph(3, 3);
+  const PlanningModel model(g);
+  const State s = with_requests(model, {0, 8, 4}, {{6, 0}, {4, 0}});
+  AuctionPolicy assign(g);
+  assign.commit_matches(true);
+  Controls u(3);
+  assign.controls(s, u.data());
+  EXPECT_EQ(u[0], Control::dispatch(0));
+  EXPECT_EQ(u[1], Control::stay());
+  EXPECT_EQ(u[2], Control::pickup(1));
+  EXPECT_EQ(model.illegal_controls(s, u), 0);
+}
+
 // 3x3 grid (node r*3+c, 0 bottom left): pickups at 8 (0.7) and 6 (0.3). From 8 the expected
 // way to the next pickup is 0.3 * 2 = 0.6, from 7 1.0, from 6 1.4: 8 first, then 6, which
 // leaves nothing to gain. A uniform distribution's first spot is the centre.

@@ -73,6 +73,41 @@ TEST_F(ModelTest, PickupThenTauCountsDownToTheDropoff) {
   EXPECT_EQ(s.agents[0].dropoff, -1);
 }
 
+// A dispatch is the drive and the boarding at once: the request's wait over the drive is
+// charged in the step it is sent, the taxi is busy until its dropoff, and both end as they
+// would had the taxi moved there junction by junction and boarded.
+TEST_F(ModelTest, ADispatchCostsWhatDrivingThereAndBoardingCosts) {
+  State sent = initial_state({0});
+  model.step(sent, {Control::stay()}, {req(8, 2)});  // d(0, 8) = 4, d(8, 2) = 2
+  State moved = sent;
+  const int32_t id = sent.outstanding[0].id;
+  EXPECT_EQ(model.illegal_controls(sent, {Control::dispatch(id)}), 0);
+  EXPECT_EQ(model.illegal_controls(sent, {Control::dispatch(id + 1)}), 1);  // no such request waits
+  std::vector<PickupEvent> events;
+  int sent_cost = model.step(sent, {Control::dispatch(id)}, {}, &events);
+  EXPECT_EQ(sent_cost, 4);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].delay, 4);
+  EXPECT_TRUE(sent.outstanding.empty());
+  EXPECT_EQ(sent.agents[0].tau, 6);
+  EXPECT_EQ(sent.agents[0].dropoff, 2);
+  int moved_cost = 0;
+  for (int32_t next : {1, 2, 5, 8}) moved_cost += model.step(moved, {Control::move(next)}, {});
+  moved_cost += model.step(moved, {Control::pickup()}, {});
+  for (int k = 0; k < 4; ++k) sent_cost += model.step(sent, {Control::stay()}, {});
+  EXPECT_EQ(sent_cost, moved_cost);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_FALSE(sent.agents[0].available());
+    model.step(sent, {Control::stay()}, {});
+    model.step(moved, {Control::stay()}, {});
+  }
+  EXPECT_TRUE(sent.agents[0].available());
+  EXPECT_TRUE(moved.agents[0].available());
+  EXPECT_EQ(sent.agents[0].node, 2);
+  EXPECT_EQ(moved.agents[0].node, 2);
+  EXPECT_EQ(sent.time, moved.time);
+}
+
 TEST_F(ModelTest, PickupOnlyWhereTheRequestWaits) {
   State s = initial_state({0});
   model.step(s, {Control::stay()}, {req(4, 8)});

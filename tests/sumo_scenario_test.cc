@@ -43,7 +43,8 @@ ScenarioConfig user_scenario_config(const std::string& sumocfg, double max_wait_
 
 // One episode of `policy` (or SUMO's own dispatcher) on the configuration, as `run --sumocfg`.
 ScenarioRun run_scenario(const std::string& sumocfg, const std::string& policy, const std::string& out,
-                         const std::string& bridge = "", double max_wait_min = 0) {
+                         const std::string& bridge = "", double max_wait_min = 0,
+                         const std::map<std::string, std::string>& params = {}) {
   const ScenarioConfig c = user_scenario_config(sumocfg, max_wait_min);
   const Scenario s = build_scenario(c);
   WorldSettings settings;
@@ -53,7 +54,11 @@ ScenarioRun run_scenario(const std::string& sumocfg, const std::string& policy, 
   const WorldInfo& world = fleetplay_worlds().get("sumo-scenario");
   const DemandSchedule demand = parse_demand_schedule(s.demands.front().name, s);
   Controller controller = make_controller(world, fleetplay_policies(), policy, s, c, settings,
-                                          [&](const World& w) { return policy_env(s, w, demand.first(), 1); });
+                                          [&](const World& w) {
+                                            PolicyEnv env = policy_env(s, w, demand.first(), 1);
+                                            for (const auto& [key, value] : params) env.params.set(key, value);
+                                            return env;
+                                          });
   EpisodeOptions options;
   ScenarioRun r;
   r.result = run_episode(*controller.world, *controller.policy, draw_for(world, s, demand, 1), options);
@@ -137,6 +142,31 @@ TEST_P(SumoTaxiTests, EveryPolicyServesWhomSumosDispatcherServes) {
     EXPECT_EQ(r.result.state_drift, 0) << policy;
   }
   EXPECT_GE(ran, 6);
+}
+
+// The auction sending its taxis to their persons at once (SUMO drives each on one route):
+// whoever arrives under greedyClosest arrives, late taxis and ended shifts as above, and no
+// taxi is lost (a dispatch SUMO plans no stop for, from the person's own street, drove one
+// off its route's end).
+TEST_P(SumoTaxiTests, ACommittedAuctionServesWhomSumosDispatcherServes) {
+  const std::string cfg = taxi_tests() + "/" + GetParam() + "/run.sumocfg";
+  if (!std::filesystem::exists(cfg)) GTEST_SKIP() << "SUMO's taxi tests are not at " << cfg;
+  const std::string dir = testing::temp_dir("sumo_committed_" + GetParam());
+  const ScenarioRun sumo = run_scenario(cfg, "sumo:greedyClosest", dir + "/greedyClosest");
+  int arrived = 0;
+  for (const auto& [person, ride] : tripinfo_rides(sumo.out + "/tripinfo.xml")) arrived += ride.boarded;
+  for (const std::string policy : {"auction", "rollout-ce"}) {
+    const ScenarioRun r = run_scenario(cfg, policy, dir + "/" + policy, "", 0,
+                                       {{"auction.dispatch", "committed"}, {"rollout-ce.base", "auction"}});
+    const std::map<std::string, Ride> rides = tripinfo_rides(r.out + "/tripinfo.xml");
+    int boarded = 0;
+    double total_s = 0;
+    for (const auto& [person, ride] : rides) boarded += ride.boarded, total_s += ride.wait_s;
+    EXPECT_EQ(boarded, arrived) << policy;
+    EXPECT_EQ(r.result.served, arrived) << policy;
+    EXPECT_NEAR(r.result.total_wait_min, total_s / 60.0, 1e-9) << policy;
+    EXPECT_EQ(r.result.illegal_controls, 0) << policy;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, SumoTaxiTests,

@@ -252,6 +252,10 @@ int gen_data(const GenDataOptions& o) {
             ++l;
             p += chosen[a].type == ControlType::kPickup;
             mv += chosen[a].type == ControlType::kMove;
+            // The networks' heads score boardings and moves; a dispatch is neither.
+            if (chosen[a].type == ControlType::kDispatch)
+              throw InputError("gen-data: the labeller dispatches taxis to requests elsewhere (dispatch = "
+                               "committed); label with a base that moves them (dispatch = moves)");
           }
         std::lock_guard<std::mutex> lock(mutex);
         done.emplace(i, format_record(s));

@@ -48,6 +48,7 @@ void put_control(std::ostringstream& o, const Control& c) {
     case ControlType::kStay: o << 's'; break;
     case ControlType::kMove: o << 'm' << c.target; break;
     case ControlType::kPickup: o << 'p'; break;
+    case ControlType::kDispatch: o << 'd' << c.target; break;  // gen-data refuses such labellers
   }
 }
 

@@ -11,6 +11,13 @@ int PlanningModel::pickup_index(const State& state, int node, int32_t request_id
   return -1;
 }
 
+int PlanningModel::request_index(const State& state, int32_t id) {
+  const auto& r = state.outstanding;
+  for (size_t i = 0; i < r.size(); ++i)
+    if (r[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
 int PlanningModel::step(State& state, const Control* controls, const Request* arrivals,
                         int num_arrivals, std::vector<PickupEvent>* pickups, std::vector<Request>* abandoned) const {
   const StreetGraph& g = *graph_;
@@ -20,6 +27,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
   // The street a taxi came by is read only where turns are (may_take): elsewhere the
   // lookahead's hottest loop need not search it out of the adjacency.
   const bool streets = g.streets_matter();
+  int dispatched_wait = 0;  // epochs the dispatched requests wait on (kDispatch)
   auto put_at_dropoff = [&g, streets](Agent& a) {
     if (a.node == a.dropoff && a.transit == 0) return;
     a.node = a.dropoff;
@@ -75,6 +83,19 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
         a.dropoff = a.tau > 0 ? r.dropoff : -1;
         if (pickups) pickups->push_back({l, r});
       }
+    } else if (c.type == ControlType::kDispatch) {
+      const int i = request_index(state, c.target);
+      if (i >= 0) {
+        // Boarded after the drive there: it waits those epochs still (counted now, as the
+        // steps of the drive would count it), and the taxi is busy until its dropoff.
+        const Request r = state.outstanding[i];
+        state.outstanding.erase(state.outstanding.begin() + i);
+        const int drive = g.distance(a.node, r.pickup);
+        dispatched_wait += drive;
+        a.tau = drive + trip_epochs(r);
+        a.dropoff = a.tau > 0 ? r.dropoff : -1;
+        if (pickups) pickups->push_back({l, r, drive});
+      }
     }
   }
   for (int i = 0; i < num_arrivals; ++i) {
@@ -98,7 +119,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
     }
     state.outstanding.resize(kept);
   }
-  return static_cast<int>(state.outstanding.size()) + penalty;
+  return static_cast<int>(state.outstanding.size()) + penalty + dispatched_wait;
 }
 
 void PlanningModel::set_ride_delta(int32_t id, int32_t delta) {
@@ -119,6 +140,8 @@ bool PlanningModel::is_legal(const State& state, int l, const Control& c) const 
       return false;
     case ControlType::kPickup:
       return pickup_index(state, a.node, c.target) >= 0;
+    case ControlType::kDispatch:
+      return request_index(state, c.target) >= 0;
   }
   return false;
 }
@@ -132,8 +155,8 @@ int PlanningModel::illegal_controls(const State& state, const Controls& controls
     if (!a.available()) continue;
     const Control& c = controls[l];
     if (c.type == ControlType::kMove && !is_legal(state, static_cast<int>(l), c)) ++illegal;
-    if (c.type == ControlType::kPickup) {
-      const int i = pickup_index(left, a.node, c.target);
+    if (c.type == ControlType::kPickup || c.type == ControlType::kDispatch) {
+      const int i = c.type == ControlType::kPickup ? pickup_index(left, a.node, c.target) : request_index(left, c.target);
       if (i < 0) ++illegal;
       else left.outstanding.erase(left.outstanding.begin() + i);
     }

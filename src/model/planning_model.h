@@ -27,6 +27,7 @@ namespace fleetplay {
 struct PickupEvent {
   int32_t agent;
   Request request;
+  int32_t delay = 0;  // epochs from this step to the boarding (a dispatch's drive), else 0
 };
 
 // A maximum wait: a request not boarded within `max_wait` epochs leaves, and instead of the
@@ -87,6 +88,8 @@ class PlanningModel {
 
   // Index in state.outstanding of the request `c` would board for agent at `node`, or -1.
   static int pickup_index(const State& state, int node, int32_t request_id);
+  // Index in state.outstanding of request `id`, -1 if it does not wait.
+  static int request_index(const State& state, int32_t id);
   // Whether free agent l could board a request at its node that the earlier agents 0..l-1
   // do not board under `controls` (one control per agent; only those before l are read).
   static bool can_board(const State& state, int l, const Control* controls) {

@@ -34,19 +34,24 @@ struct State {
   int32_t next_request_id = 0;
 };
 
-enum class ControlType : uint8_t { kStay, kMove, kPickup };
+// kDispatch sends a free taxi to a request waiting elsewhere, committed: it drives there by
+// the shortest way, boards it and takes it to its dropoff, busy all along (SUMO drives it on
+// one route of its own: `auction.commit`). Not one of the paper's controls: its policies
+// move a taxi one junction a decision and may send it elsewhere at the next.
+enum class ControlType : uint8_t { kStay, kMove, kPickup, kDispatch };
 
 // One agent's control. Ignored (the agent follows its trip or edge) unless the agent is
 // available.
 struct Control {
   ControlType type = ControlType::kStay;
   // kMove: the neighbouring node; kPickup: the request id, or -1 for the oldest request
-  // waiting at the agent's node.
+  // waiting at the agent's node; kDispatch: the request id.
   int32_t target = -1;
 
   static Control stay() { return {ControlType::kStay, -1}; }
   static Control move(int32_t node) { return {ControlType::kMove, node}; }
   static Control pickup(int32_t request_id = -1) { return {ControlType::kPickup, request_id}; }
+  static Control dispatch(int32_t request_id) { return {ControlType::kDispatch, request_id}; }
   bool operator==(const Control& o) const { return type == o.type && target == o.target; }
   bool operator!=(const Control& o) const { return !(*this == o); }
 };

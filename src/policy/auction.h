@@ -29,6 +29,9 @@ class AuctionPolicy : public Policy {
   std::unique_ptr<Policy> clone() const override { return std::make_unique<AuctionPolicy>(*this); }
   void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
 
+  // Matched taxis sent to their requests at once (Control::dispatch: busy until the
+  // dropoff) instead of moved one junction toward them (`auction.dispatch = committed`).
+  void commit_matches(bool on) { commit_ = on; }
   // The assignment's controls for every agent of `state`.
   void controls(const State& state, Control* out);
   // Request index (into state.outstanding) matched to each agent, -1 if none, from the
@@ -39,6 +42,7 @@ class AuctionPolicy : public Policy {
   void send_idle_to_cover(const State& state, Control* out);
 
   const StreetGraph* g_;
+  bool commit_ = false;
   CoverAssignment cover_;
   AssignmentSolver solver_;
   DistanceColumns columns_;  // taxis' travel times to the pickups

@@ -20,6 +20,22 @@ struct OracleOptions {
   double time_limit_s = 120;
 };
 
+struct AuctionOptions {
+  bool committed = false;
+};
+
+const OptionTable<AuctionOptions>& auction_table() {
+  static const OptionTable<AuctionOptions> t = [] {
+    OptionTable<AuctionOptions> t{AuctionOptions{}};
+    t.choice("dispatch", &AuctionOptions::committed, {{"moves", false}, {"committed", true}},
+             "moves (the paper's): a matched taxi moves one junction toward its request a decision and may be "
+             "matched anew at the next; committed: it is sent to its request at once and is busy until the "
+             "dropoff (in SUMO one route of SUMO's through the traffic, as SUMO's own dispatchers drive)");
+    return t;
+  }();
+  return t;
+}
+
 const OptionTable<TssOptions>& tss_table() {
   static const OptionTable<TssOptions> t = [] {
     OptionTable<TssOptions> t{TssOptions{}};
@@ -82,18 +98,25 @@ void register_core_policies(PolicyRegistry& r) {
          "stochastic in the SUMO worlds)",
          rollout_ce_table().params(), false},
         rollout_factory("rollout-ce", rollout_ce_table()));
-  r.add({"auction", "instantaneous assignment of free taxis to requests (Sec. IV-F: the paper's auction; an optimal assignment by shortest augmenting paths)", {}, true},
-        [](const PolicyEnv& env) { return std::make_unique<AuctionPolicy>(env.model->graph()); });
+  r.add({"auction", "instantaneous assignment of free taxis to requests (Sec. IV-F: the paper's auction; an optimal assignment by shortest augmenting paths)",
+         auction_table().params(), true},
+        [](const PolicyEnv& env) {
+          auto p = std::make_unique<AuctionPolicy>(env.model->graph());
+          p->commit_matches(auction_table().read(env.params, "auction").committed);
+          return p;
+        });
   r.add({"auction-cover",
          "the auction, and the taxis it leaves without a request head for the greedy k-median spots of the pickup "
          "distribution (the first f spots for f such taxis, each spot in turn taking the nearest of them) instead of "
          "staying",
-         {}, true},
+         auction_table().params(), true},
         [](const PolicyEnv& env) -> std::unique_ptr<Policy> {
           if (!env.demand) throw InputError("auction-cover needs a demand model to place the idle taxis by");
           const StreetGraph& g = env.model->graph();
           // One spot per taxi of the fleet (64 when the fleet size is not known when it is built).
-          return std::make_unique<AuctionPolicy>(g, cover_targets(g, env.demand->pickup, env.agents > 0 ? env.agents : 64));
+          auto p = std::make_unique<AuctionPolicy>(g, cover_targets(g, env.demand->pickup, env.agents > 0 ? env.agents : 64));
+          p->commit_matches(auction_table().read(env.params, "auction-cover").committed);
+          return p;
         });
   r.add({"tss", "two-step stochastic assignment over sampled next-epoch requests (Lowalekar et al. 2018)",
          tss_table().params(), false},

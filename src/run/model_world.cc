@@ -64,8 +64,14 @@ const std::vector<Request>& ModelWorld::advance() {
   for (size_t l = 0; l < state_.agents.size(); ++l) {
     const Agent& a = state_.agents[l];
     const Control& c = controls_[l];
-    if (a.tau > 0 || (a.available() && c.type == ControlType::kPickup)) {
+    if (a.tau > 0 || (a.available() && (c.type == ControlType::kPickup || c.type == ControlType::kDispatch))) {
+      // A dispatched taxi's drive to its request counts as occupied time (its busy epochs
+      // are one count), its kilometres as empty ones.
       fleet_.occupied_epochs += 1;
+      if (a.available() && c.type == ControlType::kDispatch) {
+        const int i = PlanningModel::request_index(state_, c.target);
+        if (i >= 0) fleet_.empty_km += path_m(g, a.node, state_.outstanding[i].pickup) / 1000.0;
+      }
     } else if (a.transit > 0 || (a.available() && c.type == ControlType::kMove)) {
       fleet_.empty_epochs += 1;
       const int e = a.available() ? g.edge_between(a.node, c.target) : -1;
@@ -93,7 +99,7 @@ const std::vector<Request>& ModelWorld::advance() {
   const double epoch_s = scenario_->epoch_s;
   for (const auto& p : pickups_) {
     fleet_.occupied_km += path_m(g, p.request.pickup, p.request.dropoff) / 1000.0;
-    const int wait = state_.time - 1 - p.request.arrival;
+    const int wait = state_.time - 1 + p.delay - p.request.arrival;
     waits_.push_back(wait);
     RequestRecord& rec = log_[p.request.id];
     rec.boarded_s = (p.request.arrival + wait) * epoch_s;

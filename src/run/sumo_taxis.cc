@@ -145,9 +145,20 @@ void SumoTaxis::apply(const PlanningModel& model, State& state, const Controls& 
   for (int l = 0; l < m && l < static_cast<int>(controls.size()); ++l) {
     const Agent& a = state.agents[l];
     if (!a.available()) continue;
-    const Control& c = controls[l];
-    if (c.type == ControlType::kPickup) {
-      const int i = PlanningModel::pickup_index(state, a.node, c.target);
+    Control c = controls[l];
+    if (c.type == ControlType::kDispatch) {
+      // SUMO 1.15 plans no stop for a taxi sent from the street the person waits on (past
+      // the person, it must go round the block): the taxi then drives off its route's end
+      // and leaves the simulation. From a street out of the person's junction it moves
+      // toward the person instead, and is sent at the next decision.
+      const int i = PlanningModel::request_index(state, c.target);
+      if (i >= 0 && a.street >= 0 && g.edge(a.street).from == state.outstanding[i].pickup)
+        c = move_toward(g, a, state.outstanding[i].pickup);
+    }
+    if (c.type == ControlType::kPickup || c.type == ControlType::kDispatch) {
+      // A dispatch is the same call for a person elsewhere: SUMO drives the taxi there.
+      const int i = c.type == ControlType::kPickup ? PlanningModel::pickup_index(state, a.node, c.target)
+                                                   : PlanningModel::request_index(state, c.target);
       if (i < 0) continue;
       const int32_t id = state.outstanding[i].id;
       LiveRequest& q = requests.live[id];
