@@ -18,6 +18,24 @@ int PlanningModel::request_index(const State& state, int32_t id) {
   return -1;
 }
 
+// Out of line: the lookahead's hottest loop (step) meets it only under auction.dispatch =
+// committed, and inlined it cost every step 1.5% more instructions.
+__attribute__((noinline)) int PlanningModel::dispatch(State& state, int l, int32_t request_id,
+                                                             std::vector<PickupEvent>* pickups) const {
+  const int i = request_index(state, request_id);
+  if (i < 0) return 0;
+  // Boarded after the drive there: it waits those epochs still (counted now, as the steps of
+  // the drive would count it), and the taxi is busy until its dropoff.
+  Agent& a = state.agents[l];
+  const Request r = state.outstanding[i];
+  state.outstanding.erase(state.outstanding.begin() + i);
+  const int drive = graph_->distance(a.node, r.pickup);
+  a.tau = drive + trip_epochs(r);
+  a.dropoff = a.tau > 0 ? r.dropoff : -1;
+  if (pickups) pickups->push_back({l, r, drive});
+  return drive;
+}
+
 int PlanningModel::step(State& state, const Control* controls, const Request* arrivals,
                         int num_arrivals, std::vector<PickupEvent>* pickups, std::vector<Request>* abandoned) const {
   const StreetGraph& g = *graph_;
@@ -27,7 +45,9 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
   // The street a taxi came by is read only where turns are (may_take): elsewhere the
   // lookahead's hottest loop need not search it out of the adjacency.
   const bool streets = g.streets_matter();
-  int dispatched_wait = 0;  // epochs the dispatched requests wait on (kDispatch)
+  // The abandonments' cost (below), and the epochs the dispatched requests wait on (kDispatch).
+  int penalty = 0;
+  bool dispatching = false;
   auto put_at_dropoff = [&g, streets](Agent& a) {
     if (a.node == a.dropoff && a.transit == 0) return;
     a.node = a.dropoff;
@@ -74,30 +94,32 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
         a.node = c.target;
         a.street = e;
       }
-    } else if (c.type == ControlType::kPickup) {
-      const int i = pickup_index(state, a.node, c.target);
-      if (i >= 0) {
-        const Request r = state.outstanding[i];
-        state.outstanding.erase(state.outstanding.begin() + i);
-        a.tau = trip_epochs(r);
-        a.dropoff = a.tau > 0 ? r.dropoff : -1;
-        if (pickups) pickups->push_back({l, r});
-      }
-    } else if (c.type == ControlType::kDispatch) {
-      const int i = request_index(state, c.target);
-      if (i >= 0) {
-        // Boarded after the drive there: it waits those epochs still (counted now, as the
-        // steps of the drive would count it), and the taxi is busy until its dropoff.
-        const Request r = state.outstanding[i];
-        state.outstanding.erase(state.outstanding.begin() + i);
-        const int drive = g.distance(a.node, r.pickup);
-        dispatched_wait += drive;
-        a.tau = drive + trip_epochs(r);
-        a.dropoff = a.tau > 0 ? r.dropoff : -1;
-        if (pickups) pickups->push_back({l, r, drive});
+    } else if (c.type != ControlType::kStay) {  // a stay, the commonest, tested as before
+      if (c.type == ControlType::kPickup) {
+        const int i = pickup_index(state, a.node, c.target);
+        if (i >= 0) {
+          const Request r = state.outstanding[i];
+          state.outstanding.erase(state.outstanding.begin() + i);
+          a.tau = trip_epochs(r);
+          a.dropoff = a.tau > 0 ? r.dropoff : -1;
+          if (pickups) pickups->push_back({l, r});
+        }
+      } else {
+        // Carried out after this loop (a call in it cost every lookahead step 1%): marked
+        // until then, as no free agent's tau is negative.
+        a.tau = -1;
+        dispatching = true;
       }
     }
   }
+  // Dispatches after the boardings at the agents' own junctions (illegal_controls counts in
+  // the same order).
+  if (dispatching)
+    for (int l = 0; l < m; ++l)
+      if (state.agents[l].tau < 0) {
+        state.agents[l].tau = 0;
+        penalty += dispatch(state, l, controls[l].target, pickups);
+      }
   for (int i = 0; i < num_arrivals; ++i) {
     Request r = arrivals[i];
     r.id = state.next_request_id++;
@@ -105,7 +127,6 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
     state.outstanding.push_back(r);
   }
   ++state.time;
-  int penalty = 0;
   if (abandonment_.on()) {
     size_t kept = 0;
     for (size_t i = 0; i < state.outstanding.size(); ++i) {
@@ -119,7 +140,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
     }
     state.outstanding.resize(kept);
   }
-  return static_cast<int>(state.outstanding.size()) + penalty + dispatched_wait;
+  return static_cast<int>(state.outstanding.size()) + penalty;
 }
 
 void PlanningModel::set_ride_delta(int32_t id, int32_t delta) {
@@ -150,17 +171,20 @@ int PlanningModel::illegal_controls(const State& state, const Controls& controls
   State left;  // the requests still waiting as the agents board in order, as step() does
   left.outstanding = state.outstanding;
   int illegal = 0;
-  for (size_t l = 0; l < state.agents.size() && l < controls.size(); ++l) {
-    const Agent& a = state.agents[l];
-    if (!a.available()) continue;
-    const Control& c = controls[l];
-    if (c.type == ControlType::kMove && !is_legal(state, static_cast<int>(l), c)) ++illegal;
-    if (c.type == ControlType::kPickup || c.type == ControlType::kDispatch) {
-      const int i = c.type == ControlType::kPickup ? pickup_index(left, a.node, c.target) : request_index(left, c.target);
-      if (i < 0) ++illegal;
-      else left.outstanding.erase(left.outstanding.begin() + i);
+  // As step() carries them out: moves and boardings in the agents' order, then dispatches.
+  for (const ControlType pass : {ControlType::kPickup, ControlType::kDispatch})
+    for (size_t l = 0; l < state.agents.size() && l < controls.size(); ++l) {
+      const Agent& a = state.agents[l];
+      if (!a.available()) continue;
+      const Control& c = controls[l];
+      if (pass == ControlType::kPickup && c.type == ControlType::kMove && !is_legal(state, static_cast<int>(l), c))
+        ++illegal;
+      if (c.type == pass) {
+        const int i = pass == ControlType::kPickup ? pickup_index(left, a.node, c.target) : request_index(left, c.target);
+        if (i < 0) ++illegal;
+        else left.outstanding.erase(left.outstanding.begin() + i);
+      }
     }
-  }
   return illegal;
 }
 

@@ -108,6 +108,9 @@ class PlanningModel {
   }
 
  private:
+  // Control::dispatch of agent l: the request's wait over the drive there (step's cost).
+  int dispatch(State& state, int l, int32_t request_id, std::vector<PickupEvent>* pickups) const;
+
   const StreetGraph* graph_;
   int dropoff_epochs_;
   Abandonment abandonment_;
