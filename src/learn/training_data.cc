@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "demand/demand_model.h"
 #include "graph/street_graph.h"
@@ -48,7 +49,8 @@ void put_control(std::ostringstream& o, const Control& c) {
     case ControlType::kStay: o << 's'; break;
     case ControlType::kMove: o << 'm' << c.target; break;
     case ControlType::kPickup: o << 'p'; break;
-    case ControlType::kDispatch: o << 'd' << c.target; break;  // gen-data refuses such labellers
+    case ControlType::kDispatch:  // gen-data refuses a labeller that dispatches: no record has one
+      throw std::logic_error("a dispatch in a training record");
   }
 }
 

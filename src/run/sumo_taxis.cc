@@ -146,19 +146,20 @@ void SumoTaxis::apply(const PlanningModel& model, State& state, const Controls& 
     const Agent& a = state.agents[l];
     if (!a.available()) continue;
     Control c = controls[l];
-    if (c.type == ControlType::kDispatch) {
+    int i = -1;  // in state.outstanding: the request a boarding or a dispatch serves
+    if (c.type == ControlType::kPickup) {
+      i = PlanningModel::pickup_index(state, a.node, c.target);
+    } else if (c.type == ControlType::kDispatch) {
+      i = PlanningModel::request_index(state, c.target);
       // SUMO 1.15 plans no stop for a taxi sent from the street the person waits on (past
       // the person, it must go round the block): the taxi then drives off its route's end
       // and leaves the simulation. From a street out of the person's junction it moves
       // toward the person instead, and is sent at the next decision.
-      const int i = PlanningModel::request_index(state, c.target);
       if (i >= 0 && a.street >= 0 && g.edge(a.street).from == state.outstanding[i].pickup)
         c = move_toward(g, a, state.outstanding[i].pickup);
     }
     if (c.type == ControlType::kPickup || c.type == ControlType::kDispatch) {
       // A dispatch is the same call for a person elsewhere: SUMO drives the taxi there.
-      const int i = c.type == ControlType::kPickup ? PlanningModel::pickup_index(state, a.node, c.target)
-                                                   : PlanningModel::request_index(state, c.target);
       if (i < 0) continue;
       const int32_t id = state.outstanding[i].id;
       LiveRequest& q = requests.live[id];
