@@ -160,9 +160,10 @@ if(FLEETPLAY_NATIVE_INFERENCE AND FLEETPLAY_HAS_MARCH_NATIVE)
   target_compile_options(fleetplay_learn_core PRIVATE -march=native)
 endif()
 # GCC 12 warns inside its own AVX-512 intrinsics as Eigen inlines them (a false positive
-# known upstream); nothing of ours is uninitialised there.
-set_source_files_properties(src/learn/gnn_network.cc PROPERTIES
-  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# known upstream); nothing of ours is uninitialised there. For the whole library: every file
+# of it that multiplies Eigen matrices meets it on an AVX-512 machine (city_network.cc did,
+# with -Werror, when only gnn_network.cc was exempt).
+target_compile_options(fleetplay_learn_core PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 if(NOT FLEETPLAY_CORE_ONLY)
 # The only code that includes SUMO headers.
