@@ -51,7 +51,7 @@ TEST(Registry, ChecksParametersAgainstTheirDeclaration) {
   e = error_of([&] { r.check_param("rollout", "deviate_z", "-1", "--param"); });
   EXPECT_NE(e.find("got '-1'"), std::string::npos) << e;
   e = error_of([&] { r.check_param("rollout", "depth", "3", "--param"); });
-  EXPECT_NE(e.find("known: samples, lookahead, lookahead_s, threads, terminal, deviate_z, stops, boardings, base, futures"), std::string::npos) << e;
+  EXPECT_NE(e.find("known: samples, lookahead, lookahead_s, threads, terminal, deviate_z, stops, boardings, agents, base, futures"), std::string::npos) << e;
   EXPECT_EQ(e.rfind("--param: ", 0), 0u) << e;
 }
 

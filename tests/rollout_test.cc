@@ -486,6 +486,35 @@ TEST(Rollout, BoardingsAtTheBaseKeepTheBaseBoarding) {
   }
 }
 
+// rollout.agents = K re-decides only the K free taxis nearest a waiting request; the others
+// keep the base policy's control. Taxis at 5, 6 and 0 of the 3x3 grid, one request at 8:
+// 1, 2 and 4 streets away.
+TEST(Rollout, DecidesOnlyTheTaxisNearestAWaitingRequestWhenAsked) {
+  const Tiny tiny(0.5);
+  const State x = tiny.state({5, 6, 0}, {{8, 0}});
+  for (int agents : {0, 1, 2}) {
+    RolloutOptions o;
+    o.lookahead_s = 0;
+    o.samples = 8, o.lookahead = 4, o.agents = agents;
+    RolloutPolicy rollout(tiny.env(), o, tiny.greedy());
+    Rng rng(3);
+    Controls out;
+    rollout.decide(x, rng, out);
+    const Controls& base = rollout.last_base();
+    EXPECT_EQ(rollout.stats().decided, agents == 0 ? 3 : agents) << agents;
+    // The last taxi decided: taxi 0 (node 5, whose moves are to 2, 4 and 8) when only one
+    // is, taxi 1 (node 6) when two are, taxi 2 (node 0) when all are.
+    const Controls& c = rollout.last_candidates();
+    const int last = agents == 0 ? 2 : agents - 1;
+    EXPECT_EQ(c[0], base[last]) << agents;
+    if (agents == 1) {
+      EXPECT_NE(std::find(c.begin(), c.end(), Control::move(2)), c.end());
+      EXPECT_NE(std::find(c.begin(), c.end(), Control::move(4)), c.end());
+    }
+    for (int l = agents == 0 ? 3 : agents; l < 3; ++l) EXPECT_EQ(out[l], base[l]) << agents << " taxi " << l;
+  }
+}
+
 // A base policy that never moves a taxi.
 class StayPolicy : public Policy {
  public:

@@ -44,11 +44,11 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     futures_.sample_stochastic(*demand_, rng, options_.samples, steps);
   ++futures_drawn_;
   carried_ = -1;
+  select_agents(x);
 
   for (int l = 0; l < m; ++l) {
     const Agent& a = x.agents[l];
-    if (!a.available()) continue;
-    if (options_.boardings == Boardings::kBase && mu_[l].type == ControlType::kPickup) continue;
+    if (!selected_[l]) continue;
     candidates_.clear();
     candidates_.push_back(mu_[l]);  // the base control first: ties keep it (cost improvement)
     auto add = [&](const Control& c) {
@@ -71,6 +71,28 @@ void RolloutPolicy::decide(const State& x, Rng& rng, Controls& out) {
     stats_.held += held;
   }
   std::copy(chosen_.begin(), chosen_.end(), out.begin());
+}
+
+bool RolloutPolicy::may_decide(const State& x, int l) const {
+  return x.agents[l].available() && !(options_.boardings == Boardings::kBase && mu_[l].type == ControlType::kPickup);
+}
+
+void RolloutPolicy::select_agents(const State& x) {
+  const int m = static_cast<int>(x.agents.size());
+  selected_.assign(m, 0);
+  ranked_.clear();
+  for (int l = 0; l < m; ++l)
+    if (may_decide(x, l)) ranked_.push_back(l);
+  if (options_.agents > 0 && static_cast<int>(ranked_.size()) > options_.agents) {
+    // Each taxi's travel time to its nearest waiting request; the fewest first, then by index.
+    const StreetGraph& g = model_->graph();
+    nearest_.assign(m, INT32_MAX);
+    for (int l : ranked_)
+      for (const Request& r : x.outstanding) nearest_[l] = std::min(nearest_[l], g.distance(x.agents[l].node, r.pickup));
+    std::stable_sort(ranked_.begin(), ranked_.end(), [&](int a, int b) { return nearest_[a] < nearest_[b]; });
+    ranked_.resize(options_.agents);
+  }
+  for (int l : ranked_) selected_[l] = 1;
 }
 
 // Total cost over the lookahead's samples of each candidate control of `agent`: the earlier

@@ -79,6 +79,10 @@ class RolloutPolicy : public Policy {
     int cost_stride = 0;
     int64_t steps = 0;
   };
+  // Whether rollout may give agent l another control than the base's at x.
+  bool may_decide(const State& x, int l) const;
+  // selected_: the agents this decision re-decides (options_.agents).
+  void select_agents(const State& x);
   void score(const State& x, int agent, int steps, bool truncated);
   // A trajectory of `sample` is finished before step i when nothing waits and nothing more
   // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
@@ -110,6 +114,9 @@ class RolloutPolicy : public Policy {
   LookaheadScenarios futures_;
   int64_t futures_drawn_ = 0;  // counts decide()'s draws of futures_
   Controls chosen_, candidates_;
+  std::vector<uint8_t> selected_;  // per agent: decided by rollout this decision
+  std::vector<int> ranked_;        // select_agents' scratch
+  std::vector<int32_t> nearest_;
   // Of the agent scored last in this decision: the index of the candidate it was given, -1
   // before the first. The next agent's candidate 0 (its base control, the later agents on
   // theirs, the earlier ones as chosen) is that candidate's control vector, so its costs on

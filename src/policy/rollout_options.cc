@@ -32,6 +32,10 @@ OptionTable<RolloutOptions> lookahead_options(const RolloutOptions& preset) {
   t.choice("boardings", &O::boardings, {{"any", Boardings::kAny}, {"base", Boardings::kBase}},
            "which boardings rollout may forgo: any (the paper's), base (none the base policy makes: a taxi it "
            "boards at its junction boards there)");
+  t.integer("agents", &O::agents, 0, 1e6,
+            "free taxis decided by rollout a decision, those nearest a waiting request by travel time (ties: the "
+            "lower index); the others take the base policy's control, which keeps rollout's cost improvement "
+            "(0: every free taxi)");
   return t;
 }
 

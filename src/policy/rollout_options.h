@@ -31,6 +31,11 @@ struct RolloutOptions {
   Stops stops = Stops::kAny;
   Boardings boardings = Boardings::kAny;
   int gnn_steps = -1;        // online play: steps the GNN decides before greedy; -1: all
+  // > 0: at most this many free taxis are decided by rollout, those nearest a waiting request
+  // (the others take the base policy's control); 0: every free taxi (the paper's). An
+  // operator's fleet has hundreds of free taxis, most of them far from every request, whose
+  // candidates all score alike.
+  int agents = 0;
 
   // The lookahead's base-policy steps over epochs of `epoch_s`: t, or more to reach lookahead_s.
   int steps_for(double epoch_s) const;
