@@ -1,8 +1,8 @@
 // Sending the auction's idle taxis to the cover spots (auction-cover's second half, which a
-// rollout over it runs at every step of every trajectory): the whole SF extract, 100 spots,
-// 95 idle taxis at random nodes, one of them moved to another node before each call (so
-// that CoverAssignment's memo does not answer: this is its cost when it has to solve),
-// against the plain scan (spots x taxis) it replaced.
+// rollout over it runs at every step of every trajectory): the whole SF extract, as many
+// spots as taxis (100, or an operator's 500), 95% of them idle at random nodes, one of them
+// moved to another node before each call (so that CoverAssignment's memo does not answer:
+// this is its cost when it has to solve), against the plain scan (spots x taxis) it replaced.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -28,23 +28,25 @@ void move_one(const CoverCase& c, std::vector<int32_t>& nodes, Rng& rng) {
   nodes[rng.below(static_cast<uint32_t>(nodes.size()))] = static_cast<int32_t>(rng.below(c.scenario->graph->num_nodes()));
 }
 
-const CoverCase* whole_map_case() {
+// fleet: 100 (the scenario's) or 500.
+const CoverCase* whole_map_case(int fleet) {
   if (!std::filesystem::exists(std::string(FLEETPLAY_SOURCE_DIR) + "/build/sf/whole.net.xml")) return nullptr;
   static const Scenario s = bench_scenario(std::string(FLEETPLAY_SOURCE_DIR) + "/configs/sf-whole.toml");
-  static const CoverCase c = [] {
+  auto make = [](int m) {
     CoverCase out;
     out.scenario = &s;
-    out.spots = cover_targets(*s.graph, s.demand("medium").pickup, s.taxis);
+    out.spots = cover_targets(*s.graph, s.demand("medium").pickup, m);
     Rng rng(3);
-    out.taxi_nodes.resize(95);
+    out.taxi_nodes.resize(m * 95 / 100);
     for (int32_t& v : out.taxi_nodes) v = static_cast<int32_t>(rng.below(s.graph->num_nodes()));
     return out;
-  }();
-  return &c;
+  };
+  static const CoverCase c100 = make(100), c500 = make(500);
+  return fleet == 500 ? &c500 : &c100;
 }
 
 void BM_CoverAssignment(benchmark::State& bench) {
-  const CoverCase* c = whole_map_case();
+  const CoverCase* c = whole_map_case(static_cast<int>(bench.range(0)));
   if (!c) return bench.SkipWithError("build/sf/whole.net.xml missing: run tools/build_sf_scenarios.sh");
   CoverAssignment cover(*c->scenario->graph, c->spots);
   std::vector<int32_t> taken, nodes = c->taxi_nodes;
@@ -55,11 +57,11 @@ void BM_CoverAssignment(benchmark::State& bench) {
     benchmark::DoNotOptimize(taken.data());
   }
 }
-BENCHMARK(BM_CoverAssignment);
+BENCHMARK(BM_CoverAssignment)->Arg(100)->Arg(500);
 
 // The plain scan: spot by spot over every taxi, distances from the spots' table.
 void BM_CoverPlainScan(benchmark::State& bench) {
-  const CoverCase* c = whole_map_case();
+  const CoverCase* c = whole_map_case(static_cast<int>(bench.range(0)));
   if (!c) return bench.SkipWithError("build/sf/whole.net.xml missing: run tools/build_sf_scenarios.sh");
   const StreetGraph& g = *c->scenario->graph;
   const size_t k = c->spots.size();
@@ -89,7 +91,7 @@ void BM_CoverPlainScan(benchmark::State& bench) {
     benchmark::DoNotOptimize(taken.data());
   }
 }
-BENCHMARK(BM_CoverPlainScan);
+BENCHMARK(BM_CoverPlainScan)->Arg(100)->Arg(500);
 
 }  // namespace
 }  // namespace fleetplay

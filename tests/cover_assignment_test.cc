@@ -63,6 +63,26 @@ TEST(CoverAssignment, AgreesWithThePlainScan) {
   }
 }
 
+// An operator's fleet (200 idle taxis or more) walks each spot's nodes nearest first instead
+// of scanning every taxi: the same answer, ties included (a grid's distances tie a lot).
+TEST(CoverAssignment, AFleetThatWalksAgreesWithThePlainScan) {
+  const StreetGraph g = testing::grid_graph(20, 20);
+  Rng rng(7);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<int32_t> spots;
+    const int k = 200 + rng.below(150);
+    while (static_cast<int>(spots.size()) < k) {
+      const int32_t v = rng.below(g.num_nodes());
+      if (std::find(spots.begin(), spots.end(), v) == spots.end()) spots.push_back(v);
+    }
+    CoverAssignment cover(g, spots);
+    std::vector<int32_t> nodes(200 + rng.below(250)), taken;
+    for (int32_t& v : nodes) v = rng.below(3) == 0 ? spots[rng.below(k)] : rng.below(g.num_nodes());
+    cover.assign(nodes.data(), static_cast<int>(nodes.size()), taken);
+    ASSERT_EQ(taken, plain_scan(g, spots, nodes)) << "trial " << trial;
+  }
+}
+
 // New edge times renew the distances to the spots, and the remembered answers with them
 // (16 taxis: enough to be remembered).
 TEST(CoverAssignment, FollowsNewEdgeTimes) {

@@ -9,9 +9,12 @@
 // lookahead's trajectories meet the same ones again and again (70-80% of its calls there):
 // a fleet of more than a few taxis remembers its last answers, keyed by those nodes, and
 // gives the same answer as solving (tests/cover_assignment_test.cc). Solving itself is
-// a pass over a spot-major copy of the taxis' distances per spot; walking each spot's
-// nodes nearest first, or skipping the taxis already sent, saved no more than 10% there
-// (bench/bench_cover.cc). New edge times (StreetGraph::distances_id) renew the tables.
+// a pass over a spot-major copy of the taxis' distances per spot (spots x taxis), or, for
+// an operator's fleet, a walk over each spot's nodes nearest first to the first node with a
+// taxi not yet sent, or over the nodes still holding one where that is shorter: with 100
+// taxis the walk saved no more than 10% (bench/bench_cover.cc), with 500 idle taxis it
+// reads a tenth of the scan's 250,000 (38 us a call against 316 us). New edge times (StreetGraph::distances_id) renew
+// the tables.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -35,10 +38,14 @@ class CoverAssignment {
   struct Tables {  // immutable after construction: clones share them
     std::vector<int32_t> spots;
     std::vector<int32_t> to_spot;  // [v * spots + c] = distance(v, spots[c])
+    // Per spot c, every node nearest first (ties: the lower node): [c * nodes + i]. Only
+    // with kWalkFromTaxis spots or more (a fleet that large walks).
+    std::vector<int32_t> nearest_nodes, nearest_distances;  // the node, its distance to the spot
     uint64_t distances_id = 0;     // the graph's tables to_spot was read from
   };
   static std::shared_ptr<const Tables> make_tables(const StreetGraph& g, std::vector<int32_t> spots);
   void solve(const int32_t* nodes, int f, std::vector<int32_t>& taken);
+  void walk(const int32_t* nodes, int f, std::vector<int32_t>& taken);
 
   // The remembered answers: a slot per hash of the nodes, the nodes themselves to compare.
   // A cache: a copy starts empty.
@@ -53,10 +60,13 @@ class CoverAssignment {
   };
   static constexpr int kMemoSlots = 4096;
   static constexpr int kMemoFromTaxis = 16;  // below, solving costs less than remembering
+  static constexpr int kWalkFromTaxis = 200;  // from here the walk reads less than the scan
 
   const StreetGraph* g_ = nullptr;
   std::shared_ptr<const Tables> tables_;  // made again (and the memo emptied) when g_'s distances change
   std::vector<int32_t> by_spot_, taken_mask_;  // per call
+  // walk(): the taxis by node, per node the first not yet sent, the nodes holding one.
+  std::vector<int32_t> next_at_, end_at_, taxis_by_node_, head_, held_, place_;
   Memo memo_;
 };
 
