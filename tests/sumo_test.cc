@@ -108,6 +108,45 @@ TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/tripinfo.xml"));
 }
 
+// A taxi on no lane: greedy's herds on the whole SF extract at 250 and 500 taxis jammed
+// streets, SUMO teleported taxis out of the jams, and dispatchTaxi on one in teleport
+// aborted SUMO 1.15 (an assertion in MSVehicle::updateBestLanes) and the day with it; a taxi
+// put back on a street still full waits on no lane too. Here the second of two taxis added
+// on the same street at once waits for the first to leave the street's start: the bridges
+// leave it alone until then (no new route, no dispatch), and dispatch it once it is on the road.
+TEST(SumoBridges, ATaxiNotYetOnTheRoadIsLeftAloneUntilSumoInsertsIt) {
+  const std::string dir = testing::temp_dir("sumo_pending_taxi");
+  const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
+  ASSERT_EQ(gen.exit_code, 0) << gen.output;
+  Scenario s = one_taxi_scenario(dir + "/grid.net.xml");
+  const StreetGraph& g = *s.graph;
+  SumoWorldOptions o;
+  o.vtype_file = testing::source_dir() + "/sumo_scenarios/taxi.vtype.xml";
+  const std::string street = g.edge(g.edge_between(g.find_node("A0"), g.find_node("A1"))).id;
+  const std::string pickup = g.edge(g.edge_between(g.find_node("C1"), g.find_node("C2"))).id;
+  const std::string dropoff = g.edge(g.edge_between(g.find_node("B2"), g.find_node("B1"))).id;
+  for (const std::string kind : {"libsumo", "traci"}) {
+    std::filesystem::create_directories(dir + "/" + kind);
+    std::unique_ptr<SumoBridge> b = make_sumo_bridge(kind);
+    b->start(sumo_launch(s, o, "traci", 1, dir + "/" + kind));
+    b->add_taxi("first", o.vtype, street, 90);
+    b->add_taxi("second", o.vtype, street, 90);
+    b->add_request("p", pickup, 50, dropoff);
+    b->step_to(1);
+    const std::vector<ReservationInfo> r = b->reservations();
+    ASSERT_EQ(r.size(), 1u) << kind;
+    EXPECT_FALSE(b->move_and_hold("second", pickup, 50, {})) << kind;
+    EXPECT_FALSE(b->dispatch("second", r[0].id)) << kind;
+    bool dispatched = false;
+    for (double t = 2; t <= 30 && !dispatched; ++t) {
+      b->step_to(t);
+      dispatched = b->dispatch("second", r[0].id);
+    }
+    EXPECT_TRUE(dispatched) << kind << ": inserted once the first taxi is off the street's start";
+    b->close();
+  }
+}
+
 // SUMO's 8-s epochs: a taxi parked at the junction where a request appears. The controller
 // learns of the request when SUMO's own dispatcher does and its taxi leaves in the same
 // step, so fleetplay's auction and SUMO's greedyClosest board it at the same second (the

@@ -179,6 +179,7 @@ class BRIDGE_CLASS : public SumoBridge {
   }
   bool dispatch(const std::string& taxi, const std::string& reservation) override {
     return guarded(("dispatching " + taxi).c_str(), [&] {
+      if (!on_the_road(taxi)) return false;
       learn_vehicle_class(taxi);
       release_hold(taxi);
       try {
@@ -196,6 +197,7 @@ class BRIDGE_CLASS : public SumoBridge {
   bool move_and_hold(const std::string& taxi, const std::string& edge, double stop_pos,
                      const std::vector<std::string>& same_junction) override {
     return guarded(("moving " + taxi + " to " + edge).c_str(), [&] {
+      if (!on_the_road(taxi)) return false;
       learn_vehicle_class(taxi);
       release_hold(taxi);
       bool routed = false;
@@ -256,6 +258,13 @@ class BRIDGE_CLASS : public SumoBridge {
   // them with, or from a taxi of the scenario's own fleet.
   void learn_vehicle_class(const std::string& taxi) {
     if (vehicle_class_.empty()) vehicle_class_ = API::Vehicle::getVehicleClass(taxi);
+  }
+  // Whether SUMO has the taxi on a lane (or parked off one). A taxi it has not inserted yet
+  // (put back on a street still full) or is teleporting is on none, and SUMO 1.15 aborts
+  // (an assertion in MSVehicle::updateBestLanes) when dispatchTaxi or a new route reaches
+  // it: such a taxi is left as it is until SUMO has it on the road again.
+  static bool on_the_road(const std::string& taxi) {
+    return !API::Vehicle::getLaneID(taxi).empty() || (API::Vehicle::getStopState(taxi) & 1) != 0;
   }
   // Lets a held taxi go: resumes it where it is parked, or drops the parking stop it is
   // still driving to, so that it passes the junction without braking.
