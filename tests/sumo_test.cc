@@ -70,6 +70,13 @@ Scenario one_taxi_scenario(const std::string& net) {
   return s;
 }
 
+// A 3x3 netgenerate grid in `dir` (junctions A0..C2, 100-m streets): its path.
+std::string three_by_three_net(const std::string& dir) {
+  const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
+  EXPECT_EQ(gen.exit_code, 0) << gen.output;
+  return dir + "/grid.net.xml";
+}
+
 // A 3x3 netgenerate grid: one taxi at a corner, one request at the opposite corner in
 // epoch 0. With the paper's one-minute epochs and one epoch per edge, greedy learns of it
 // in epoch 1 (it appears in SUMO at 60 s, a step before that decision), drives four edges
@@ -77,9 +84,7 @@ Scenario one_taxi_scenario(const std::string& net) {
 // model.
 TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
   const std::string dir = testing::temp_dir("sumo_3x3");
-  const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
-  ASSERT_EQ(gen.exit_code, 0) << gen.output;
-  Scenario s = one_taxi_scenario(dir + "/grid.net.xml");
+  Scenario s = one_taxi_scenario(three_by_three_net(dir));
   const StreetGraph& g = *s.graph;
   ASSERT_EQ(g.num_nodes(), 9);
   const int a = g.find_node("A0"), c = g.find_node("C2");
@@ -116,9 +121,7 @@ TEST(SumoWorld, SingleRequestOnThreeByThreeIsBoardedInMinuteFive) {
 // leave it alone until then (no new route, no dispatch), and dispatch it once it is on the road.
 TEST(SumoBridges, ATaxiNotYetOnTheRoadIsLeftAloneUntilSumoInsertsIt) {
   const std::string dir = testing::temp_dir("sumo_pending_taxi");
-  const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
-  ASSERT_EQ(gen.exit_code, 0) << gen.output;
-  Scenario s = one_taxi_scenario(dir + "/grid.net.xml");
+  Scenario s = one_taxi_scenario(three_by_three_net(dir));
   const StreetGraph& g = *s.graph;
   SumoWorldOptions o;
   o.vtype_file = testing::source_dir() + "/sumo_scenarios/taxi.vtype.xml";
@@ -155,9 +158,7 @@ TEST(SumoBridges, ATaxiNotYetOnTheRoadIsLeftAloneUntilSumoInsertsIt) {
 // dispatcher, which runs at the end of the step they appeared in.
 TEST(SumoWorld, TheControllerSeesARequestWhenSumosDispatcherDoes) {
   const std::string dir = testing::temp_dir("sumo_parity");
-  const auto gen = testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml");
-  ASSERT_EQ(gen.exit_code, 0) << gen.output;
-  Scenario s = one_taxi_scenario(dir + "/grid.net.xml");
+  Scenario s = one_taxi_scenario(three_by_three_net(dir));
   s.taxis = 2;
   s.epoch_s = 8;
   s.horizon = 30;
@@ -193,7 +194,7 @@ TEST(SumoWorld, TheControllerSeesARequestWhenSumosDispatcherDoes) {
 TEST(SumoWorld, UnroutableRequestIsRejectedAndCounted) {
   ensure_sumo_home();
   const std::string dir = testing::temp_dir("sumo_unroutable");
-  ASSERT_EQ(testing::run_command("netgenerate --grid --grid.number=3 --grid.length=100 -o " + dir + "/grid.net.xml").exit_code, 0);
+  three_by_three_net(dir);
   testing::write_file(dir + "/del.con.xml",
                       "<connections>\n  <delete from=\"A0A1\" to=\"A1A0\"/>\n  <delete from=\"A0A1\" to=\"A1A2\"/>\n"
                       "  <delete from=\"A0A1\" to=\"A1B1\"/>\n</connections>\n");
