@@ -80,6 +80,7 @@ add_library(fleetplay_core STATIC
   src/policy/base_policy.cc
   src/policy/core_policies.cc
   src/policy/greedy.cc
+  src/policy/greedy_step.cc
   src/policy/assignment_solver.cc
   src/policy/auction.cc
   src/policy/cover_assignment.cc

@@ -36,6 +36,7 @@ add_executable(core_tests
   demand_test.cc
   planning_model_test.cc
   greedy_test.cc
+  greedy_step_test.cc
   evaluation_test.cc
   config_test.cc
   rollout_test.cc

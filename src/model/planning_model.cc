@@ -48,38 +48,10 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
   // The abandonments' cost (below), and the epochs the dispatched requests wait on (kDispatch).
   int penalty = 0;
   bool dispatching = false;
-  auto put_at_dropoff = [&g, streets](Agent& a) {
-    if (a.node == a.dropoff && a.transit == 0) return;
-    a.node = a.dropoff;
-    a.transit = 0;
-    if (streets) a.street = g.parking_edge(a.dropoff);
-  };
   for (int l = 0; l < m; ++l) {
     Agent& a = state.agents[l];
-    if (a.tau > 0) {  // carrying a passenger along the shortest path
-      if (a.tau <= dropoff_epochs_ || (a.transit == 0 && a.node == a.dropoff)) {
-        // At the dropoff: its dwell, or a trip time estimated from outside (e.g. SUMO) that
-        // ran longer than the drive.
-        put_at_dropoff(a);
-        if (--a.tau == 0) a.dropoff = -1;
-        continue;
-      }
-      if (a.transit > 0) {
-        --a.transit;
-      } else {
-        const int32_t h = g.next_hop(a.node, a.dropoff);
-        // Without turns the distances chain along next hops and this is the street's time.
-        // With turns they need not (distances are the permitted ways from each junction's
-        // parking edge, next hops the street graph's paths): the difference can be 0 or
-        // negative, and a negative transit would never count down.
-        a.transit = std::max<int32_t>(0, g.distance(a.node, a.dropoff) - g.distance(h, a.dropoff) - 1);
-        if (streets) a.street = g.edge_between(a.node, h);
-        a.node = h;
-      }
-      if (--a.tau == 0) {
-        put_at_dropoff(a);
-        a.dropoff = -1;
-      }
+    if (a.tau > 0) {
+      carry(a, streets);
       continue;
     }
     if (a.transit > 0) {  // empty, still on an edge
@@ -88,12 +60,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
     }
     const Control& c = controls[l];
     if (c.type == ControlType::kMove) {
-      const int e = g.edge_between(a.node, c.target);
-      if (e >= 0) {
-        a.transit = g.edge(e).epochs - 1;
-        a.node = c.target;
-        a.street = e;
-      }
+      move(a, c.target);
     } else if (c.type != ControlType::kStay) {  // a stay, the commonest, tested as before
       if (c.type == ControlType::kPickup) {
         const int i = pickup_index(state, a.node, c.target);
@@ -120,12 +87,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
         state.agents[l].tau = 0;
         penalty += dispatch(state, l, controls[l].target, pickups);
       }
-  for (int i = 0; i < num_arrivals; ++i) {
-    Request r = arrivals[i];
-    r.id = state.next_request_id++;
-    r.arrival = state.time;
-    state.outstanding.push_back(r);
-  }
+  add_arrivals(state, arrivals, num_arrivals);
   ++state.time;
   if (abandonment_.on()) {
     size_t kept = 0;

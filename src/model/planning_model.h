@@ -15,6 +15,7 @@
 //     wait in epochs.
 // The step allocates nothing once the state's vectors have grown to their working size:
 // it is the hot path of every Monte-Carlo lookahead.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -75,6 +76,29 @@ class PlanningModel {
     return step(state, controls.data(), arrivals.data(), static_cast<int>(arrivals.size()), pickups, abandoned);
   }
 
+  // Step 1 for an agent carrying a passenger (tau > 0): one epoch along the shortest path to
+  // its dropoff, or of its dwell there. `streets`: graph().streets_matter(), hoisted by the
+  // caller out of its loop over the agents.
+  inline void carry(Agent& a, bool streets) const;
+  // Step 1 for a free agent's move to neighbour `target`: onto the street there, at the
+  // other end after its epochs; no such street leaves it where it is.
+  void move(Agent& a, int32_t target) const {
+    const int e = graph_->edge_between(a.node, target);
+    if (e < 0) return;
+    a.transit = graph_->edge(e).epochs - 1;
+    a.node = target;
+    a.street = e;
+  }
+  // Step 2: the epoch's new requests join the outstanding list, numbered in arrival order.
+  static void add_arrivals(State& state, const Request* arrivals, int num_arrivals) {
+    for (int i = 0; i < num_arrivals; ++i) {
+      Request r = arrivals[i];
+      r.id = state.next_request_id++;
+      r.arrival = state.time;
+      state.outstanding.push_back(r);
+    }
+  }
+
   // Whether `c` is a legal control for agent `l` in `state` (Sec. II-C).
   bool is_legal(const State& state, int l, const Control& c) const;
   // How many available agents' controls step() could not carry out (no such street, no
@@ -116,6 +140,39 @@ class PlanningModel {
   Abandonment abandonment_;
   std::vector<int32_t> ride_delta_;  // by request id
 };
+
+void PlanningModel::carry(Agent& a, bool streets) const {
+  const StreetGraph& g = *graph_;
+  auto put_at_dropoff = [&g, streets](Agent& a) {
+    if (a.node == a.dropoff && a.transit == 0) return;
+    a.node = a.dropoff;
+    a.transit = 0;
+    if (streets) a.street = g.parking_edge(a.dropoff);
+  };
+  if (a.tau <= dropoff_epochs_ || (a.transit == 0 && a.node == a.dropoff)) {
+    // At the dropoff: its dwell, or a trip time estimated from outside (e.g. SUMO) that ran
+    // longer than the drive.
+    put_at_dropoff(a);
+    if (--a.tau == 0) a.dropoff = -1;
+    return;
+  }
+  if (a.transit > 0) {
+    --a.transit;
+  } else {
+    const int32_t h = g.next_hop(a.node, a.dropoff);
+    // Without turns the distances chain along next hops and this is the street's time. With
+    // turns they need not (distances are the permitted ways from each junction's parking
+    // edge, next hops the street graph's paths): the difference can be 0 or negative, and a
+    // negative transit would never count down.
+    a.transit = std::max<int32_t>(0, g.distance(a.node, a.dropoff) - g.distance(h, a.dropoff) - 1);
+    if (streets) a.street = g.edge_between(a.node, h);
+    a.node = h;
+  }
+  if (--a.tau == 0) {
+    put_at_dropoff(a);
+    a.dropoff = -1;
+  }
+}
 
 // A fresh state at time 0 with agents at `nodes`, no requests.
 State initial_state(const std::vector<int32_t>& nodes);

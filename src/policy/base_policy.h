@@ -17,6 +17,8 @@ class BasePolicy {
   BasePolicy copy() const;
   const std::string& name() const { return name_; }
   int preferred_batch() const { return policy_->preferred_batch(); }
+  // Whether it is the greedy policy, whose lookahead steps greedy_step() fuses.
+  bool is_greedy() const { return greedy_; }
 
   void controls(const State& state, Control* out) {
     const State* one = &state;
@@ -28,6 +30,7 @@ class BasePolicy {
  private:
   std::unique_ptr<Policy> policy_;
   std::string name_;
+  bool greedy_ = false;
   Rng rng_{0};
 };
 

@@ -20,6 +20,11 @@ class LookaheadScenarios {
     const size_t k = index(sample, step);
     return offset_[k + 1] - offset_[k];
   }
+  // The same through pointers a loop over one sample's steps can hold: step i's arrivals are
+  // requests() + offsets(sample)[i] .. offsets(sample)[i + 1], none after step i when
+  // offsets(sample)[i] == offsets(sample)[steps()].
+  const Request* requests() const { return requests_.data(); }
+  const int32_t* offsets(int sample) const { return offset_.data() + index(sample, 0); }
   // No request in any step of this sample.
   bool empty(int sample) const { return empty_from(sample, 0); }
   // No request in steps `step`..steps()-1 of this sample.

@@ -5,6 +5,7 @@
 
 #include "demand/demand_model.h"
 #include "policy/greedy.h"
+#include "policy/greedy_step.h"
 #include "policy/significance_gate.h"
 
 namespace fleetplay {
@@ -165,6 +166,7 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
   if (wk.states.empty()) wk.states.resize(1);
   State& st = wk.states[0];
   wk.controls.resize(x.agents.size());
+  const bool fused = greedy_step_covers(*model_);
   wk.next_costs.resize(wk.active.size() * num_candidates);
   for (size_t a = 0; a < wk.active.size(); ++a) {
     const int s = wk.active[a];
@@ -177,10 +179,22 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
         wk.first[agent] = candidates_[c];
         st = x;
         cost = model_->step(st, wk.first.data(), futures_.arrivals(s, 0), futures_.count(s, 0));
+        // A trajectory is finished before step i when nothing waits and nothing more arrives:
+        // every later stage cost and the truncation cost are 0 whatever the controls. The
+        // futures are read through pointers held out of the loop: the step's writes to the
+        // state would have them reloaded every step.
+        const Request* future = futures_.requests();
+        const int32_t* at = futures_.offsets(s);
+        const int32_t none_after = at[futures_.steps()];
         int i = 1;
-        for (; i < steps && !finished(st, s, i); ++i) {
-          base_at(wk, i).controls(st, wk.controls.data());
-          cost += model_->step(st, wk.controls.data(), futures_.arrivals(s, i), futures_.count(s, i));
+        for (; i < steps && !(st.outstanding.empty() && at[i] == none_after); ++i) {
+          BasePolicy& base = base_at(wk, i);
+          if (fused && base.is_greedy()) {
+            cost += greedy_step(*model_, st, future + at[i], at[i + 1] - at[i], wk.boarded);
+            continue;
+          }
+          base.controls(st, wk.controls.data());
+          cost += model_->step(st, wk.controls.data(), future + at[i], at[i + 1] - at[i]);
         }
         if (truncated) cost += wk.truncation(st);
         wk.steps += i;

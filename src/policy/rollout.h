@@ -70,6 +70,7 @@ class RolloutPolicy : public Policy {
     std::vector<int32_t> order, node_of, next_node_of, live;
     std::vector<uint8_t> alive, next_alive;
     Controls first, controls;
+    std::vector<int32_t> boarded;  // greedy_step's scratch
     std::vector<int64_t> q, sq;
     std::vector<int64_t> path, next_path, leaf0;  // score_tree: cost so far per node, leaves' of candidate 0
     // The last scored agent's trajectory costs: per active sample (score_sequential) or per
@@ -84,11 +85,6 @@ class RolloutPolicy : public Policy {
   // selected_: the agents this decision re-decides (options_.agents).
   void select_agents(const State& x);
   void score(const State& x, int agent, int steps, bool truncated);
-  // A trajectory of `sample` is finished before step i when nothing waits and nothing more
-  // arrives: every later stage cost and the truncation cost are 0 whatever the controls.
-  bool finished(const State& st, int sample, int i) const {
-    return st.outstanding.empty() && futures_.empty_from(sample, i);
-  }
   // Who decides step i (>= 1) of the lookahead.
   BasePolicy& base_at(Worker& wk, int i) const {
     return options_.gnn_steps >= 0 && i > options_.gnn_steps ? *wk.tail : *wk.base;
