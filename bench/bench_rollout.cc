@@ -68,12 +68,21 @@ void BM_RolloutCeLargeMap(benchmark::State& bench) {
   RolloutOptions o;
   o.samples = 2000;
   o.futures = Futures::kCertaintyEquivalent;
+  o.agents = static_cast<int>(bench.range(1));  // rollout.agents: 0 every free taxi
   // Every state each iteration: their decisions take 0.1-3 s, so a cycle through a few of
   // them says little.
   run_decisions(bench, s, s.demand("high"), o, BasePolicy(std::make_unique<AuctionPolicy>(*s.graph), "auction"), 0,
                 true);
 }
-BENCHMARK(BM_RolloutCeLargeMap)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+// Threads, rollout.agents (0: every free taxi decided).
+BENCHMARK(BM_RolloutCeLargeMap)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 4})
+    ->Args({2, 4})
+    ->Args({1, 6})
+    ->Args({2, 6})
+    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 // Threads, base (0 auction, 1 auction-cover); medium demand, the first 10 decision states.
 void BM_RolloutCeWholeMap(benchmark::State& bench) {
