@@ -9,6 +9,29 @@
 
 namespace fleetplay {
 
+// Greedy's look at the waiting requests from `node` (dist: its row of travel times): how many
+// wait there, and the nearest other one (its index, -1 if none; the older wins ties). One
+// pass without early exit: keys are distance - 1 unsigned, so the 0 of a request here never
+// wins and one compare tests 0 < d < best.
+struct GreedyScan {
+  int at_node = 0;
+  int nearest = -1;
+};
+inline GreedyScan greedy_scan(const int32_t* dist, int32_t node, const Request* requests, size_t n) {
+  GreedyScan s;
+  uint32_t best_key = static_cast<uint32_t>(StreetGraph::kUnreachable) - 1u;
+  for (size_t i = 0; i < n; ++i) {
+    const int32_t p = requests[i].pickup;
+    s.at_node += p == node;
+    const uint32_t key = static_cast<uint32_t>(dist[p]) - 1u;
+    if (key < best_key) {
+      best_key = key;
+      s.nearest = static_cast<int>(i);
+    }
+  }
+  return s;
+}
+
 class GreedyPolicy : public Policy {
  public:
   explicit GreedyPolicy(const PlanningModel& model) : g_(&model.graph()) {}

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "policy/greedy.h"
+
 namespace fleetplay {
 
 int greedy_step(const PlanningModel& model, State& state, const Request* arrivals, int num_arrivals,
@@ -19,25 +21,12 @@ int greedy_step(const PlanningModel& model, State& state, const Request* arrival
       --a.transit;
       continue;
     }
-    // GreedyPolicy::control_for's scan: the requests here counted, the nearest other kept.
     const int32_t node = a.node;
-    const int32_t* dist = g.distance_row(node);
-    int best = -1;
-    uint32_t best_key = static_cast<uint32_t>(StreetGraph::kUnreachable) - 1u;
-    int at_node = 0;
-    for (size_t i = 0; i < n; ++i) {
-      const int32_t p = requests[i].pickup;
-      at_node += p == node;
-      const uint32_t key = static_cast<uint32_t>(dist[p]) - 1u;
-      if (key < best_key) {
-        best_key = key;
-        best = static_cast<int>(i);
-      }
-    }
-    if (at_node > 0) {
+    const GreedyScan scan = greedy_scan(g.distance_row(node), node, requests, n);
+    if (scan.at_node > 0) {
       int before = 0;  // boarded here by the earlier agents: the first `before` requests here
       for (int32_t i : boarded) before += requests[i].pickup == node;
-      if (at_node > before) {
+      if (scan.at_node > before) {
         size_t i = 0;
         for (int skip = before;; ++i)
           if (requests[i].pickup == node && skip-- == 0) break;
@@ -48,8 +37,8 @@ int greedy_step(const PlanningModel& model, State& state, const Request* arrival
         continue;
       }
     }
-    if (best < 0) continue;
-    const int32_t hop = g.next_hop_after(a.street, node, requests[best].pickup);
+    if (scan.nearest < 0) continue;
+    const int32_t hop = g.next_hop_after(a.street, node, requests[scan.nearest].pickup);
     if (hop >= 0) model.move(a, hop);
   }
   auto& out = state.outstanding;
