@@ -5,7 +5,9 @@
 # (SUMO's greedyClosest among them). Each run prints its hourly RSS and wall time (the `hour`
 # lines of OUT/tN/POLICY.log). A run whose results.csv exists is skipped, so the script
 # resumes. Run from the repository root after tools/build_sf_scenarios.sh; OUT defaults to
-# out/day-sf-whole; TAXIS and POLICIES choose a subset.
+# out/day-sf-whole; TAXIS and POLICIES choose a subset; PARAMS is added to each run's command
+# line (e.g. PARAMS="--param rollout-ce.agents=16 --param rollout-ce.samples=500" for
+# POLICIES=rollout-ce: a decision at 500 taxis ~1 s, the day ~3 h of CPU).
 set -euo pipefail
 F=${F:-build/fleetplay}
 OUT=${OUT:-out/day-sf-whole}
@@ -16,6 +18,6 @@ for n in ${TAXIS:-100 250 500}; do
     dir="$OUT/t$n/${p/:/-}"
     [ -f "$dir/results.csv" ] && continue
     mkdir -p "$dir"
-    /usr/bin/time -v "$F" run "${day[@]}" --taxis "$n" --policy "$p" --out "$dir" > "$dir.log" 2>&1
+    /usr/bin/time -v "$F" run "${day[@]}" --taxis "$n" --policy "$p" ${PARAMS:-} --out "$dir" > "$dir.log" 2>&1
   done
 done
