@@ -30,8 +30,7 @@ __attribute__((noinline)) int PlanningModel::dispatch(State& state, int l, int32
   const Request r = state.outstanding[i];
   state.outstanding.erase(state.outstanding.begin() + i);
   const int drive = graph_->distance(a.node, r.pickup);
-  a.tau = drive + trip_epochs(r);
-  a.dropoff = a.tau > 0 ? r.dropoff : -1;
+  board(a, r, drive);
   if (pickups) pickups->push_back({l, r, drive});
   return drive;
 }
@@ -67,8 +66,7 @@ int PlanningModel::step(State& state, const Control* controls, const Request* ar
         if (i >= 0) {
           const Request r = state.outstanding[i];
           state.outstanding.erase(state.outstanding.begin() + i);
-          a.tau = trip_epochs(r);
-          a.dropoff = a.tau > 0 ? r.dropoff : -1;
+          board(a, r);
           if (pickups) pickups->push_back({l, r});
         }
       } else {

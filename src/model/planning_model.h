@@ -89,6 +89,12 @@ class PlanningModel {
     a.node = target;
     a.street = e;
   }
+  // Step 1 for a free agent boarding request r, `drive` epochs away (0: at its junction):
+  // busy for the drive, the ride and the dwell; a ride of no epochs leaves it free.
+  void board(Agent& a, const Request& r, int drive = 0) const {
+    a.tau = drive + trip_epochs(r);
+    a.dropoff = a.tau > 0 ? r.dropoff : -1;
+  }
   // Step 2: the epoch's new requests join the outstanding list, numbered in arrival order.
   static void add_arrivals(State& state, const Request* arrivals, int num_arrivals) {
     for (int i = 0; i < num_arrivals; ++i) {

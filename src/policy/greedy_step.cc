@@ -30,9 +30,7 @@ int greedy_step(const PlanningModel& model, State& state, const Request* arrival
         size_t i = 0;
         for (int skip = before;; ++i)
           if (requests[i].pickup == node && skip-- == 0) break;
-        const Request& r = requests[i];
-        a.tau = model.trip_epochs(r);
-        a.dropoff = a.tau > 0 ? r.dropoff : -1;
+        model.board(a, requests[i]);
         boarded.push_back(static_cast<int32_t>(i));
         continue;
       }
