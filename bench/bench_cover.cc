@@ -1,8 +1,10 @@
 // Sending the auction's idle taxis to the cover spots (auction-cover's second half, which a
 // rollout over it runs at every step of every trajectory): the whole SF extract, as many
 // spots as taxis (100, or an operator's 500), 95% of them idle at random nodes, one of them
-// moved to another node before each call (so that CoverAssignment's memo does not answer:
-// this is its cost when it has to solve), against the plain scan (spots x taxis) it replaced.
+// moved to another node before each call (so that CoverAssignment's memo does not answer;
+// the lookahead's typical call, which it repairs from a remembered answer), or every one of
+// them (BM_CoverAssignmentSolved: the cost of solving), against the plain scan (spots x
+// taxis) it replaced.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -58,6 +60,20 @@ void BM_CoverAssignment(benchmark::State& bench) {
   }
 }
 BENCHMARK(BM_CoverAssignment)->Arg(100)->Arg(500);
+
+void BM_CoverAssignmentSolved(benchmark::State& bench) {
+  const CoverCase* c = whole_map_case(static_cast<int>(bench.range(0)));
+  if (!c) return bench.SkipWithError("build/sf/whole.net.xml missing: run tools/build_sf_scenarios.sh");
+  CoverAssignment cover(*c->scenario->graph, c->spots);
+  std::vector<int32_t> taken, nodes = c->taxi_nodes;
+  Rng rng(4);
+  for (auto _ : bench) {
+    for (size_t i = 0; i < nodes.size(); ++i) move_one(*c, nodes, rng);
+    cover.assign(nodes.data(), static_cast<int>(nodes.size()), taken);
+    benchmark::DoNotOptimize(taken.data());
+  }
+}
+BENCHMARK(BM_CoverAssignmentSolved)->Arg(100)->Arg(500);
 
 // The plain scan: spot by spot over every taxi, distances from the spots' table.
 void BM_CoverPlainScan(benchmark::State& bench) {

@@ -83,6 +83,51 @@ TEST(CoverAssignment, AFleetThatWalksAgreesWithThePlainScan) {
   }
 }
 
+// The lookahead's calls: a fleet that changes a few taxis from call to call (moved, or
+// joining and leaving the idle ones), answered from remembered answers by taxi id and
+// repaired: the plain scan's answer every time, small fleets (the scan) and operator's (the
+// walk), fewer spots than taxis, calls that go back to an older fleet, ties everywhere.
+TEST(CoverAssignment, RepairedAnswersAgreeWithThePlainScan) {
+  const StreetGraph g = testing::grid_graph(20, 20);
+  Rng rng(11);
+  int repaired_calls = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const int fleet = trial % 2 ? 30 + rng.below(40) : 220 + rng.below(170);
+    std::vector<int32_t> spots;
+    const int k = trial % 4 == 1 ? 8 : std::min(g.num_nodes(), trial % 3 == 0 ? fleet + 10 : fleet - 5);
+    while (static_cast<int>(spots.size()) < k) {
+      const int32_t v = rng.below(g.num_nodes());
+      if (std::find(spots.begin(), spots.end(), v) == spots.end()) spots.push_back(v);
+    }
+    CoverAssignment cover(g, spots);
+    std::vector<int32_t> node_of(fleet), start;  // every taxi's node; idle: below
+    std::vector<uint8_t> idle(fleet);
+    for (int l = 0; l < fleet; ++l) {
+      node_of[l] = rng.below(4) == 0 ? spots[rng.below(k)] : rng.below(g.num_nodes());
+      idle[l] = rng.below(10) != 0;
+    }
+    const std::vector<int32_t> first_nodes = node_of;
+    const std::vector<uint8_t> first_idle = idle;
+    for (int call = 0; call < 60; ++call) {
+      if (call == 40) node_of = first_nodes, idle = first_idle;  // back to the first fleet
+      const int changes = rng.below(4) == 0 ? rng.below(fleet) : rng.below(4);
+      for (int j = 0; j < changes; ++j) {
+        const int l = rng.below(fleet);
+        if (rng.below(3) == 0) idle[l] = !idle[l];
+        else node_of[l] = rng.below(2) ? spots[rng.below(k)] : rng.below(g.num_nodes());
+      }
+      std::vector<int32_t> ids, nodes, taken;
+      for (int l = 0; l < fleet; ++l)
+        if (idle[l]) ids.push_back(l), nodes.push_back(node_of[l]);
+      if (nodes.empty()) continue;
+      cover.assign(ids.data(), nodes.data(), static_cast<int>(nodes.size()), taken);
+      ASSERT_EQ(taken, plain_scan(g, spots, nodes)) << "trial " << trial << " call " << call;
+      repaired_calls += nodes.size() >= 16 && changes < 4;
+    }
+  }
+  EXPECT_GT(repaired_calls, 500);
+}
+
 // New edge times renew the distances to the spots, and the remembered answers with them
 // (16 taxis: enough to be remembered).
 TEST(CoverAssignment, FollowsNewEdgeTimes) {

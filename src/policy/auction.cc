@@ -70,7 +70,7 @@ void AuctionPolicy::send_idle_to_cover(const State& state, Control* out) {
   idle_nodes_.clear();
   for (int l : taxis_)
     if (matched_[l] < 0) idle_.push_back(l), idle_nodes_.push_back(state.agents[l].node);
-  cover_.assign(idle_nodes_.data(), static_cast<int>(idle_.size()), taken_);
+  cover_.assign(idle_.data(), idle_nodes_.data(), static_cast<int>(idle_.size()), taken_);
   const std::vector<int32_t>& spots = cover_.spots();
   for (size_t c = 0; c < taken_.size(); ++c) {
     const int l = idle_[taken_[c]];

@@ -15,6 +15,12 @@
 // taxis the walk saved no more than 10% (bench/bench_cover.cc), with 500 idle taxis it
 // reads a tenth of the scan's 250,000 (38 us a call against 316 us). New edge times (StreetGraph::distances_id) renew
 // the tables.
+//
+// Where the memo has no answer, the lookahead's calls still mostly differ from a recent one
+// in a few taxis (the same step of the trajectory before, with another first control): a
+// fleet remembers its last kRecent answers by taxi (ids) and, from the one nearest, repeats
+// each spot's taxi unless one of the taxis that differ is nearer, solving anew only the
+// spots whose taxi is gone (see repair()).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -31,7 +37,10 @@ class CoverAssignment {
   bool empty() const { return !tables_ || tables_->spots.empty(); }
   const std::vector<int32_t>& spots() const;
   // Idle taxis at nodes[0..f): taken[c] is the index (into nodes) of the taxi spot c
-  // takes, for the first min(f, spots) spots.
+  // takes, for the first min(f, spots) spots. ids[0..f) name the taxis, ascending (a taxi
+  // keeps its id from call to call; the answers depend on the nodes alone); without ids,
+  // a taxi is its index.
+  void assign(const int32_t* ids, const int32_t* nodes, int f, std::vector<int32_t>& taken);
   void assign(const int32_t* nodes, int f, std::vector<int32_t>& taken);
 
  private:
@@ -39,13 +48,22 @@ class CoverAssignment {
     std::vector<int32_t> spots;
     std::vector<int32_t> to_spot;  // [v * spots + c] = distance(v, spots[c])
     // Per spot c, every node nearest first (ties: the lower node): [c * nodes + i]. Only
-    // with kWalkFromTaxis spots or more (a fleet that large walks).
+    // with kMemoFromTaxis spots or more (a fleet that large walks, or repairs answers).
     std::vector<int32_t> nearest_nodes, nearest_distances;  // the node, its distance to the spot
     uint64_t distances_id = 0;     // the graph's tables to_spot was read from
   };
   static std::shared_ptr<const Tables> make_tables(const StreetGraph& g, std::vector<int32_t> spots);
   void solve(const int32_t* nodes, int f, std::vector<int32_t>& taken);
   void walk(const int32_t* nodes, int f, std::vector<int32_t>& taken);
+  // One remembered answer by taxi: node_of[id] (-1: not idle), taker[c] the id spot c took
+  // and taker_distance[c] its way there.
+  struct Answer {
+    std::vector<int32_t> node_of, taker, taker_distance;
+  };
+  bool repair(const Answer& from, const int32_t* ids, const int32_t* nodes, int f, std::vector<int32_t>& taken);
+  int32_t nearest_not_sent(int c, const int32_t* ids, const int32_t* nodes, int f);
+  void clear_waiting(const int32_t* nodes, int f);
+  void remember(const int32_t* ids, int f, const std::vector<int32_t>& taken);
 
   // The remembered answers: a slot per hash of the nodes, the nodes themselves to compare.
   // A cache: a copy starts empty.
@@ -61,6 +79,8 @@ class CoverAssignment {
   static constexpr int kMemoSlots = 4096;
   static constexpr int kMemoFromTaxis = 16;  // below, solving costs less than remembering
   static constexpr int kWalkFromTaxis = 200;  // from here the walk reads less than the scan
+  static constexpr int kRepairFrom = 4;  // repaired where fewer than a quarter of the taxis (+4) changed
+  static constexpr int kRecent = 40;  // answers kept to repair: a lookahead's steps and a few more
 
   const StreetGraph* g_ = nullptr;
   std::shared_ptr<const Tables> tables_;  // made again (and the memo emptied) when g_'s distances change
@@ -68,6 +88,13 @@ class CoverAssignment {
   // walk(): the taxis by node, per node the first not yet sent, the nodes holding one.
   std::vector<int32_t> next_at_, end_at_, taxis_by_node_, head_, held_, place_;
   Memo memo_;
+  // repair(): the answers kept (a ring), this call's taxis by id.
+  std::vector<Answer> recent_;
+  int recent_next_ = 0;
+  std::vector<int32_t> node_of_, index_of_, identity_, changed_, waiting_at_, first_at_, next_at_same_, not_sent_,
+      not_sent_place_;
+  std::vector<int32_t> taken_distance_;  // per spot, the way of its taxi (solve, walk, repair)
+  std::vector<uint8_t> dirty_, sent_, contested_;
 };
 
 }  // namespace fleetplay
