@@ -110,8 +110,8 @@ void CoverAssignment::remember(const int32_t* ids, int /*f*/, const std::vector<
 // while the answers agree, the same standing. So the remembered spot's taxi, if unchanged,
 // stays nearest unless a changed one not yet sent is nearer (or as near with a lower id);
 // where the answers part, both taxis join `changed`; a spot whose remembered taxi changed
-// is solved by a scan of the taxis not yet sent. False (no answer) where `changed` grows
-// past the point where solving costs less.
+// (or that had none) is solved on its own (nearest_not_sent). False (no answer) where
+// `changed` grows past the point where solving costs less.
 bool CoverAssignment::repair(const Answer& from, const int32_t* ids, const int32_t* nodes, int f,
                              std::vector<int32_t>& taken) {
   const Tables& t = *tables_;
@@ -186,7 +186,7 @@ bool CoverAssignment::repair(const Answer& from, const int32_t* ids, const int32
     not_sent_.pop_back();
     taken[c] = i;
     taken_distance_[c] = nearest;
-    if (!waiting_at_.empty()) --waiting_at_[node_of_[best]];
+    if (!t.nearest_nodes.empty()) --waiting_at_[node_of_[best]];
   }
   clear_waiting(nodes, f);
   return true;

@@ -41,6 +41,9 @@ def log_facts(path):
             if m:
                 parts = [float(p) for p in m.group(1).split(":")]
                 facts["wall_s"] = sum(p * 60 ** (len(parts) - 1 - i) for i, p in enumerate(parts))
+            m = re.search(r"Command being timed: (.*)", line)
+            if m:  # the policy's parameters, named in the table
+                facts["params"] = re.findall(r"--param [\w-]+?\.(\S+?)[\"']?(?=\s|$)", m.group(1))
             m = re.search(r"User time \(seconds\): ([\d.]+)", line)
             if m:
                 facts["user_s"] = float(m.group(1))
@@ -71,8 +74,8 @@ def main():
     if not runs:
         sys.exit(f"no finished runs under {out}")
     print("# The whole SF extract's real day in SUMO (issue 39)\n")
-    print("| taxis | policy | requests | served | mean wait (min) | p90 wait (min) | vs greedyClosest | empty km | occupied km | CPU (min) | wall (min) | peak RSS (MiB) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| taxis | policy | requests | served | mean wait (min) | p90 wait (min) | vs greedyClosest | empty km | occupied km | decision mean / max (ms) | CPU (min) | wall (min) | peak RSS (MiB) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for (taxis, policy) in sorted(runs, key=lambda k: (k[0], k[1])):
         r, fleet, facts = runs[(taxis, policy)]
         gc = runs.get((taxis, "sumo:greedyClosest"))
@@ -80,8 +83,11 @@ def main():
         vs = f"{mean / float(gc[0]['mean_wait_min']):.2f}x" if gc and policy != "sumo:greedyClosest" else "–"
         cpu = facts.get("user_s", 0) + facts.get("sys_s", 0)
         served = int(r["served"]) / max(1, int(r["requests"]))
-        print(f"| {taxis} | {policy} | {r['requests']} | {100 * served:.1f}% | {mean:.2f} | {float(r['p90_wait_min']):.2f} | {vs} | "
-              f"{float(fleet.get('empty_km', 'nan')):.0f} | {float(fleet.get('occupied_km', 'nan')):.0f} | "
+        label = policy + (f" ({', '.join(facts['params'])})" if facts.get("params") else "")
+        decisions = ("–" if policy.startswith("sumo:")
+                     else f"{float(r['decision_ms_mean']):.1f} / {float(r['decision_ms_max']):.0f}")
+        print(f"| {taxis} | {label} | {r['requests']} | {100 * served:.1f}% | {mean:.2f} | {float(r['p90_wait_min']):.2f} | {vs} | "
+              f"{float(fleet.get('empty_km', 'nan')):.0f} | {float(fleet.get('occupied_km', 'nan')):.0f} | {decisions} | "
               f"{cpu / 60:.1f} | {facts.get('wall_s', float('nan')) / 60:.1f} | {facts.get('max_rss_mib', float('nan')):.0f} |")
     print("\nPer simulated hour (RSS in MiB at the hour's end; CPU seconds spent in the hour, where the log has them):\n")
     for (taxis, policy) in sorted(runs, key=lambda k: (k[0], k[1])):
