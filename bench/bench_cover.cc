@@ -3,7 +3,7 @@
 // spots as taxis (100, or an operator's 500), 95% of them idle at random nodes, one of them
 // moved to another node before each call (so that CoverAssignment's memo does not answer;
 // the lookahead's typical call, which it repairs from a remembered answer), or every one of
-// them (BM_CoverAssignmentSolved: the cost of solving), against the plain scan (spots x
+// them (BM_CoverAssignment/N/0: the cost of solving), against the plain scan (spots x
 // taxis) it replaced.
 #include <benchmark/benchmark.h>
 
@@ -47,33 +47,21 @@ const CoverCase* whole_map_case(int fleet) {
   return fleet == 500 ? &c500 : &c100;
 }
 
+// range(1): taxis moved before each call, 1 (repaired) or 0 for every one (solved).
 void BM_CoverAssignment(benchmark::State& bench) {
   const CoverCase* c = whole_map_case(static_cast<int>(bench.range(0)));
   if (!c) return bench.SkipWithError("build/sf/whole.net.xml missing: run tools/build_sf_scenarios.sh");
   CoverAssignment cover(*c->scenario->graph, c->spots);
   std::vector<int32_t> taken, nodes = c->taxi_nodes;
+  const size_t moved = bench.range(1) > 0 ? static_cast<size_t>(bench.range(1)) : nodes.size();
   Rng rng(4);
   for (auto _ : bench) {
-    move_one(*c, nodes, rng);
+    for (size_t i = 0; i < moved; ++i) move_one(*c, nodes, rng);
     cover.assign(nodes.data(), static_cast<int>(nodes.size()), taken);
     benchmark::DoNotOptimize(taken.data());
   }
 }
-BENCHMARK(BM_CoverAssignment)->Arg(100)->Arg(500);
-
-void BM_CoverAssignmentSolved(benchmark::State& bench) {
-  const CoverCase* c = whole_map_case(static_cast<int>(bench.range(0)));
-  if (!c) return bench.SkipWithError("build/sf/whole.net.xml missing: run tools/build_sf_scenarios.sh");
-  CoverAssignment cover(*c->scenario->graph, c->spots);
-  std::vector<int32_t> taken, nodes = c->taxi_nodes;
-  Rng rng(4);
-  for (auto _ : bench) {
-    for (size_t i = 0; i < nodes.size(); ++i) move_one(*c, nodes, rng);
-    cover.assign(nodes.data(), static_cast<int>(nodes.size()), taken);
-    benchmark::DoNotOptimize(taken.data());
-  }
-}
-BENCHMARK(BM_CoverAssignmentSolved)->Arg(100)->Arg(500);
+BENCHMARK(BM_CoverAssignment)->Args({100, 1})->Args({500, 1})->Args({100, 0})->Args({500, 0});
 
 // The plain scan: spot by spot over every taxi, distances from the spots' table.
 void BM_CoverPlainScan(benchmark::State& bench) {
