@@ -1,6 +1,7 @@
 #include "policy/cover_assignment.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 
 #include "graph/street_graph.h"
@@ -64,6 +65,7 @@ void CoverAssignment::assign(const int32_t* ids, const int32_t* nodes, int f, st
   }
   // This call's taxis by id (ascending: the last is the largest), and the remembered answer
   // that differs in the fewest of them.
+  assert(std::is_sorted(ids, ids + f) && std::adjacent_find(ids, ids + f) == ids + f);
   const int bound = ids[f - 1] + 1;
   if (static_cast<int>(node_of_.size()) < bound) {
     node_of_.resize(bound, -1);
