@@ -87,13 +87,13 @@ void CoverAssignment::assign(const int32_t* ids, const int32_t* nodes, int f, st
     if (differ < fewest) fewest = differ, nearest = &a;
   }
   if (!nearest || !repair(*nearest, ids, nodes, f, taken)) solve(nodes, f, taken);
-  remember(ids, f, taken);
+  remember(ids, taken);
   for (int i = 0; i < f; ++i) node_of_[ids[i]] = -1;
   slot.nodes.assign(nodes, nodes + f);
   slot.taken = taken;
 }
 
-void CoverAssignment::remember(const int32_t* ids, int /*f*/, const std::vector<int32_t>& taken) {
+void CoverAssignment::remember(const int32_t* ids, const std::vector<int32_t>& taken) {
   if (static_cast<int>(recent_.size()) < kRecent) {
     recent_.emplace_back();
     recent_next_ = static_cast<int>(recent_.size()) - 1;
@@ -142,7 +142,7 @@ bool CoverAssignment::repair(const Answer& from, const int32_t* ids, const int32
   taken.resize(k);
   taken_distance_.resize(k);
   const int32_t* to_spot = t.to_spot.data();
-  auto distance = [&](int32_t id, int c) { return to_spot[static_cast<size_t>(node_of_[id]) * spots + c]; };
+  auto distance = [&](int32_t id, int c) { return t.distance(node_of_[id], c); };
   const int known = static_cast<int>(from.taker.size());
   // contested_[c]: a changed taxi is as near spot c as the taxi it took there (one pass over
   // each changed taxi's distances); elsewhere that taxi, if unchanged, is the answer.
@@ -205,7 +205,6 @@ void CoverAssignment::clear_waiting(const int32_t* nodes, int f) {
 // where the walk gets longer than the taxis not yet sent (late spots), a scan of those.
 int32_t CoverAssignment::nearest_not_sent(int c, const int32_t* ids, const int32_t* nodes, int f) {
   const Tables& t = *tables_;
-  const size_t spots = t.spots.size();
   if (!t.nearest_nodes.empty()) {
     // The first taxi not yet sent at node v (first_at_, then next_at_same_).
     auto first_not_sent = [&](int32_t v) {
@@ -229,7 +228,7 @@ int32_t CoverAssignment::nearest_not_sent(int c, const int32_t* ids, const int32
   }
   int32_t best = -1, nearest = INT32_MAX;
   for (const int32_t i : not_sent_) {
-    const int32_t d = t.to_spot[static_cast<size_t>(nodes[i]) * spots + c];
+    const int32_t d = t.distance(nodes[i], c);
     if (d < nearest || (d == nearest && i < best)) best = i, nearest = d;
   }
   return ids[best];
@@ -304,10 +303,10 @@ void CoverAssignment::walk(const int32_t* nodes, int f, std::vector<int32_t>& ta
         if (head_[order[j]] < head_[from]) from = order[j];
     } else {
       from = held_[0];
-      int32_t nearest = t.to_spot[static_cast<size_t>(from) * spots + c];
+      int32_t nearest = t.distance(from, c);
       for (size_t h = 1; h < held_.size(); ++h) {
         const int v = held_[h];
-        const int32_t d = t.to_spot[static_cast<size_t>(v) * spots + c];
+        const int32_t d = t.distance(v, c);
         if (d < nearest || (d == nearest && head_[v] < head_[from])) from = v, nearest = d;
       }
       taken_distance_[c] = nearest;

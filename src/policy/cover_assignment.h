@@ -51,6 +51,7 @@ class CoverAssignment {
     // with kMemoFromTaxis spots or more (a fleet that large walks, or repairs answers).
     std::vector<int32_t> nearest_nodes, nearest_distances;  // the node, its distance to the spot
     uint64_t distances_id = 0;     // the graph's tables to_spot was read from
+    int32_t distance(int32_t v, int c) const { return to_spot[static_cast<size_t>(v) * spots.size() + c]; }
   };
   static std::shared_ptr<const Tables> make_tables(const StreetGraph& g, std::vector<int32_t> spots);
   void solve(const int32_t* nodes, int f, std::vector<int32_t>& taken);
@@ -63,7 +64,7 @@ class CoverAssignment {
   bool repair(const Answer& from, const int32_t* ids, const int32_t* nodes, int f, std::vector<int32_t>& taken);
   int32_t nearest_not_sent(int c, const int32_t* ids, const int32_t* nodes, int f);
   void clear_waiting(const int32_t* nodes, int f);
-  void remember(const int32_t* ids, int f, const std::vector<int32_t>& taken);
+  void remember(const int32_t* ids, const std::vector<int32_t>& taken);
 
   // The remembered answers: a slot per hash of the nodes, the nodes themselves to compare.
   // A cache: a copy starts empty.
