@@ -185,6 +185,24 @@ TEST(Auction, CommittedSendsMatchedTaxisToTheirRequests) {
   EXPECT_EQ(model.illegal_controls(s, u), 0);
 }
 
+// Committed within one epoch (`auction.commit_within = 1`): taxi 0, one street from request
+// 0 at junction 3, is sent; taxi 8, two streets from request 1 at 6, moves toward it and may
+// be matched anew at the next decision.
+TEST(Auction, CommittedWithinSendsOnlyTheNearMatches) {
+  const StreetGraph g = testing::grid_graph(3, 3);
+  const PlanningModel model(g);
+  const State s = with_requests(model, {0, 8}, {{3, 0}, {6, 0}});
+  AuctionPolicy assign(g);
+  assign.commit_matches(true, 1);
+  Controls u(2);
+  assign.controls(s, u.data());
+  EXPECT_EQ(u[0], Control::dispatch(0));
+  EXPECT_EQ(u[1], Control::move(7));
+  assign.commit_matches(true, 2);
+  assign.controls(s, u.data());
+  EXPECT_EQ(u[1], Control::dispatch(1));
+}
+
 // 3x3 grid (node r*3+c, 0 bottom left): pickups at 8 (0.7) and 6 (0.3). From 8 the expected
 // way to the next pickup is 0.3 * 2 = 0.6, from 7 1.0, from 6 1.4: 8 first, then 6, which
 // leaves nothing to gain. A uniform distribution's first spot is the centre.

@@ -144,10 +144,11 @@ TEST_P(SumoTaxiTests, EveryPolicyServesWhomSumosDispatcherServes) {
   EXPECT_GE(ran, 6);
 }
 
-// The auction sending its taxis to their persons at once (SUMO drives each on one route):
-// whoever arrives under greedyClosest arrives, late taxis and ended shifts as above, and no
-// taxi is lost (a dispatch SUMO plans no stop for, from the person's own street, drove one
-// off its route's end).
+// The auction sending its taxis to their persons at once (SUMO drives each on one route),
+// all of them or only those within 24 s (`commit_within_s`: the others move and are sent
+// later): whoever arrives under greedyClosest arrives, late taxis and ended shifts as above,
+// and no taxi is lost (a dispatch SUMO plans no stop for, from the person's own street, drove
+// one off its route's end).
 TEST_P(SumoTaxiTests, ACommittedAuctionServesWhomSumosDispatcherServes) {
   const std::string cfg = taxi_tests() + "/" + GetParam() + "/run.sumocfg";
   if (!std::filesystem::exists(cfg)) GTEST_SKIP() << "SUMO's taxi tests are not at " << cfg;
@@ -155,17 +156,20 @@ TEST_P(SumoTaxiTests, ACommittedAuctionServesWhomSumosDispatcherServes) {
   const ScenarioRun sumo = run_scenario(cfg, "sumo:greedyClosest", dir + "/greedyClosest");
   int arrived = 0;
   for (const auto& [person, ride] : tripinfo_rides(sumo.out + "/tripinfo.xml")) arrived += ride.boarded;
-  for (const std::string policy : {"auction", "rollout-ce"}) {
-    const ScenarioRun r = run_scenario(cfg, policy, dir + "/" + policy, "", 0,
-                                       {{"auction.dispatch", "committed"}, {"rollout-ce.base", "auction"}});
+  const std::map<std::string, std::string> all = {{"auction.dispatch", "committed"}, {"rollout-ce.base", "auction"}};
+  std::map<std::string, std::string> near = all;
+  near["auction.commit_within_s"] = "24";
+  for (const auto& [policy, params] : {std::pair{"auction", all}, {"rollout-ce", all}, {"auction", near}}) {
+    const std::string label = std::string(policy) + (params.size() > all.size() ? " within 24 s" : "");
+    const ScenarioRun r = run_scenario(cfg, policy, dir + "/" + label, "", 0, params);
     const std::map<std::string, Ride> rides = tripinfo_rides(r.out + "/tripinfo.xml");
     int boarded = 0;
     double total_s = 0;
     for (const auto& [person, ride] : rides) boarded += ride.boarded, total_s += ride.wait_s;
-    EXPECT_EQ(boarded, arrived) << policy;
-    EXPECT_EQ(r.result.served, arrived) << policy;
-    EXPECT_NEAR(r.result.total_wait_min, total_s / 60.0, 1e-9) << policy;
-    EXPECT_EQ(r.result.illegal_controls, 0) << policy;
+    EXPECT_EQ(boarded, arrived) << label;
+    EXPECT_EQ(r.result.served, arrived) << label;
+    EXPECT_NEAR(r.result.total_wait_min, total_s / 60.0, 1e-9) << label;
+    EXPECT_EQ(r.result.illegal_controls, 0) << label;
   }
 }
 

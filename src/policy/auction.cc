@@ -57,8 +57,9 @@ void AuctionPolicy::controls(const State& state, Control* out) {
     matched_[l] = q;
     const Request& req = state.outstanding[q];
     const int32_t node = state.agents[l].node;
+    const bool commit = commit_ && rows_[t][slot[q]] <= commit_within_;
     out[l] = node == req.pickup ? Control::pickup(req.id)
-             : commit_          ? Control::dispatch(req.id)
+             : commit           ? Control::dispatch(req.id)
                                 : move_toward(*g_, state.agents[l], req.pickup);
   }
   send_idle_to_cover(state, out);

@@ -7,6 +7,7 @@
 // With cover targets (`auction-cover`) the f unmatched taxis instead head for the first f
 // cover targets, each target in order taking the nearest of them not yet sent: where the
 // next requests are most likely reached from.
+#include <climits>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -30,8 +31,10 @@ class AuctionPolicy : public Policy {
   void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
 
   // Matched taxis sent to their requests at once (Control::dispatch: busy until the
-  // dropoff) instead of moved one junction toward them (`auction.dispatch = committed`).
-  void commit_matches(bool on) { commit_ = on; }
+  // dropoff) instead of moved one junction toward them (`auction.dispatch = committed`);
+  // with `within` epochs, only those that near their request (`auction.commit_within`): a
+  // farther one moves and may be matched anew, as without commitment.
+  void commit_matches(bool on, int32_t within = INT32_MAX) { commit_ = on, commit_within_ = within; }
   // The assignment's controls for every agent of `state`.
   void controls(const State& state, Control* out);
   // Request index (into state.outstanding) matched to each agent, -1 if none, from the
@@ -43,6 +46,7 @@ class AuctionPolicy : public Policy {
 
   const StreetGraph* g_;
   bool commit_ = false;
+  int32_t commit_within_ = INT32_MAX;
   CoverAssignment cover_;
   AssignmentSolver solver_;
   DistanceColumns columns_;  // taxis' travel times to the pickups

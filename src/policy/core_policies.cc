@@ -1,5 +1,7 @@
 #include "policy/core_policies.h"
 
+#include <climits>
+
 #include "demand/demand_model.h"
 #include "policy/auction.h"
 #include "policy/cover_targets.h"
@@ -22,6 +24,7 @@ struct OracleOptions {
 
 struct AuctionOptions {
   bool committed = false;
+  double commit_within_s = 0;  // 0: every matched taxi
 };
 
 const OptionTable<AuctionOptions>& auction_table() {
@@ -31,9 +34,17 @@ const OptionTable<AuctionOptions>& auction_table() {
              "moves (the paper's): a matched taxi moves one junction toward its request a decision and may be "
              "matched anew at the next; committed: it is sent to its request at once and is busy until the "
              "dropoff (in SUMO one route of SUMO's through the traffic, as SUMO's own dispatchers drive)");
+    t.number("commit_within_s", &AuctionOptions::commit_within_s, 0, 1e6,
+             "with dispatch = committed, only a taxi within this many seconds' drive of its request is sent; a "
+             "farther one moves toward it and may be matched anew (0: every matched taxi is sent)");
     return t;
   }();
   return t;
+}
+
+// The planned drives are in epochs: commit_within_s counts the whole epochs within it.
+void commit_matches(AuctionPolicy& p, const AuctionOptions& o, double epoch_s) {
+  p.commit_matches(o.committed, o.commit_within_s > 0 ? static_cast<int32_t>(o.commit_within_s / epoch_s + 1e-9) : INT32_MAX);
 }
 
 const OptionTable<TssOptions>& tss_table() {
@@ -102,7 +113,7 @@ void register_core_policies(PolicyRegistry& r) {
          auction_table().params(), true},
         [](const PolicyEnv& env) {
           auto p = std::make_unique<AuctionPolicy>(env.model->graph());
-          p->commit_matches(auction_table().read(env.params, "auction").committed);
+          commit_matches(*p, auction_table().read(env.params, "auction"), env.epoch_s);
           return p;
         });
   r.add({"auction-cover",
@@ -115,7 +126,7 @@ void register_core_policies(PolicyRegistry& r) {
           const StreetGraph& g = env.model->graph();
           // One spot per taxi of the fleet (64 when the fleet size is not known when it is built).
           auto p = std::make_unique<AuctionPolicy>(g, cover_targets(g, env.demand->pickup, env.agents > 0 ? env.agents : 64));
-          p->commit_matches(auction_table().read(env.params, "auction-cover").committed);
+          commit_matches(*p, auction_table().read(env.params, "auction-cover"), env.epoch_s);
           return p;
         });
   r.add({"tss", "two-step stochastic assignment over sampled next-epoch requests (Lowalekar et al. 2018)",
