@@ -17,8 +17,10 @@ class BasePolicy {
   BasePolicy copy() const;
   const std::string& name() const { return name_; }
   int preferred_batch() const { return policy_->preferred_batch(); }
-  // Whether it is the greedy policy, whose lookahead steps greedy_step() fuses.
-  bool is_greedy() const { return greedy_; }
+  // Looks up the policy's fused step for `model` (Policy::fused_step), kept by copies.
+  void bind(const PlanningModel& model) { fused_ = policy_->fused_step(model); }
+  // The bound fused step; nullptr: controls(), then PlanningModel::step.
+  Policy::FusedStep fused_step() const { return fused_; }
 
   void controls(const State& state, Control* out) {
     const State* one = &state;
@@ -30,7 +32,7 @@ class BasePolicy {
  private:
   std::unique_ptr<Policy> policy_;
   std::string name_;
-  bool greedy_ = false;
+  Policy::FusedStep fused_ = nullptr;
   Rng rng_{0};
 };
 

@@ -1,5 +1,7 @@
 #include "policy/greedy.h"
 
+#include "policy/greedy_step.h"
+
 namespace fleetplay {
 
 Control GreedyPolicy::control_for(const StreetGraph& g, const State& state, int l, const Control* earlier) {
@@ -29,6 +31,10 @@ void GreedyPolicy::decide(const State& state, Rng& /*rng*/, Controls& out) {
     decide_all(*g_, *states[i], out);
     out += states[i]->agents.size();
   }
+}
+
+Policy::FusedStep GreedyPolicy::fused_step(const PlanningModel& model) const {
+  return greedy_step_covers(model) ? &greedy_step : nullptr;
 }
 
 }  // namespace fleetplay

@@ -38,6 +38,8 @@ class GreedyPolicy : public Policy {
   void decide(const State& state, Rng& rng, Controls& out) override;
   std::unique_ptr<Policy> clone() const override { return std::make_unique<GreedyPolicy>(*this); }
   void decide_batch(const State* const* states, int n, Rng& rng, Control* out) override;
+  // greedy_step (policy/greedy_step.h) where it covers the model.
+  FusedStep fused_step(const PlanningModel& model) const override;
 
   // The greedy control of agent l, given the controls of the agents before it (earlier[0..l)):
   // it does not try to board a request they board.

@@ -68,6 +68,13 @@ class Policy {
   virtual void decide_batch(const State* const* states, int n, Rng& rng, Control* out);
   // How many states decide_batch serves best at once (1: no gain from batching).
   virtual int preferred_batch() const { return 1; }
+  // A step of `model` with this policy's controls decided and carried out in one pass, for
+  // the lookahead's steps (greedy's: policy/greedy_step.h); nullptr where the policy has none
+  // for this model (then decide, and PlanningModel::step). Returns the stage cost; `scratch`
+  // is the caller's, so that the step allocates nothing once grown.
+  using FusedStep = int (*)(const PlanningModel& model, State& state, const Request* arrivals, int num_arrivals,
+                            std::vector<int32_t>& scratch);
+  virtual FusedStep fused_step(const PlanningModel& /*model*/) const { return nullptr; }
 
  private:
   Controls batch_controls_;

@@ -5,7 +5,6 @@
 
 #include "demand/demand_model.h"
 #include "policy/greedy.h"
-#include "policy/greedy_step.h"
 #include "policy/significance_gate.h"
 
 namespace fleetplay {
@@ -18,10 +17,14 @@ RolloutPolicy::RolloutPolicy(const PolicyEnv& env, const RolloutOptions& options
       lookahead_(options.steps_for(env.epoch_s)) {
   pool_ = std::make_unique<ThreadPool>(std::max(1, options_.threads > 0 ? options_.threads : env.threads));
   base_ = std::make_unique<BasePolicy>(base.copy());
+  base_->bind(*model_);
   workers_.resize(pool_->size());
   for (auto& w : workers_) {
-    w.base = std::make_unique<BasePolicy>(base.copy());
-    if (options_.gnn_steps >= 0) w.tail = std::make_unique<BasePolicy>(std::make_unique<GreedyPolicy>(*model_), "greedy");
+    w.base = std::make_unique<BasePolicy>(base_->copy());
+    if (options_.gnn_steps >= 0) {
+      w.tail = std::make_unique<BasePolicy>(std::make_unique<GreedyPolicy>(*model_), "greedy");
+      w.tail->bind(*model_);
+    }
     w.truncation = TruncationCost(*model_, options_.terminal);
   }
 }
@@ -166,7 +169,6 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
   if (wk.states.empty()) wk.states.resize(1);
   State& st = wk.states[0];
   wk.controls.resize(x.agents.size());
-  const bool fused = greedy_step_covers(*model_);
   wk.next_costs.resize(wk.active.size() * num_candidates);
   for (size_t a = 0; a < wk.active.size(); ++a) {
     const int s = wk.active[a];
@@ -189,8 +191,8 @@ void RolloutPolicy::score_sequential(Worker& wk, const State& x, int agent, int 
         int i = 1;
         for (; i < steps && !(st.outstanding.empty() && at[i] == none_after); ++i) {
           BasePolicy& base = base_at(wk, i);
-          if (fused && base.is_greedy()) {
-            cost += greedy_step(*model_, st, future + at[i], at[i + 1] - at[i], wk.boarded);
+          if (const Policy::FusedStep step = base.fused_step()) {
+            cost += step(*model_, st, future + at[i], at[i + 1] - at[i], wk.boarded);
             continue;
           }
           base.controls(st, wk.controls.data());
