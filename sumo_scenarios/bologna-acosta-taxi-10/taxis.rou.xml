@@ -1,0 +1,13 @@
+<routes>
+    <vType id="taxi" vClass="taxi"><param key="has.taxi.device" value="true"/></vType>
+    <trip id="taxi_0" type="taxi" depart="0" from="69" to="69" line="taxi"><stop lane="69_0" triggered="person"/></trip>
+    <trip id="taxi_1" type="taxi" depart="0" from="133" to="133" line="taxi"><stop lane="133_0" triggered="person"/></trip>
+    <trip id="taxi_2" type="taxi" depart="0" from="109[0]" to="109[0]" line="taxi"><stop lane="109[0]_0" triggered="person"/></trip>
+    <trip id="taxi_3" type="taxi" depart="0" from="9" to="9" line="taxi"><stop lane="9_0" triggered="person"/></trip>
+    <trip id="taxi_4" type="taxi" depart="0" from="189[1][0]+20000" to="189[1][0]+20000" line="taxi"><stop lane="189[1][0]+20000_1" triggered="person"/></trip>
+    <trip id="taxi_5" type="taxi" depart="0" from="180" to="180" line="taxi"><stop lane="180_0" triggered="person"/></trip>
+    <trip id="taxi_6" type="taxi" depart="0" from="171" to="171" line="taxi"><stop lane="171_0" triggered="person"/></trip>
+    <trip id="taxi_7" type="taxi" depart="0" from="136" to="136" line="taxi"><stop lane="136_0" triggered="person"/></trip>
+    <trip id="taxi_8" type="taxi" depart="0" from="13" to="13" line="taxi"><stop lane="13_0" triggered="person"/></trip>
+    <trip id="taxi_9" type="taxi" depart="0" from="77[1][0]" to="77[1][0]" line="taxi"><stop lane="77[1][0]_0" triggered="person"/></trip>
+</routes>
