@@ -32,8 +32,9 @@ class AuctionPolicy : public Policy {
 
   // Matched taxis sent to their requests at once (Control::dispatch: busy until the
   // dropoff) instead of moved one junction toward them (`auction.dispatch = committed`);
-  // with `within` epochs, only those that near their request (`auction.commit_within`): a
-  // farther one moves and may be matched anew, as without commitment.
+  // with `within` (epochs of the planned drive), only those that near their request
+  // (`auction.commit_within_s`): a farther one moves and may be matched anew, as without
+  // commitment.
   void commit_matches(bool on, int32_t within = INT32_MAX) { commit_ = on, commit_within_ = within; }
   // The assignment's controls for every agent of `state`.
   void controls(const State& state, Control* out);
