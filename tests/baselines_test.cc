@@ -185,7 +185,7 @@ TEST(Auction, CommittedSendsMatchedTaxisToTheirRequests) {
   EXPECT_EQ(model.illegal_controls(s, u), 0);
 }
 
-// Committed within one epoch (`auction.commit_within = 1`): taxi 0, one street from request
+// Committed within one epoch (`auction.commit_within_s` = one epoch): taxi 0, one street from request
 // 0 at junction 3, is sent; taxi 8, two streets from request 1 at 6, moves toward it and may
 // be matched anew at the next decision.
 TEST(Auction, CommittedWithinSendsOnlyTheNearMatches) {

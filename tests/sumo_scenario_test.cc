@@ -159,9 +159,14 @@ TEST_P(SumoTaxiTests, ACommittedAuctionServesWhomSumosDispatcherServes) {
   const std::map<std::string, std::string> all = {{"auction.dispatch", "committed"}, {"rollout-ce.base", "auction"}};
   std::map<std::string, std::string> near = all;
   near["auction.commit_within_s"] = "24";
-  for (const auto& [policy, params] : {std::pair{"auction", all}, {"rollout-ce", all}, {"auction", near}}) {
-    const std::string label = std::string(policy) + (params.size() > all.size() ? " within 24 s" : "");
-    const ScenarioRun r = run_scenario(cfg, policy, dir + "/" + label, "", 0, params);
+  struct Run {
+    std::string policy, label;
+    std::map<std::string, std::string> params;
+  };
+  for (const Run& run : {Run{"auction", "auction", all}, Run{"rollout-ce", "rollout-ce", all},
+                         Run{"auction", "auction within 24 s", near}}) {
+    const std::string& label = run.label;
+    const ScenarioRun r = run_scenario(cfg, run.policy, dir + "/" + label, "", 0, run.params);
     const std::map<std::string, Ride> rides = tripinfo_rides(r.out + "/tripinfo.xml");
     int boarded = 0;
     double total_s = 0;

@@ -141,7 +141,6 @@ bool CoverAssignment::repair(const Answer& from, const int32_t* ids, const int32
   }
   taken.resize(k);
   taken_distance_.resize(k);
-  const int32_t* to_spot = t.to_spot.data();
   auto distance = [&](int32_t id, int c) { return t.distance(node_of_[id], c); };
   const int known = static_cast<int>(from.taker.size());
   // contested_[c]: a changed taxi is as near spot c as the taxi it took there (one pass over
@@ -150,7 +149,7 @@ bool CoverAssignment::repair(const Answer& from, const int32_t* ids, const int32
   contested_.assign(compared, 0);
   const int32_t* taker_distance = from.taker_distance.data();
   auto contest = [&](int32_t id, int after) {
-    const int32_t* row = to_spot + static_cast<size_t>(node_of_[id]) * spots;
+    const int32_t* row = t.row(node_of_[id]);
     uint8_t* hot = contested_.data();
     for (int c = after; c < compared; ++c) hot[c] |= row[c] <= taker_distance[c];
   };
@@ -245,7 +244,7 @@ void CoverAssignment::solve(const int32_t* nodes, int f, std::vector<int32_t>& t
   // entries are masked to the largest value (above kUnreachable) instead of removed.
   by_spot_.resize(static_cast<size_t>(k) * f);
   for (int i = 0; i < f; ++i) {
-    const int32_t* row = t.to_spot.data() + static_cast<size_t>(nodes[i]) * spots;
+    const int32_t* row = t.row(nodes[i]);
     for (int c = 0; c < k; ++c) by_spot_[static_cast<size_t>(c) * f + i] = row[c];
   }
   taken_mask_.assign(f, 0);

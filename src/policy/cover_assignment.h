@@ -51,7 +51,8 @@ class CoverAssignment {
     // with kMemoFromTaxis spots or more (a fleet that large walks, or repairs answers).
     std::vector<int32_t> nearest_nodes, nearest_distances;  // the node, its distance to the spot
     uint64_t distances_id = 0;     // the graph's tables to_spot was read from
-    int32_t distance(int32_t v, int c) const { return to_spot[static_cast<size_t>(v) * spots.size() + c]; }
+    const int32_t* row(int32_t v) const { return to_spot.data() + static_cast<size_t>(v) * spots.size(); }
+    int32_t distance(int32_t v, int c) const { return row(v)[c]; }
   };
   static std::shared_ptr<const Tables> make_tables(const StreetGraph& g, std::vector<int32_t> spots);
   void solve(const int32_t* nodes, int f, std::vector<int32_t>& taken);
